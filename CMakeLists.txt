@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(fvpm VERSION 0.1.0 LANGUAGES CXX)
+
+# Reference builds: no fast-math, no native tuning, no FMA contraction (bit-reproducible results).
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL 2.7 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus 3.3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Catch2 2.13 REQUIRED)
+find_package(benchmark 1.7 REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FVPM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FVPM_GIT_REVISION)
+  set(FVPM_GIT_REVISION "unknown")
+endif()
+
+# --- the solver library: one .cpp per header in solver/src ---
+file(GLOB FVPM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*.cpp)
+add_library(fvpm_core STATIC ${FVPM_CORE_SOURCES})
+target_include_directories(fvpm_core PUBLIC ${CMAKE_SOURCE_DIR}/solver/include)
+target_link_libraries(fvpm_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
+                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_definitions(fvpm_core PRIVATE
+  FVPM_GIT_REVISION="${FVPM_GIT_REVISION}"
+  FVPM_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -ffp-contract=off"
+  FVPM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  FVPM_VERSION="${PROJECT_VERSION}")
+
+# --- the command ---
+file(GLOB FVPM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/app/*.cpp)
+add_executable(fvpm ${FVPM_APP_SOURCES})
+target_link_libraries(fvpm PRIVATE fvpm_core CLI11::CLI11)
+
+# --- verification harness and cases (one executable, cases self-register) ---
+file(GLOB FVPM_VERIFY_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/verification/harness/*.cpp ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
+add_executable(fvpm_verify ${FVPM_VERIFY_SOURCES})
+target_include_directories(fvpm_verify PRIVATE ${CMAKE_SOURCE_DIR}/verification)
+target_link_libraries(fvpm_verify PRIVATE fvpm_core GSL::gsl CLI11::CLI11)
+target_compile_definitions(fvpm_verify PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --- unit tests ---
+file(GLOB FVPM_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/unit/*.cpp)
+add_executable(fvpm_unit ${FVPM_UNIT_SOURCES})
+target_link_libraries(fvpm_unit PRIVATE fvpm_core GSL::gsl Catch2::Catch2)
+target_compile_definitions(fvpm_unit PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --- benchmarks (not part of the tests) ---
+file(GLOB FVPM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/bench/*.cpp)
+add_executable(fvpm_bench ${FVPM_BENCH_SOURCES})
+target_link_libraries(fvpm_bench PRIVATE fvpm_core benchmark::benchmark)
+
+enable_testing()
+add_test(NAME unit COMMAND fvpm_unit)
+add_test(NAME verify_quick COMMAND fvpm_verify --tier quick --out ${CMAKE_BINARY_DIR}/verification-quick)
+set_tests_properties(verify_quick PROPERTIES TIMEOUT 1200)

@@ -1,0 +1,38 @@
+# Thin wrapper over CMake. Everything lands in build/.
+BUILD ?= build
+JOBS  ?= 2
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test verify report bench clean
+
+all: build
+
+deps:
+	@bash ci/install-deps --check || bash ci/install-deps
+
+configure: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+# Unit tests plus the quick verification tier.
+test: build
+	@cd $(BUILD) && ctest --output-on-failure
+
+# Full verification tier: gates into build/verification/results.json, then the reports.
+verify: build
+	@status=0; $(BUILD)/fvpm_verify --tier full --out $(BUILD)/verification || status=$$?; \
+	 bash reports/make-report $(BUILD)/verification $(BUILD)/reports || status=1; \
+	 exit $$status
+
+report:
+	@bash reports/make-report $(BUILD)/verification $(BUILD)/reports
+
+bench: build
+	@mkdir -p $(BUILD)/bench
+	@$(BUILD)/fvpm_bench --benchmark_out=$(BUILD)/bench/bench.json --benchmark_out_format=json \
+	   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+clean:
+	@rm -rf $(BUILD)
