@@ -1,0 +1,38 @@
+#pragma once
+// Solid boundaries seen by the geometry: planar walls (half-planes) and rigid discs.
+#include <string>
+#include <vector>
+
+#include "fvpm/vec2.hpp"
+
+namespace fvpm {
+
+// Half-plane wall: the solid is {x : (x - point) . normal < 0}; `normal` is the unit normal
+// pointing INTO the fluid.
+struct Wall {
+  Vec2 point{0.0, 0.0};
+  Vec2 normal{0.0, 1.0};
+  double theta_e = 90.0;  // equilibrium contact angle through the liquid [deg]
+  Vec2 velocity{0.0, 0.0};
+};
+
+// Rigid disc, fluid outside.
+struct Disc {
+  Vec2 centre{0.0, 0.0};
+  double radius = 0.0;
+  double theta_e = 90.0;  // [deg]
+  Vec2 velocity{0.0, 0.0};
+};
+
+// Solids are numbered walls first, then discs: solid id b in [0, walls.size() + discs.size()).
+struct Solids {
+  std::vector<Wall> walls;
+  std::vector<Disc> discs;
+  int count() const { return static_cast<int>(walls.size() + discs.size()); }
+  bool empty() const { return walls.empty() && discs.empty(); }
+};
+
+// Signed distance of x from the solid surface, positive in the fluid.
+double fluid_distance(const Solids& s, int b, const Vec2& x);
+
+}  // namespace fvpm

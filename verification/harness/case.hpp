@@ -1,0 +1,72 @@
+#pragma once
+// A verification case is one function registered under a name (verification/cases/<name>.cpp).
+// It writes its data first (so a failing case still gets its report), then states gates.
+// Every gate's operator, threshold, reason and source live in reference/<name>.toml:
+//   [gate.<gate_name>]
+//   op = "<="            # one of <=, <, >=, >, ==
+//   threshold = 1e-12
+//   why = "one-line reason for the number"
+//   source = "where the number comes from"
+// A gate starts as FAIL; NaN fails; a gate missing from the reference file is an error.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fvpm::verify {
+
+enum class Tier { quick, full };
+
+struct GateResult {
+  std::string case_name, gate, op, why, source;
+  double value = 0.0, threshold = 0.0;
+  bool pass = false;
+};
+
+class CaseContext {
+ public:
+  CaseContext(std::string case_name, Tier tier, std::filesystem::path out_dir,
+              std::filesystem::path reference_file);
+  const std::string& name() const { return name_; }
+  Tier tier() const { return tier_; }
+  bool quick() const { return tier_ == Tier::quick; }
+  // Folder for this case's data files: <out>/<case>/ (created).
+  const std::filesystem::path& data_dir() const { return data_dir_; }
+  // Evaluate gate `gate_name` (looked up in the reference file) on `value`; returns pass.
+  bool gate(const std::string& gate_name, double value);
+  // A number stored in reference/<case>.toml under [reference] (analytic or published values).
+  double reference_value(const std::string& key) const;
+  const std::vector<GateResult>& results() const { return results_; }
+  // Record a failure that prevented gates from being evaluated (e.g. an exception).
+  void fail(const std::string& gate_name, const std::string& why);
+
+ private:
+  std::string name_;
+  Tier tier_;
+  std::filesystem::path data_dir_, reference_file_;
+  std::vector<GateResult> results_;
+};
+
+using CaseFunction = std::function<void(CaseContext&)>;
+
+struct CaseInfo {
+  std::string name, description;
+  CaseFunction run;
+};
+
+std::vector<CaseInfo>& case_registry();
+
+struct CaseRegistrar {
+  CaseRegistrar(const char* name, const char* description, CaseFunction fn);
+};
+
+#define FVPM_CASE_CAT2(a, b) a##b
+#define FVPM_CASE_CAT(a, b) FVPM_CASE_CAT2(a, b)
+// FVPM_CASE(beta_closure, "one-line description") { ... body using ctx ... }
+#define FVPM_CASE(NAME, DESCRIPTION)                                                       \
+  static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx);          \
+  static ::fvpm::verify::CaseRegistrar FVPM_CASE_CAT(fvpm_case_reg_, NAME)(                \
+      #NAME, DESCRIPTION, &FVPM_CASE_CAT(fvpm_case_, NAME));                               \
+  static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx)
+
+}  // namespace fvpm::verify
