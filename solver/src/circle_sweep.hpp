@@ -1,0 +1,158 @@
+#pragma once
+// Angular sweep over one circle cut into arcs by covering and excluded intervals (method.md 3.7).
+// Internal to the geometry; shared by the particle-circle sweep and the body-circle sweep.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "fvpm/vec2.hpp"
+
+namespace fvpm::detail {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+// Angle of a unit vector in [0, 2 pi).
+inline double angle_of(const Vec2& u) {
+  const double a = std::atan2(u.y(), u.x());
+  return a < 0.0 ? a + two_pi : a;
+}
+
+struct Interval {
+  Vec2 ua, ub;        // unit vectors (from the circle centre) at the CCW start and end
+  double a = 0, b = 0;  // their angles in [0, 2 pi)
+  bool full = false;      // covers the whole circle
+  bool excluded = false;  // a solid: sub-arcs under it are outside the fluid domain
+  int tag = 0;            // caller's label (e.g. the solid code)
+  // outputs: sum over the covered, non-excluded sub-arcs under this interval of weight(n) N, weight(n) L
+  Vec2 dN{0, 0};
+  double dL = 0;
+  // internal: prefix sums at the start and end events
+  Vec2 PNa{0, 0}, PNb{0, 0};
+  double PLa = 0, PLb = 0;
+};
+
+// A run of exposed sub-arcs (covered by nothing, excluded by nothing).
+struct ExposedRun {
+  double ta, tb;  // angles, tb > ta (tb may exceed 2 pi after merging across angle 0)
+  Vec2 ua, ub;
+  int owner_a, owner_b;  // interval index that ends at ta / starts at tb, -1 if none
+};
+
+class CircleSweep {
+ public:
+  std::vector<Interval> iv;
+  std::vector<ExposedRun> runs;
+  Vec2 E{0, 0};       // sum of exposed normal integrals
+  double Lambda = 0;  // sum over non-excluded sub-arcs of own_weight(n) L
+
+  void clear() { iv.clear(); }
+
+  // weight(n): factor of a covered sub-arc with n covering intervals (n >= 1);
+  // own_weight(n): factor for Lambda on every non-excluded sub-arc (n >= 0).
+  template <class Weight, class OwnWeight>
+  void run(double radius, Weight weight, OwnWeight own_weight, bool want_runs) {
+    events_.clear();
+    runs.clear();
+    int n = 0, ne = 0;
+    for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
+      Interval& I = iv[k];
+      I.dN = Vec2(0, 0);
+      I.dL = 0;
+      if (I.full || I.a > I.b) (I.excluded ? ne : n) += 1;  // active at angle 0
+      if (I.full) continue;
+      events_.push_back({I.a, k, +1});
+      events_.push_back({I.b, k, -1});
+    }
+    // Starts before ends at equal angles: no zero-length exposed gaps where circles meet.
+    std::sort(events_.begin(), events_.end(), [](const Event& p, const Event& q) {
+      if (p.angle != q.angle) return p.angle < q.angle;
+      if (p.type != q.type) return p.type > q.type;
+      return p.k < q.k;
+    });
+    Vec2 PN(0, 0), u_prev(1, 0);
+    double PL = 0, t_prev = 0;
+    int owner_prev = -1;
+    E = Vec2(0, 0);
+    Lambda = 0;
+    bool open = false;
+    ExposedRun cur{};
+    auto sub_arc = [&](const Vec2& u, double t, int owner_next) {
+      const double dt = t - t_prev;
+      if (!(dt > 0.0)) return;
+      if (ne > 0) {
+        if (open) { runs.push_back(cur); open = false; }
+        return;
+      }
+      const Vec2 N = radius * rot_cw(u - u_prev);
+      const double L = radius * dt;
+      Lambda += own_weight(n) * L;
+      if (n > 0) {
+        const double w = weight(n);
+        PN += w * N;
+        PL += w * L;
+        if (open) { runs.push_back(cur); open = false; }
+      } else {
+        E += N;
+        if (want_runs) {
+          if (!open) { cur = {t_prev, t, u_prev, u, owner_prev, owner_next}; open = true; }
+          cur.tb = t; cur.ub = u; cur.owner_b = owner_next;
+        }
+      }
+    };
+    for (const Event& e : events_) {
+      Interval& I = iv[e.k];
+      const Vec2& u = e.type > 0 ? I.ua : I.ub;
+      sub_arc(u, e.angle, e.k);
+      if (e.type > 0) { I.PNa = PN; I.PLa = PL; (I.excluded ? ne : n) += 1; }
+      else            { I.PNb = PN; I.PLb = PL; (I.excluded ? ne : n) -= 1; }
+      u_prev = u;
+      t_prev = e.angle;
+      owner_prev = e.k;
+    }
+    sub_arc(Vec2(1, 0), two_pi, -1);
+    if (open) runs.push_back(cur);
+    // A run through angle 0 was cut in two: join its pieces.
+    if (runs.size() >= 2 && runs.front().owner_a == -1 && runs.back().owner_b == -1) {
+      ExposedRun& last = runs.back();
+      last.tb = runs.front().tb + two_pi;
+      last.ub = runs.front().ub;
+      last.owner_b = runs.front().owner_b;
+      runs.erase(runs.begin());
+    }
+    for (Interval& I : iv) {
+      if (I.excluded) continue;
+      if (I.full) { I.dN = PN; I.dL = PL; }
+      else if (I.a <= I.b) { I.dN = I.PNb - I.PNa; I.dL = I.PLb - I.PLa; }
+      else { I.dN = PN - I.PNa + I.PNb; I.dL = PL - I.PLa + I.PLb; }
+    }
+  }
+
+ private:
+  struct Event {
+    double angle;
+    int k;
+    int type;
+  };
+  std::vector<Event> events_;
+};
+
+// Interval of circle (c, Rc) covered by the disc (x, r), d = |x - c| with |Rc - r| < d < Rc + r.
+// Returns false when round-off leaves no arc (an empty cut); a cut that closes up becomes full.
+inline bool set_cover_interval(Interval& I, const Vec2& c, double Rc, const Vec2& x, double r, double d) {
+  const Vec2 e = (x - c) / d;
+  const double cd = std::clamp((d * d + Rc * Rc - r * r) / (2.0 * d * Rc), -1.0, 1.0);
+  const double sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
+  I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);  // rotate e by -delta
+  I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);  // rotate e by +delta
+  I.a = angle_of(I.ua);
+  I.b = angle_of(I.ub);
+  I.full = false;
+  if (I.a == I.b) {
+    if (cd > 0.0) return false;
+    I.full = true;
+  }
+  return true;
+}
+
+}  // namespace fvpm::detail

@@ -1,0 +1,287 @@
+// Exact top-hat FVPM geometry (method.md sections 3.2-3.8). Kernel weights are 1, so a sub-arc of
+// circle k covered by n other supports has kernel sums n outside and n + 1 inside: its weight in
+// gamma and lambda is 1/(n (n + 1)), in the own-boundary term Lambda 1/(n + 1).
+#include "fvpm/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <omp.h>
+
+#include "circle_sweep.hpp"
+
+namespace fvpm {
+namespace {
+
+using detail::CircleSweep;
+using detail::Interval;
+
+// Relative tolerance for "same centre" and internal tangency decisions.
+constexpr double same_point_tol = 1e-12;
+
+std::string where(int i, double x, double y) {
+  return "particle " + std::to_string(i) + " at (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+}
+
+void check_centres_in_fluid(const std::vector<double>& x, const std::vector<double>& y,
+                            const Solids& solids) {
+  for (int b = 0; b < solids.count(); ++b)
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0))
+        throw GeometryError(where(static_cast<int>(i), x[i], y[i]) + " is inside solid " + std::to_string(b));
+  for (size_t i = 0; i < solids.discs.size(); ++i)
+    for (const Wall& w : solids.walls) {
+      const Disc& d = solids.discs[i];
+      if ((d.centre - w.point).dot(w.normal) < d.radius)
+        throw GeometryError("disc " + std::to_string(i) + " overlaps a wall; solids must not touch");
+    }
+  for (size_t i = 0; i < solids.discs.size(); ++i)
+    for (size_t k = i + 1; k < solids.discs.size(); ++k) {
+      const Disc &a = solids.discs[i], &b = solids.discs[k];
+      if ((a.centre - b.centre).norm() < a.radius + b.radius)
+        throw GeometryError("discs " + std::to_string(i) + " and " + std::to_string(k) + " overlap");
+    }
+}
+
+// Solid intervals that exclude part of circle (c, Rc) from the fluid domain.
+void add_solid_intervals(const Solids& solids, const Vec2& c, double Rc, CircleSweep& sw) {
+  const int nw = static_cast<int>(solids.walls.size());
+  for (int b = 0; b < solids.count(); ++b) {
+    Interval I;
+    I.excluded = true;
+    if (b < nw) {
+      const Wall& w = solids.walls[b];
+      const double s = (c - w.point).dot(w.normal);
+      if (s >= Rc) continue;
+      const double cd = s / Rc, sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
+      const Vec2 e = -w.normal;  // centre of the excluded arc
+      I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);
+      I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);
+      I.a = detail::angle_of(I.ua);
+      I.b = detail::angle_of(I.ub);
+      if (I.a == I.b) continue;
+    } else {
+      const Disc& D = solids.discs[b - nw];
+      const double d = (D.centre - c).norm();
+      if (d >= Rc + D.radius || d + D.radius <= Rc) continue;  // apart, or body wholly inside S
+      if (!detail::set_cover_interval(I, c, Rc, D.centre, D.radius, d)) continue;
+    }
+    I.ua.normalize();  // keep |u| = 1 to round-off for the arc normals
+    I.ub.normalize();
+    I.tag = -1 - b;  // solid code, reported as the end of an exposed arc
+    sw.iv.push_back(I);
+  }
+}
+
+struct SolidContribution {
+  std::vector<SolidFace> faces;
+  std::vector<double> V;  // per particle: volume terms from solid surfaces
+};
+
+// Wall line sweep (method.md 3.6): chords of the supports on the wall, split where they overlap.
+void sweep_wall(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                const Solids& solids, int b, SolidContribution& out) {
+  const Wall& w = solids.walls[b];
+  const Vec2 t(-w.normal.y(), w.normal.x());
+  // The part of the wall line not inside another wall: tau in [lo, hi].
+  double lo = -INFINITY, hi = INFINITY;
+  for (int o = 0; o < static_cast<int>(solids.walls.size()); ++o) {
+    if (o == b) continue;
+    const Wall& v = solids.walls[o];
+    const double f0 = (w.point - v.point).dot(v.normal), f1 = t.dot(v.normal);
+    if (f1 == 0.0) { if (f0 <= 0.0) return; continue; }
+    const double tau0 = -f0 / f1;
+    if (f1 > 0.0) lo = std::max(lo, tau0); else hi = std::min(hi, tau0);
+  }
+  if (!(lo < hi)) return;
+  struct Ev { double tau; int i; int type; };
+  std::vector<Ev> ev;
+  std::vector<std::pair<double, double>> chord(x.size());
+  std::vector<int> touching;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    const Vec2 xi(x[i], y[i]);
+    const double s = (xi - w.point).dot(w.normal);
+    if (s >= R[i]) continue;
+    const double c = std::sqrt(R[i] * R[i] - s * s), tc = (xi - w.point).dot(t);
+    const double a = std::max(lo, tc - c), e = std::min(hi, tc + c);
+    if (!(a < e)) continue;
+    touching.push_back(i);
+    ev.push_back({a, i, +1});
+    ev.push_back({e, i, -1});
+  }
+  std::sort(ev.begin(), ev.end(), [](const Ev& p, const Ev& q) {
+    if (p.tau != q.tau) return p.tau < q.tau;
+    if (p.type != q.type) return p.type > q.type;
+    return p.i < q.i;
+  });
+  std::vector<double> P_start(x.size(), 0.0), P_end(x.size(), 0.0);
+  double P = 0, t_prev = 0;
+  int n = 0;
+  for (const Ev& e : ev) {
+    if (n > 0) P += (e.tau - t_prev) / n;
+    (e.type > 0 ? P_start : P_end)[e.i] = P;
+    n += e.type;
+    t_prev = e.tau;
+  }
+  const Vec2 n_b = -w.normal;  // outward normal of the fluid
+  for (int i : touching) {
+    const double L = P_end[i] - P_start[i];  // int psi_i ds along the wall
+    if (!(L > 0.0)) continue;
+    const Vec2 xi(x[i], y[i]);
+    const double s = (xi - w.point).dot(w.normal);
+    out.faces.push_back({i, b, L * n_b, xi - s * w.normal, s});
+    out.V[i] += 0.5 * s * L;
+  }
+}
+
+// Body circle sweep: arcs of the disc surface inside the supports, split where they overlap.
+void sweep_disc(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                const Solids& solids, int b, SolidContribution& out) {
+  const int nw = static_cast<int>(solids.walls.size());
+  const Disc& D = solids.discs[b - nw];
+  CircleSweep sw;
+  std::vector<int> owner;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    const Vec2 xi(x[i], y[i]);
+    const double d = (xi - D.centre).norm();
+    if (d >= R[i] + D.radius) continue;
+    Interval I;
+    if (d + D.radius <= R[i]) I.full = true;
+    else if (!detail::set_cover_interval(I, D.centre, D.radius, xi, R[i], d)) continue;
+    sw.iv.push_back(I);
+    owner.push_back(i);
+  }
+  sw.run(D.radius, [](int n) { return 1.0 / n; }, [](int) { return 0.0; }, false);
+  for (size_t k = 0; k < owner.size(); ++k) {
+    const int i = owner[k];
+    const Interval& I = sw.iv[k];
+    if (!(I.dL > 0.0)) continue;
+    const Vec2 xi(x[i], y[i]);
+    const Vec2 e = (xi - D.centre).normalized();
+    out.faces.push_back({i, b, -I.dN, D.centre + D.radius * e, (xi - D.centre).norm() - D.radius});
+    out.V[i] += -0.5 * (D.radius * I.dL + (D.centre - xi).dot(I.dN));
+  }
+}
+
+// Sweep of particle circle k: per-slot gamma_jk and lambda_jk, Lambda_k, E_k and exposed arcs.
+void sweep_particle(int k, const std::vector<double>& x, const std::vector<double>& y,
+                    const std::vector<double>& R, const Solids& solids, const NeighbourList& nbr,
+                    CircleSweep& sw, std::vector<Vec2>& g, std::vector<double>& l, std::vector<double>& Lam,
+                    Geometry& geo, std::vector<ExposedArc>& arcs, const GeometryOptions& opt) {
+  const Vec2 c(x[k], y[k]);
+  const double Rk = R[k];
+  sw.clear();
+  const int s0 = nbr.offset[k], s1 = nbr.offset[k + 1];
+  // Interval index -> neighbour slot (or solid) through `slot_of`.
+  static thread_local std::vector<int> slot_of;
+  slot_of.clear();
+  for (int s = s0; s < s1; ++s) {
+    const int j = nbr.index[s];
+    const Vec2 xj(x[j], y[j]);
+    const double d = (xj - c).norm();
+    g[s] = Vec2(0, 0);
+    l[s] = 0;
+    Interval I;
+    const double tol = same_point_tol * std::max(Rk, R[j]);
+    if (d + Rk <= R[j] + tol && (d > tol || R[j] >= Rk)) I.full = true;  // j covers all of circle k
+    else if (d + R[j] <= Rk + tol) continue;                              // j lies inside S_k
+    else if (!detail::set_cover_interval(I, c, Rk, xj, R[j], d)) continue;
+    sw.iv.push_back(I);
+    slot_of.push_back(s);
+  }
+  const size_t n_cover = sw.iv.size();
+  if (!solids.empty()) add_solid_intervals(solids, c, Rk, sw);
+  sw.run(Rk, [](int n) { return 1.0 / (n * (n + 1.0)); }, [](int n) { return 1.0 / (n + 1.0); }, true);
+  for (size_t q = 0; q < n_cover; ++q) {
+    g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, method.md 3.2
+    l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, method.md 3.5
+  }
+  Lam[k] = sw.Lambda;
+  geo.E[k] = sw.E;
+  bool exposed = false;
+  auto arc_end = [&](int owner) {
+    ArcEnd e;
+    if (owner < 0) return e;
+    if (static_cast<size_t>(owner) < n_cover) e.who = nbr.index[slot_of[owner]];
+    else e.who = sw.iv[owner].tag;
+    return e;
+  };
+  for (const auto& r : sw.runs) {
+    if (!(r.tb - r.ta > opt.min_arc_angle)) continue;
+    exposed = true;
+    arcs.push_back({k, r.ta, r.tb, arc_end(r.owner_a), arc_end(r.owner_b), c + Rk * r.ua, c + Rk * r.ub});
+  }
+  geo.free_surface[k] = exposed ? 1 : 0;
+}
+
+}  // namespace
+
+void compute_geometry(const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& R, const Solids& solids,
+                      const NeighbourList& nbr, Geometry& geo, const GeometryOptions& opt) {
+  const int n = static_cast<int>(x.size());
+  const int slots = nbr.offset.empty() ? 0 : nbr.offset[n];
+  geo.V.assign(n, 0.0);
+  geo.E.assign(n, Vec2(0, 0));
+  geo.free_surface.assign(n, 0);
+  geo.beta.resize(slots);
+  geo.gamma_ij.resize(slots);
+  geo.gamma_ji.resize(slots);
+  geo.arcs.clear();
+
+  SolidContribution sc;
+  sc.V.assign(n, 0.0);
+  if (!solids.empty()) {
+    check_centres_in_fluid(x, y, solids);
+    for (int b = 0; b < solids.count(); ++b) {
+      if (b < static_cast<int>(solids.walls.size())) sweep_wall(x, y, R, solids, b, sc);
+      else sweep_disc(x, y, R, solids, b, sc);
+    }
+    std::stable_sort(sc.faces.begin(), sc.faces.end(), [](const SolidFace& a, const SolidFace& b) {
+      return a.i != b.i ? a.i < b.i : a.solid < b.solid;
+    });
+  }
+  geo.solid_faces = std::move(sc.faces);
+  geo.solid_face_offset.assign(n + 1, 0);
+  for (const SolidFace& f : geo.solid_faces) ++geo.solid_face_offset[f.i + 1];
+  for (int i = 0; i < n; ++i) geo.solid_face_offset[i + 1] += geo.solid_face_offset[i];
+
+  // Sweep pass: slot (k -> j) receives gamma_jk and lambda_jk (arcs of circle k inside S_j).
+  static thread_local std::vector<Vec2> g;
+  static thread_local std::vector<double> l, Lam;
+  g.resize(slots);
+  l.resize(slots);
+  Lam.assign(n, 0.0);
+  const int nthreads = omp_get_max_threads();
+  std::vector<std::vector<ExposedArc>> arcs_of_thread(nthreads);
+  std::vector<Vec2>& gr = g;
+  std::vector<double>& lr = l;
+  std::vector<double>& Lr = Lam;
+#pragma omp parallel num_threads(nthreads)
+  {
+    CircleSweep sw;
+    auto& arcs = arcs_of_thread[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, sw, gr, lr, Lr, geo, arcs, opt);
+  }
+  // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
+  for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
+
+  // Gather pass: beta_ij = gamma_ij - gamma_ji and V_i (method.md 3.5); each i writes only its own slots.
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xi(x[i], y[i]);
+    double V = 0.5 * R[i] * Lr[i] + sc.V[i];
+    for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) {
+      const int j = nbr.index[s], r = nbr.rev[s];
+      geo.gamma_ij[s] = gr[r];
+      geo.gamma_ji[s] = gr[s];
+      geo.beta[s] = gr[r] - gr[s];
+      V += 0.5 * (R[j] * lr[r] + (Vec2(x[j], y[j]) - xi).dot(gr[r]));
+    }
+    geo.V[i] = V;
+  }
+}
+
+}  // namespace fvpm

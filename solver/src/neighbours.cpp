@@ -1,0 +1,97 @@
+#include "fvpm/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fvpm {
+namespace {
+
+// Turns per-particle candidate lists into CSR with sorted rows and the reverse slot index.
+template <class ForEachCandidate>
+void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
+  out.offset.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    candidates(i, [&](int) { ++c; });
+    out.offset[i + 1] = c;
+  }
+  for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+  out.index.resize(out.offset[n]);
+  out.rev.resize(out.offset[n]);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int s = out.offset[i];
+    candidates(i, [&](int j) { out.index[s++] = j; });
+    std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
+  }
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    for (int s = out.offset[i]; s < out.offset[i + 1]; ++s) {
+      const int j = out.index[s];
+      const auto first = out.index.begin() + out.offset[j];
+      const auto last = out.index.begin() + out.offset[j + 1];
+      out.rev[s] = static_cast<std::int32_t>(std::lower_bound(first, last, i) - out.index.begin());
+    }
+  }
+}
+
+inline bool overlaps(const std::vector<double>& x, const std::vector<double>& y,
+                     const std::vector<double>& R, int i, int j) {
+  const double dx = x[j] - x[i], dy = y[j] - y[i], s = R[i] + R[j];
+  return dx * dx + dy * dy < s * s;  // tangent supports do not interact
+}
+
+}  // namespace
+
+void build_neighbours_brute(const std::vector<double>& x, const std::vector<double>& y,
+                            const std::vector<double>& R, NeighbourList& out) {
+  const int n = static_cast<int>(x.size());
+  fill_csr(n, [&](int i, auto&& emit) {
+    for (int j = 0; j < n; ++j) if (j != i && overlaps(x, y, R, i, j)) emit(j);
+  }, out);
+}
+
+void build_neighbours(const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& R, NeighbourList& out) {
+  const int n = static_cast<int>(x.size());
+  if (n == 0) { out.offset.assign(1, 0); out.index.clear(); out.rev.clear(); return; }
+  double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0], rmax = R[0];
+  for (int i = 1; i < n; ++i) {
+    xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);
+    ymin = std::min(ymin, y[i]); ymax = std::max(ymax, y[i]);
+    rmax = std::max(rmax, R[i]);
+  }
+  if (!(rmax > 0.0) || !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin))
+    throw std::runtime_error("neighbour search: non-finite positions or non-positive radii");
+  // Cell size = support diameter, enlarged if the box would need far more cells than particles.
+  double h = 2.0 * rmax;
+  while ((std::floor((xmax - xmin) / h) + 1) * (std::floor((ymax - ymin) / h) + 1) > 4.0 * n + 16) h *= 2.0;
+  const int nx = static_cast<int>((xmax - xmin) / h) + 1, ny = static_cast<int>((ymax - ymin) / h) + 1;
+  std::vector<int> cell_of(n), start(static_cast<size_t>(nx) * ny + 1, 0), members(n);
+  for (int i = 0; i < n; ++i) {
+    const int cx = std::min(nx - 1, static_cast<int>((x[i] - xmin) / h));
+    const int cy = std::min(ny - 1, static_cast<int>((y[i] - ymin) / h));
+    cell_of[i] = cy * nx + cx;
+    ++start[cell_of[i] + 1];
+  }
+  for (size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < n; ++i) members[fill[cell_of[i]]++] = i;  // counting sort: deterministic
+  }
+  fill_csr(n, [&](int i, auto&& emit) {
+    const int cx = cell_of[i] % nx, cy = cell_of[i] / nx;
+    for (int qy = std::max(0, cy - 1); qy <= std::min(ny - 1, cy + 1); ++qy)
+      for (int qx = std::max(0, cx - 1); qx <= std::min(nx - 1, cx + 1); ++qx) {
+        const int c = qy * nx + qx;
+        for (int m = start[c]; m < start[c + 1]; ++m) {
+          const int j = members[m];
+          if (j != i && overlaps(x, y, R, i, j)) emit(j);
+        }
+      }
+  }, out);
+}
+
+}  // namespace fvpm
