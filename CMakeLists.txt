@@ -60,8 +60,10 @@ target_compile_definitions(fvpm_unit PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR
 
 # --- benchmarks (not part of the tests) ---
 file(GLOB FVPM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/bench/*.cpp)
-add_executable(fvpm_bench ${FVPM_BENCH_SOURCES})
-target_link_libraries(fvpm_bench PRIVATE fvpm_core benchmark::benchmark)
+if(FVPM_BENCH_SOURCES)
+  add_executable(fvpm_bench ${FVPM_BENCH_SOURCES})
+  target_link_libraries(fvpm_bench PRIVATE fvpm_core benchmark::benchmark)
+endif()
 
 enable_testing()
 add_test(NAME unit COMMAND fvpm_unit)

@@ -178,10 +178,11 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   slot_of.clear();
   for (int s = s0; s < s1; ++s) {
     const int j = nbr.index[s];
-    const Vec2 xj(x[j], y[j]);
-    const double d = (xj - c).norm();
     g[s] = Vec2(0, 0);
     l[s] = 0;
+    if (!supports_overlap(x[j] - c.x(), y[j] - c.y(), Rk, R[j])) continue;  // skin pair
+    const Vec2 xj(x[j], y[j]);
+    const double d = (xj - c).norm();
     Interval I;
     const double tol = same_point_tol * std::max(Rk, R[j]);
     if (d + Rk <= R[j] + tol && (d > tol || R[j] >= Rk)) I.full = true;  // j covers all of circle k

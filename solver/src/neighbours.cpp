@@ -37,24 +37,23 @@ void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   }
 }
 
-inline bool overlaps(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<double>& R, int i, int j) {
-  const double dx = x[j] - x[i], dy = y[j] - y[i], s = R[i] + R[j];
-  return dx * dx + dy * dy < s * s;  // tangent supports do not interact
+inline bool near(const std::vector<double>& x, const std::vector<double>& y,
+                 const std::vector<double>& R, int i, int j, double skin) {
+  return supports_overlap(x[j] - x[i], y[j] - y[i], R[i] + skin, R[j]);
 }
 
 }  // namespace
 
 void build_neighbours_brute(const std::vector<double>& x, const std::vector<double>& y,
-                            const std::vector<double>& R, NeighbourList& out) {
+                            const std::vector<double>& R, NeighbourList& out, double skin) {
   const int n = static_cast<int>(x.size());
   fill_csr(n, [&](int i, auto&& emit) {
-    for (int j = 0; j < n; ++j) if (j != i && overlaps(x, y, R, i, j)) emit(j);
+    for (int j = 0; j < n; ++j) if (j != i && near(x, y, R, i, j, skin)) emit(j);
   }, out);
 }
 
 void build_neighbours(const std::vector<double>& x, const std::vector<double>& y,
-                      const std::vector<double>& R, NeighbourList& out) {
+                      const std::vector<double>& R, NeighbourList& out, double skin) {
   const int n = static_cast<int>(x.size());
   if (n == 0) { out.offset.assign(1, 0); out.index.clear(); out.rev.clear(); return; }
   double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0], rmax = R[0];
@@ -66,7 +65,7 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
   if (!(rmax > 0.0) || !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin))
     throw std::runtime_error("neighbour search: non-finite positions or non-positive radii");
   // Cell size = support diameter, enlarged if the box would need far more cells than particles.
-  double h = 2.0 * rmax;
+  double h = 2.0 * rmax + skin;
   while ((std::floor((xmax - xmin) / h) + 1) * (std::floor((ymax - ymin) / h) + 1) > 4.0 * n + 16) h *= 2.0;
   const int nx = static_cast<int>((xmax - xmin) / h) + 1, ny = static_cast<int>((ymax - ymin) / h) + 1;
   std::vector<int> cell_of(n), start(static_cast<size_t>(nx) * ny + 1, 0), members(n);
@@ -88,7 +87,7 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
         const int c = qy * nx + qx;
         for (int m = start[c]; m < start[c + 1]; ++m) {
           const int j = members[m];
-          if (j != i && overlaps(x, y, R, i, j)) emit(j);
+          if (j != i && near(x, y, R, i, j, skin)) emit(j);
         }
       }
   }, out);

@@ -1,0 +1,21 @@
+#pragma once
+// Scalar diagnostics of a prepared state (its stage-1 geometry and primitives), for history.csv,
+// summary.json and the verification gates.
+#include "fvpm/physics.hpp"
+
+namespace fvpm {
+
+struct Diagnostics {
+  double mass = 0, KE = 0, max_speed = 0, Mach_max = 0;
+  double area = 0, R_drop = 0;          // sum V_i; R = sqrt(sum V_i / pi), paper eq. (20)
+  double p_mean = 0, p_AN = 0, eps_p = 0, p_spread = 0;  // p_spread = max |p_i - p_mean| / p_AN
+  int n_free_surface = 0;
+  Vec2 centroid{0, 0}, momentum{0, 0};
+  double angular_momentum = 0;          // about the centroid
+  double K_star = 0;                    // mean |x_fs - centroid| / R over free-surface particles
+  double D_moment = 0;                  // (Ixx - Iyy) / (Ixx + Iyy), mass-weighted about the centroid
+};
+
+Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsConfig& cfg);
+
+}  // namespace fvpm

@@ -1,0 +1,81 @@
+#pragma once
+// Right-hand side of the semi-discrete FVPM system (method.md 2.3) for one Runge-Kutta stage:
+// neighbours -> exact geometry -> primitives -> the terms the scene enabled. A term that is not
+// enabled is never called and allocates nothing.
+#include <string>
+#include <vector>
+
+#include "fvpm/flux.hpp"
+#include "fvpm/geometry.hpp"
+#include "fvpm/particles.hpp"
+#include "fvpm/solids.hpp"
+
+namespace fvpm {
+
+struct PhysicsConfig {
+  TaitEOS eos{1.0, 10.0, 7.0};
+  AusmParams ausm;
+  double mu = 0.0;     // dynamic viscosity [Pa s]; 0 disables the viscous term
+  double sigma = 0.0;  // surface tension [N/m]; 0 disables cohesion
+  Vec2 g{0.0, 0.0};    // gravity [m/s^2]; 0 disables it
+  double cfl = 0.4;
+  // Verlet skin of the neighbour list, as a fraction of the largest support radius: the list is
+  // rebuilt only when some particle has moved more than half the skin. Results do not depend on it.
+  double skin_over_R = 0.2;
+  bool viscous() const { return mu > 0.0; }
+  bool cohesion() const { return sigma > 0.0; }
+  bool gravity() const { return g.x() != 0.0 || g.y() != 0.0; }
+};
+
+// Wall-clock seconds spent per phase, summed over the run.
+struct PhaseTimers {
+  double neighbours = 0, geometry = 0, fluxes = 0, surface_tension = 0, integration = 0, output = 0;
+};
+
+// Everything a stage computes, kept between stages so a step allocates nothing once warm.
+struct StageWork {
+  NeighbourList nbr;
+  std::vector<double> x_built, y_built;  // positions at the last neighbour-list build
+  long neighbour_builds = 0;
+  Geometry geo;
+  Primitives prim;
+  std::vector<Mat2> grad;       // velocity gradients (viscous only)
+  std::vector<double> fst_x, fst_y;  // surface-tension forces
+};
+
+// Time derivatives of the conserved state.
+struct Rates {
+  std::vector<double> x, y, m, px, py;
+  void resize(int n) { x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); }
+};
+
+enum class DtLimiter { acoustic, viscous, capillary, gravity, end_time };
+const char* to_string(DtLimiter l);
+
+class Physics {
+ public:
+  Physics(PhysicsConfig cfg, Solids solids);
+  const PhysicsConfig& config() const { return cfg_; }
+  const Solids& solids() const { return solids_; }
+  // Geometry and primitives of state s into w (the part of a stage every term reads).
+  void prepare(const ParticleState& s, StageWork& w, PhaseTimers& t) const;
+  // Rates of state s from the prepared w.
+  void rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers& t) const;
+  // Stable time step for the prepared state, and which limit set it.
+  double stable_dt(const ParticleState& s, const StageWork& w, DtLimiter& limiter) const;
+
+ private:
+  void add_inviscid(const ParticleState& s, const StageWork& w, Rates& r) const;
+  void add_viscous(const ParticleState& s, StageWork& w, Rates& r) const;
+  void add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const;
+  void update_neighbours(const ParticleState& s, StageWork& w) const;
+  PhysicsConfig cfg_;
+  Solids solids_;
+};
+
+// Stops a run that went unstable: one line naming step, time, particle and quantity.
+struct InstabilityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace fvpm

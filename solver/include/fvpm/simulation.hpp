@@ -1,0 +1,45 @@
+#pragma once
+// One run of a scene: set-up, time loop, diagnostics, outputs. Used by `fvpm run` and, in
+// process, by the verification cases.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fvpm/diagnostics.hpp"
+#include "fvpm/scene.hpp"
+
+namespace fvpm {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: keep results in memory only
+  bool quiet = false;             // no progress line, no timer table
+};
+
+struct HistoryRow {
+  double t = 0, t_star = 0, dt = 0, KE_star = 0, u_star = 0, wall = 0;
+  DtLimiter limiter = DtLimiter::acoustic;
+  Diagnostics d;
+};
+
+struct RunResult {
+  std::vector<HistoryRow> history;
+  ParticleState state;  // final state
+  Geometry geometry;    // and its geometry
+  Primitives prim;
+  Diagnostics final;
+  double t_final = 0, tau = 0, E_surface = 0;  // tau: Rayleigh period (eq. 18); E_surface: KE* scale
+  double KE_star = 0, u_star = 0;
+  long steps = 0;
+  double wall_seconds = 0, particle_steps_per_second = 0;
+  int threads = 1;
+  PhaseTimers timers;
+  std::string stop_reason;
+};
+
+// Physics settings of a scene.
+PhysicsConfig physics_config(const Scene& scene);
+
+// Runs the scene. Throws InstabilityError (after writing a last snapshot when out_dir is set).
+RunResult run_simulation(const Scene& scene, const RunOptions& options = {});
+
+}  // namespace fvpm

@@ -1,0 +1,64 @@
+#include "fvpm/integrator.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace fvpm {
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// out = a * y0 + b * (y + dt * r), element-wise over the evolving fields (R is constant).
+void combine(ParticleState& out, double a, const ParticleState& y0, double b, const ParticleState& y,
+             double dt, const Rates& r) {
+  const int n = y.size();
+  auto lin = [&](std::vector<double>& o, const std::vector<double>& u0, const std::vector<double>& u,
+                 const std::vector<double>& du) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) o[i] = a * u0[i] + b * (u[i] + dt * du[i]);
+  };
+  lin(out.x, y0.x, y.x, r.x);
+  lin(out.y, y0.y, y.y, r.y);
+  lin(out.m, y0.m, y.m, r.m);
+  lin(out.px, y0.px, y.px, r.px);
+  lin(out.py, y0.py, y.py, r.py);
+}
+
+}  // namespace
+
+Integrator::Integrator(int stages) : stages_(stages) {
+  if (stages != 2 && stages != 3) throw std::invalid_argument("rk_stages must be 2 or 3");
+}
+
+void Integrator::begin_step(const ParticleState& s, const Physics& ph, StageWork& w, PhaseTimers& t) {
+  ph.prepare(s, w, t);
+  ph.rates(s, w, r0_, t);
+}
+
+void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, StageWork& w, PhaseTimers& t) {
+  double t0 = now();
+  y0_ = s;  // copies into existing capacity: no allocation once warm
+  y1_ = s;
+  combine(y1_, 0.0, y0_, 1.0, y0_, dt, r0_);  // Y1 = Yn + dt L(Yn)
+  t.integration += now() - t0;
+  ph.prepare(y1_, w, t);
+  ph.rates(y1_, w, r_, t);
+  t0 = now();
+  if (stages_ == 2) {
+    combine(s, 0.5, y0_, 0.5, y1_, dt, r_);  // Yn+1 = Yn/2 + (Y1 + dt L(Y1))/2
+  } else {
+    ParticleState& y2 = s;
+    combine(y2, 0.75, y0_, 0.25, y1_, dt, r_);  // Y2 = 3/4 Yn + 1/4 (Y1 + dt L(Y1))
+    t.integration += now() - t0;
+    ph.prepare(y2, w, t);
+    ph.rates(y2, w, r_, t);
+    t0 = now();
+    y1_ = y2;
+    combine(s, 1.0 / 3.0, y0_, 2.0 / 3.0, y1_, dt, r_);  // Yn+1 = 1/3 Yn + 2/3 (Y2 + dt L(Y2))
+  }
+  t.integration += now() - t0;
+}
+
+}  // namespace fvpm

@@ -1,0 +1,263 @@
+#include "fvpm/simulation.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "fvpm/integrator.hpp"
+#include "fvpm/output.hpp"
+#include "fvpm/run_info.hpp"
+#include "fvpm/setup.hpp"
+#include "fvpm/vtk.hpp"
+
+namespace fvpm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Solids scene_solids(const Scene& scene) {
+  Solids s;
+  for (const auto& w : scene.walls) {
+    Wall wall;
+    wall.point = Vec2(w.point_x, w.point_y);
+    wall.normal = Vec2(w.normal_x, w.normal_y).normalized();
+    wall.theta_e = w.theta_e;
+    s.walls.push_back(wall);
+  }
+  return s;
+}
+
+// Energy scale of KE*: sigma times the initial perimeter (paper: 4 L sigma for the square).
+double surface_energy_scale(const Scene& scene) {
+  const double perimeter = scene.drop.shape == "circle" ? std::numbers::pi * scene.drop.L : 4.0 * scene.drop.L;
+  return scene.fluid.sigma * perimeter;
+}
+
+// Stops at the first non-physical value with the particle and quantity that showed it.
+void check_state(const ParticleState& s, const StageWork& w, long step, double t) {
+  for (int i = 0; i < s.size(); ++i) {
+    const char* what = nullptr;
+    double value = 0;
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) { what = "position"; value = s.x[i] + s.y[i]; }
+    else if (!(w.geo.V[i] > 0.0)) { what = "volume"; value = w.geo.V[i]; }
+    else if (!(w.prim.rho[i] > 0.0) || !std::isfinite(w.prim.rho[i])) { what = "density"; value = w.prim.rho[i]; }
+    else if (!std::isfinite(w.prim.u[i]) || !std::isfinite(w.prim.v[i])) { what = "velocity"; value = w.prim.u[i] + w.prim.v[i]; }
+    if (what)
+      throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): {} = {}",
+                                         step, t, i, s.x[i], s.y[i], what, value));
+  }
+}
+
+std::string snapshot_vtp(const ParticleState& s, const StageWork& w) {
+  std::vector<double> fs(w.geo.free_surface.begin(), w.geo.free_surface.end());
+  return vtp_points(s.x, s.y,
+                    {{"pressure", &w.prim.p}, {"density", &w.prim.rho}, {"volume", &w.geo.V}, {"free_surface", &fs}},
+                    {{"velocity", {&w.prim.u, &w.prim.v}}}, VtkEncoding::base64);
+}
+
+CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance) {
+  CsvTable t({"t", "t_star", "dt"});
+  t.column("dt_limiter", CsvTable::Kind::integer);
+  for (const char* c : {"KE", "KE_star", "max_speed", "Mach_max", "u_star", "R", "eps_p", "p_spread"}) t.column(c);
+  t.column("n_free_surface", CsvTable::Kind::integer);
+  for (const char* c : {"centroid_x", "centroid_y", "momentum_x", "momentum_y", "angular_momentum", "mass",
+                        "K_star", "D_moment", "wall_time"})
+    t.column(c);
+  for (const auto& p : provenance) t.comment(p);
+  t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
+  for (const HistoryRow& h : rows) {
+    const Diagnostics& d = h.d;
+    t.row({h.t, h.t_star, h.dt, double(static_cast<int>(h.limiter)), d.KE, h.KE_star, d.max_speed, d.Mach_max,
+           h.u_star, d.R_drop, d.eps_p, d.p_spread, double(d.n_free_surface), d.centroid.x(), d.centroid.y(),
+           d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass, d.K_star, d.D_moment, h.wall});
+  }
+  return t;
+}
+
+CsvTable final_table(const ParticleState& s, const StageWork& w, const std::vector<std::string>& provenance) {
+  CsvTable t({"x", "y", "u", "v", "rho", "p", "V", "m", "R"});
+  t.column("free_surface", CsvTable::Kind::integer);
+  for (const auto& p : provenance) t.comment(p);
+  for (int i = 0; i < s.size(); ++i)
+    t.row({s.x[i], s.y[i], w.prim.u[i], w.prim.v[i], w.prim.rho[i], w.prim.p[i], w.geo.V[i], s.m[i], s.R[i],
+           double(w.geo.free_surface[i])});
+  return t;
+}
+
+class Progress {
+ public:
+  Progress(bool quiet, double t_end) : quiet_(quiet), tty_(isatty(fileno(stderr))), t_end_(t_end) {}
+  void update(long step, double t, double dt, DtLimiter lim, double KE_star, double umax, double wall, long psteps) {
+    if (quiet_) return;
+    const double frac = t / t_end_;
+    if (!tty_ && frac < next_) return;
+    next_ = std::floor(frac * 10.0 + 1.0) / 10.0;
+    const double eta = frac > 0 ? wall * (1.0 - frac) / frac : 0.0;
+    std::fprintf(stderr, "%sstep %ld  t/t_end %.3f  dt %.3g (%s)  KE* %.3e  |u|max %.3e  ETA %.0fs  %.3g p-steps/s%s",
+                 tty_ ? "\r" : "", step, frac, dt, to_string(lim), KE_star, umax, eta, wall > 0 ? psteps / wall : 0.0,
+                 tty_ ? "   " : "\n");
+  }
+  void done() { if (!quiet_ && tty_) std::fprintf(stderr, "\n"); }
+
+ private:
+  bool quiet_, tty_;
+  double t_end_, next_ = 0.0;
+};
+
+void print_timers(const PhaseTimers& t, double wall) {
+  const std::pair<const char*, double> rows[] = {{"neighbours", t.neighbours}, {"geometry", t.geometry},
+                                                 {"fluxes", t.fluxes}, {"surface tension", t.surface_tension},
+                                                 {"integration", t.integration}, {"output", t.output}};
+  std::fprintf(stderr, "phase             seconds   share\n");
+  for (const auto& [name, s] : rows) std::fprintf(stderr, "%-16s %8.3f  %5.1f%%\n", name, s, 100.0 * s / wall);
+  std::fprintf(stderr, "%-16s %8.3f\n", "total (wall)", wall);
+}
+
+}  // namespace
+
+PhysicsConfig physics_config(const Scene& scene) {
+  PhysicsConfig c;
+  c.eos = TaitEOS{scene.fluid.rho0, scene.fluid.c0, scene.fluid.gamma};
+  c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
+  c.mu = scene.fluid.mu;
+  c.sigma = scene.fluid.sigma;
+  c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
+  c.cfl = scene.run.cfl;
+  return c;
+}
+
+RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
+  if (scene.run.threads > 0) omp_set_num_threads(scene.run.threads);
+  const auto t_start = Clock::now();
+  const bool write = !opt.out_dir.empty();
+  if (write) ensure_output_dir(opt.out_dir);
+
+  const PhysicsConfig cfg = physics_config(scene);
+  const Physics physics(cfg, scene_solids(scene));
+  ParticleState s = make_drop_lattice(scene);
+  initialise_at_rest(s, physics.solids(), cfg.eos.rho0);
+  Integrator integrator(scene.run.rk_stages);
+  StageWork w;
+  RunResult res;
+  res.threads = omp_get_max_threads();
+  res.E_surface = surface_energy_scale(scene);
+  RunInfo info = run_info();
+  info.threads = res.threads;
+  const auto provenance = provenance_lines(info, scene);
+  std::vector<std::pair<double, std::string>> snapshots;
+  int next_snapshot = 0;
+  Progress progress(opt.quiet, scene.run.t_end);
+
+  auto write_snapshot = [&](const std::string& name, double t) {
+    const auto t0 = Clock::now();
+    write_file_atomic(opt.out_dir / name, snapshot_vtp(s, w));
+    snapshots.emplace_back(t, name);
+    res.timers.output += seconds_since(t0);
+  };
+  auto write_outputs = [&]() {
+    const auto t0 = Clock::now();
+    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance).str());
+    write_file_atomic(opt.out_dir / "final.csv", final_table(s, w, provenance).str());
+    write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(snapshots));
+    res.timers.output += seconds_since(t0);
+  };
+
+  double t = 0.0;
+  long step = 0;
+  const double t_end = scene.run.t_end;
+  double dt_first = 0.0;
+  if (write) write_file_atomic(opt.out_dir / "scene.toml", scene.to_toml());
+  try {
+    for (;;) {
+      integrator.begin_step(s, physics, w, res.timers);
+      check_state(s, w, step, t);
+      DtLimiter lim;
+      double dt = physics.stable_dt(s, w, lim);
+      if (step == 0) {
+        dt_first = dt;
+        const Diagnostics d0 = diagnose(s, w, cfg);
+        res.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
+      }
+      if (!(dt > 1e-6 * dt_first))
+        throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: time step collapsed to {:.3g} s ({} limit)",
+                                           step, t, dt, to_string(lim)));
+      const bool last = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
+      if (!last && t + dt > t_end) { dt = t_end - t; lim = DtLimiter::end_time; }
+      if (step % scene.output.history_every == 0 || last) {
+        HistoryRow h;
+        h.t = t;
+        h.t_star = res.tau > 0 ? t / res.tau : 0.0;
+        h.dt = dt;
+        h.limiter = lim;
+        h.d = diagnose(s, w, cfg);
+        h.KE_star = h.d.KE / res.E_surface;
+        h.u_star = cfg.mu > 0 ? h.d.max_speed / (cfg.sigma / cfg.mu) : 0.0;
+        h.wall = seconds_since(t_start);
+        res.history.push_back(h);
+        progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, step * s.size());
+      }
+      if (write && scene.output.snapshots > 0 &&
+          t >= t_end * next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
+        write_snapshot(fmt::format("snap_{:05d}.vtp", next_snapshot), t);
+        ++next_snapshot;
+      }
+      if (last) {
+        res.stop_reason = step >= scene.run.max_steps ? "max_steps" : "t_end";
+        break;
+      }
+      integrator.finish_step(s, dt, physics, w, res.timers);
+      t += dt;
+      ++step;
+    }
+  } catch (const InstabilityError&) {
+    if (write) {
+      progress.done();
+      write_snapshot("unstable.vtp", t);
+      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance).str());
+    }
+    throw;
+  }
+  progress.done();
+  res.steps = step;
+  res.t_final = t;
+  res.final = res.history.back().d;
+  res.KE_star = res.history.back().KE_star;
+  res.u_star = res.history.back().u_star;
+  res.wall_seconds = seconds_since(t_start);
+  res.particle_steps_per_second = res.wall_seconds > 0 ? double(step) * s.size() / res.wall_seconds : 0.0;
+  if (write) {
+    write_outputs();
+    nlohmann::json j;
+    j["run_info"] = to_json(info);
+    j["scene"] = {{"name", scene.run.name}, {"hash", fmt::format("{:016x}", scene.scene_hash())}};
+    j["particles"] = s.size();
+    j["steps"] = step;
+    j["stop_reason"] = res.stop_reason;
+    j["wall_seconds"] = res.wall_seconds;
+    j["particle_steps_per_second"] = res.particle_steps_per_second;
+    const Diagnostics& d = res.final;
+    j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
+                  {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
+                  {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
+                  {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface}};
+    const PhaseTimers& tm = res.timers;
+    j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
+                   {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
+    write_file_atomic(opt.out_dir / "summary.json", j.dump(2) + "\n");
+  }
+  if (!opt.quiet) print_timers(res.timers, res.wall_seconds);
+  res.state = s;
+  res.geometry = w.geo;
+  res.prim = w.prim;
+  return res;
+}
+
+}  // namespace fvpm

@@ -1,0 +1,128 @@
+// fvpm_verify: runs the registered verification cases and writes <out>/results.json.
+// Exit status: 0 all gates passed, 1 a gate failed (or none ran), 2 bad command line.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "harness/case.hpp"
+
+namespace fs = std::filesystem;
+using namespace fvpm::verify;
+
+namespace {
+
+// NaN and inf are not JSON; store null so readers see "no value" rather than a parse error.
+// ordered_json keeps the keys in the documented order for people reading the file.
+using Json = nlohmann::ordered_json;
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(); }
+
+// Rewritten after every case (tmp + rename), so a crash or timeout later keeps what already ran.
+void write_results(const fs::path& out, const std::vector<GateResult>& results, const std::string& tier) {
+  Json j = Json::array();
+  for (const auto& r : results)
+    j.push_back({{"case", r.case_name}, {"gate", r.gate}, {"value", number_or_null(r.value)},
+                 {"op", r.op}, {"threshold", number_or_null(r.threshold)}, {"pass", r.pass},
+                 {"why", r.why}, {"source", r.source}, {"tier", tier}});
+  const fs::path tmp = out / "results.json.tmp";
+  {
+    std::ofstream f(tmp);
+    f << j.dump(2) << '\n';
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, out / "results.json");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fvpm verification harness: runs cases, evaluates gates from reference/<case>.toml"};
+  std::string tier_name = "quick";
+  std::string out_dir;
+  std::string reference_dir = FVPM_SOURCE_DIR "/reference";
+  std::vector<std::string> selected;
+  bool list = false;
+  app.add_option("--tier", tier_name, "quick (minutes, ctest) or full (paper resolutions)")
+      ->check(CLI::IsMember({"quick", "full"}));
+  app.add_option("--out", out_dir, "output folder: <out>/<case>/ data and <out>/results.json");
+  app.add_option("--case", selected, "run only these cases (repeatable); default all");
+  app.add_option("--reference", reference_dir, "folder of <case>.toml reference files");
+  app.add_flag("--list", list, "list the registered cases and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every command-line error is 2
+  }
+
+  // Registry order depends on link order; sort by name so runs are reproducible.
+  auto cases = case_registry();
+  std::sort(cases.begin(), cases.end(), [](const CaseInfo& a, const CaseInfo& b) { return a.name < b.name; });
+  for (std::size_t i = 1; i < cases.size(); ++i)
+    if (cases[i].name == cases[i - 1].name) {
+      fmt::print(stderr, "fvpm_verify: case '{}' is registered twice\n", cases[i].name);
+      return 2;
+    }
+
+  if (list) {
+    for (const auto& c : cases) fmt::print("{:<24} {}\n", c.name, c.description);
+    return 0;
+  }
+  if (out_dir.empty()) {
+    fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
+    return 2;
+  }
+  const std::set<std::string> wanted(selected.begin(), selected.end());
+  for (const auto& name : wanted)
+    if (std::none_of(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; })) {
+      fmt::print(stderr, "fvpm_verify: unknown case '{}' (see --list)\n", name);
+      return 2;
+    }
+
+  const Tier tier = tier_name == "full" ? Tier::full : Tier::quick;
+  const fs::path out = out_dir;
+  fs::create_directories(out);
+
+  std::vector<GateResult> all;
+  for (const auto& c : cases) {
+    if (!wanted.empty() && !wanted.count(c.name)) continue;
+    fmt::print("== {} ({} tier): {}\n", c.name, tier_name, c.description);
+    std::fflush(stdout);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<GateResult> got;
+    try {
+      CaseContext ctx(c.name, tier, out, fs::path(reference_dir) / (c.name + ".toml"));
+      try {
+        c.run(ctx);
+        // A case that states no gate verifies nothing; count that as a failure, not a pass.
+        if (ctx.results().empty()) ctx.fail("ran", "case evaluated no gates");
+      } catch (const std::exception& e) {
+        ctx.fail("ran", e.what());
+      } catch (...) {
+        ctx.fail("ran", "unknown exception");
+      }
+      got = ctx.results();
+    } catch (const std::exception& e) {  // the context itself failed (e.g. data folder)
+      got.push_back({c.name, "ran", "", e.what(), "harness", NAN, NAN, false});
+      fmt::print("FAIL {} ran: {}\n", c.name, e.what());
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
+    std::fflush(stdout);
+    all.insert(all.end(), got.begin(), got.end());
+    write_results(out, all, tier_name);
+  }
+  if (all.empty()) write_results(out, all, tier_name);  // still leave a (empty) results.json
+
+  const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
+  const auto failed = static_cast<long>(all.size()) - passed;
+  fmt::print("{} passed, {} failed\n", passed, failed);
+  return (failed > 0 || all.empty()) ? 1 : 0;
+}
