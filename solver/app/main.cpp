@@ -1,0 +1,240 @@
+// The `fvpm` command. Exit codes: 0 ok, 2 bad input (scene, cloud, arguments), 3 I/O failure,
+// 1 anything unexpected.
+#include <omp.h>
+
+#include <cmath>
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "fvpm/cloud_io.hpp"
+#include "fvpm/geometry.hpp"
+#include "fvpm/neighbours.hpp"
+#include "fvpm/output.hpp"
+#include "fvpm/run_info.hpp"
+#include "fvpm/scene.hpp"
+#include "fvpm/solids.hpp"
+
+namespace {
+
+constexpr int exit_ok = 0, exit_bad_input = 2, exit_io = 3;
+
+// Bad command-line values; reported like bad file content (exit 2).
+struct ArgError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t count,
+                            const char* form) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = text.find(',', start);
+    const std::string f = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    std::size_t used = 0;
+    double d = 0;
+    try {
+      d = std::stod(f, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != f.size() || !std::isfinite(d))
+      throw ArgError(fmt::format("{} '{}': '{}' is not a finite number (expected {})", option, text, f, form));
+    v.push_back(d);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != count)
+    throw ArgError(fmt::format("{} '{}': {} numbers, expected {} ({})", option, text, v.size(), count, form));
+  return v;
+}
+
+std::string g17(double d) { return fmt::format("{:.17g}", d); }
+
+int cmd_info() {
+  std::cout << fvpm::describe(fvpm::run_info());
+  std::cout << fmt::format("OpenMP max threads: {} (processors: {})\n", omp_get_max_threads(), omp_get_num_procs());
+  return exit_ok;
+}
+
+int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
+  try {
+    const fvpm::Scene s = fvpm::load_scene(path, sets);
+    std::cout << s.to_toml() << fmt::format("# scene_hash: {}\n", fvpm::hash_hex(s.scene_hash()));
+    return exit_ok;
+  } catch (const fvpm::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return exit_bad_input;
+  }
+}
+
+int cmd_keys() {
+  std::cout << fvpm::scene_reference();
+  return exit_ok;
+}
+
+// Geometry of a given cloud: for checking compute_geometry against other codes or by hand.
+int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& wall_args,
+                 const std::vector<std::string>& disc_args, const std::string& out_path, const std::string& argv_text) {
+  fvpm::Cloud c;
+  fvpm::Solids solids;
+  try {
+    c = fvpm::load_cloud_csv(cloud_path);
+    for (const auto& w : wall_args) {
+      const auto v = numbers("--wall", w, 4, "px,py,nx,ny");
+      const fvpm::Vec2 n(v[2], v[3]);
+      if (n.norm() == 0.0) throw ArgError(fmt::format("--wall '{}': normal must be non-zero", w));
+      fvpm::Wall wall;
+      wall.point = fvpm::Vec2(v[0], v[1]);
+      wall.normal = n / n.norm();  // the geometry wants a unit normal
+      solids.walls.push_back(wall);
+    }
+    for (const auto& d : disc_args) {
+      const auto v = numbers("--disc", d, 3, "cx,cy,r");
+      if (!(v[2] > 0)) throw ArgError(fmt::format("--disc '{}': radius must be > 0", d));
+      fvpm::Disc disc;
+      disc.centre = fvpm::Vec2(v[0], v[1]);
+      disc.radius = v[2];
+      solids.discs.push_back(disc);
+    }
+  } catch (const fvpm::CloudError& e) {
+    std::cerr << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const ArgError& e) {
+    std::cerr << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const std::runtime_error& e) {  // the cloud file could not be read
+    std::cerr << e.what() << "\n";
+    return exit_io;
+  }
+
+  fvpm::NeighbourList nbr;
+  fvpm::Geometry g;
+  try {
+    fvpm::build_neighbours(c.x, c.y, c.R, nbr);
+    fvpm::compute_geometry(c.x, c.y, c.R, solids, nbr, g);
+  } catch (const fvpm::GeometryError& e) {
+    std::cerr << cloud_path << ": " << e.what() << "\n";
+    return exit_bad_input;
+  }
+
+  using K = fvpm::CsvTable::Kind;
+  fvpm::CsvTable t;
+  for (const auto& line : fvpm::provenance_lines(fvpm::run_info())) t.comment(line);
+  t.comment("command: " + argv_text);
+  t.comment(fmt::format("cloud: {} ({} particles)", cloud_path, c.size()));
+  t.column("i", K::integer).column("x").column("y").column("R").column("V").column("Ex").column("Ey");
+  t.column("sum_beta_x").column("sum_beta_y").column("free_surface", K::integer);
+  t.column("solid_beta_x").column("solid_beta_y");
+
+  const int N = static_cast<int>(c.size());
+  const bool have_faces = static_cast<int>(g.solid_face_offset.size()) == N + 1;
+  std::vector<fvpm::Vec2> solid_total(static_cast<std::size_t>(solids.count()), fvpm::Vec2::Zero());
+  double volume = 0.0, closure = 0.0;
+  for (int i = 0; i < N; ++i) {
+    fvpm::Vec2 sb = fvpm::Vec2::Zero(), sf = fvpm::Vec2::Zero();
+    for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) sb += g.beta[s];
+    if (have_faces)
+      for (int f = g.solid_face_offset[i]; f < g.solid_face_offset[i + 1]; ++f) {
+        sf += g.solid_faces[f].beta;
+        solid_total[g.solid_faces[f].solid] += g.solid_faces[f].beta;
+      }
+    volume += g.V[i];
+    // Closure sum_j beta_ij + sum_b beta_ib + E_i = 0 holds exactly; its residual is the check.
+    closure = std::max(closure, (sb + sf + g.E[i]).norm());
+    t.row({double(i), c.x[i], c.y[i], c.R[i], g.V[i], g.E[i].x(), g.E[i].y(), sb.x(), sb.y(),
+           double(g.free_surface[i]), sf.x(), sf.y()});
+  }
+  t.footer("total_volume: " + g17(volume));
+  for (std::size_t w = 0; w < solids.walls.size(); ++w)
+    t.footer(fmt::format("wall.{}.total_beta: {},{}", w, g17(solid_total[w].x()), g17(solid_total[w].y())));
+  for (std::size_t d = 0; d < solids.discs.size(); ++d) {
+    const auto& b = solid_total[solids.walls.size() + d];
+    t.footer(fmt::format("disc.{}.total_beta: {},{}", d, g17(b.x()), g17(b.y())));
+  }
+  t.footer("max_closure_residual: " + g17(closure));
+
+  try {
+    fvpm::write_file_atomic(out_path, t.str());
+  } catch (const std::runtime_error& e) {
+    std::cerr << e.what() << "\n";
+    return exit_io;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+int cmd_run(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& out_dir,
+            bool quiet);  // cmd_run.cpp
+
+int main(int argc, char** argv) {
+  CLI::App app{"fvpm: 2D finite volume particle method with surface tension"};
+  app.require_subcommand(1);
+
+  auto* info = app.add_subcommand("info", "build and run information");
+
+  std::string scene_path;
+  std::vector<std::string> sets;
+  auto* check = app.add_subcommand("check", "validate a scene and print it resolved (TOML)");
+  check->add_option("scene", scene_path, "scene file (TOML)")->required();
+  check->add_option("--set", sets, "override a key, e.g. --set fluid.mu=0.01 (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)  // one value per flag, so a positional after it stays positional
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
+  auto* keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
+
+  std::string cloud_path, out_path;
+  std::vector<std::string> walls, discs;
+  auto* geometry = app.add_subcommand("geometry", "exact FVPM geometry of a particle cloud (CSV x,y,R)");
+  geometry->add_option("cloud", cloud_path, "CSV with header; columns x, y, R in any order")->required();
+  geometry->add_option("--wall", walls, "half-plane wall px,py,nx,ny (normal into the fluid; repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  geometry->add_option("--disc", discs, "rigid disc cx,cy,r (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  geometry->add_option("--out", out_path, "output CSV")->required();
+
+  std::string run_out;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a scene; outputs go to --out");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--set", sets, "override a key, e.g. --set drop.L_over_dx=50 (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run->add_option("--out", run_out, "output folder")->required();
+  run->add_flag("--quiet", quiet, "no progress line or timer table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? exit_ok : exit_bad_input;
+  }
+
+  try {
+    if (*info) return cmd_info();
+    if (*check) return cmd_check(scene_path, sets);
+    if (*keys) return cmd_keys();
+    if (*geometry) {
+      std::string argv_text;
+      for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);
+      return cmd_geometry(cloud_path, walls, discs, out_path, argv_text);
+    }
+    if (*run) return cmd_run(scene_path, sets, run_out, quiet);
+  } catch (const std::exception& e) {
+    std::cerr << "fvpm: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,28 @@
+#pragma once
+// Particle clouds from CSV: a header row naming the columns (any order, extra columns ignored,
+// '#' comment lines and blank lines skipped), then one particle a row. Reads what
+// `fvpm geometry` writes, so its output can be fed back.
+#include <filesystem>
+#include <istream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fvpm {
+
+// Bad content: one line, "SOURCE:LINE: ...". (I/O failures throw plain std::runtime_error.)
+struct CloudError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Cloud {
+  std::vector<double> x, y, R;  // centres [m] and support radii [m]
+  std::size_t size() const { return x.size(); }
+};
+
+// Columns x, y, R required; values finite, R > 0; at least one row.
+Cloud read_cloud_csv(std::istream& in, const std::string& source_name);
+// Throws std::runtime_error if the file cannot be read, CloudError if its content is bad.
+Cloud load_cloud_csv(const std::filesystem::path& path);
+
+}  // namespace fvpm

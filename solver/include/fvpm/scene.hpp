@@ -1,0 +1,127 @@
+#pragma once
+// A scene: everything a run needs to know, read from a TOML file and validated before anything
+// is allocated. Every key is declared once, in the binding table in scene.cpp (key path, field,
+// allowed range or choices, units, help); parsing, --set overrides, validation, to_toml() and
+// the key reference are all driven by that table, so adding a key is one line there plus the
+// member here. Defaults are the member initialisers below (the table reads them from Scene{}).
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fvpm {
+
+// Every message is one line: "SOURCE: key 'fluid.mu' = -1: must be >= 0 [Pa s]".
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Scene {
+  std::string source;  // file name (or "<text>"), for messages only: not part of the scene
+
+  struct Run {
+    std::string name = "run";
+    double t_end = 1.0;       // [s]
+    double cfl = 0.4;
+    int rk_stages = 2;        // 2 | 3
+    long max_steps = 100000000;
+    int threads = 0;          // 0 = OpenMP default
+    bool operator==(const Run&) const = default;
+  } run;
+
+  struct Fluid {
+    double rho0 = 1.0;   // [kg/m^3]
+    double c0 = 10.0;    // [m/s]
+    double gamma = 7.0;  // Tait exponent
+    double mu = 0.0;     // [Pa s]
+    double sigma = 1.0;  // [N/m]
+    bool operator==(const Fluid&) const = default;
+  } fluid;
+
+  struct Kernel {
+    double R_over_dx = 1.0;  // support radius / lattice spacing, in [0.75, 3]
+    bool operator==(const Kernel&) const = default;
+  } kernel;
+
+  struct Ausm {
+    double M_inf = 0.05;
+    double K_p = 0.25;
+    double K_u = 0.75;
+    double sigma_p = 1.0;
+    bool operator==(const Ausm&) const = default;
+  } ausm;
+
+  struct Drop {
+    std::string shape = "square";  // square | circle
+    double L = 1.0;                // [m] side of the square or diameter of the circle
+    int L_over_dx = 25;            // 4..400
+    double centre_x = 0, centre_y = 0;  // [m]
+    double jitter = 0.0;           // fraction of dx, [0, 0.45]
+    unsigned seed = 1;
+    bool operator==(const Drop&) const = default;
+  } drop;
+
+  struct Gravity {
+    double g_x = 0, g_y = 0;  // [m/s^2]
+    bool operator==(const Gravity&) const = default;
+  } gravity;
+
+  struct WallSpec {
+    double point_x = 0, point_y = 0;   // [m]
+    double normal_x = 0, normal_y = 1; // into the fluid; any non-zero length
+    double theta_e = 90;               // [deg], (0, 180)
+    bool operator==(const WallSpec&) const = default;
+  };
+  std::vector<WallSpec> walls;  // TOML array of tables [[wall]]; keys wall.N.<name>
+
+  struct Output {
+    int history_every = 10;  // [steps]
+    int snapshots = 0;       // number of .vtp snapshots, evenly spaced in time
+    bool progress = true;
+    bool operator==(const Output&) const = default;
+  } output;
+
+  // The resolved scene as TOML, every key with a "# help [units]" comment. Parses back to an
+  // identical Scene. Does not contain `source`, so the same scene hashes the same from anywhere.
+  std::string to_toml() const;
+  // FNV-1a 64 of to_toml(): identifies the resolved scene in output provenance.
+  std::uint64_t scene_hash() const;
+
+  // Compares the scene itself; `source` (where it was read from) is ignored.
+  bool operator==(const Scene& o) const;
+};
+
+// Reads and validates a scene file, then applies "key=value" overrides in order, then runs the
+// cross-field checks. Throws SceneError.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& toml_text, const std::string& source_name,
+                  const std::vector<std::string>& overrides = {});
+
+// One "--set" override, e.g. "fluid.mu=0.01", "output.progress=false", "run.name=\"a b\"",
+// "wall.0.theta_e=110". Index == walls.size() appends a default wall first. The value is
+// parsed by the key's kind and range-checked; cross-field checks are left to validate_scene().
+void apply_override(Scene& scene, const std::string& key_eq_value);
+
+// Range checks of every key plus the cross-field checks (wall normals non-zero, lattice
+// coverage under jitter). load_scene/parse_scene call it; call it after apply_override.
+void validate_scene(const Scene& scene);
+
+// One entry of the key reference (for `fvpm keys` and README).
+struct SceneKeyInfo {
+  std::string key;      // "fluid.mu", walls as "wall.N.theta_e"
+  std::string kind;     // real | integer | bool | string
+  std::string allowed;  // ">= 0", "(0, 1]", "square | circle", ...
+  std::string units;    // "" if dimensionless
+  std::string help;
+  std::string default_value;  // as written in TOML
+};
+std::vector<SceneKeyInfo> scene_keys();
+// The key reference as aligned text, one key a line.
+std::string scene_reference();
+
+// FNV-1a 64-bit hash and its 16-digit hex form.
+std::uint64_t fnv1a64(std::string_view text);
+std::string hash_hex(std::uint64_t h);
+
+}  // namespace fvpm

@@ -1,0 +1,117 @@
+// Output files: atomic writes, folder checks, CSV tables.
+#include "fvpm/output.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace fvpm {
+
+namespace fs = std::filesystem;
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  // stdio rather than iostreams: every failing call sets errno, so the message can say why.
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+  const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0;
+  int err = wrote ? 0 : errno;
+  if (std::fclose(f) != 0 && err == 0) err = errno;
+  if (err == 0 && !wrote) err = EIO;
+  std::error_code ec;
+  if (err == 0) {
+    fs::rename(tmp, path, ec);
+    if (!ec) return;
+  }
+  const std::string why = err ? std::strerror(err) : ec.message();
+  std::error_code ignored;
+  fs::remove(tmp, ignored);
+  throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), why));
+}
+
+void ensure_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::runtime_error(fmt::format("output folder '{}' exists but is not a folder", dir.string()));
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("output folder '{}': cannot create: {}", dir.string(), ec.message()));
+  // Permission bits do not tell the whole story (read-only mounts, root, ACLs): try a file.
+  const fs::path probe = dir / ".fvpm_write_probe";
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f)
+    throw std::runtime_error(fmt::format("output folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));
+  std::fclose(f);
+  fs::remove(probe, ec);
+}
+
+CsvTable::CsvTable(const std::vector<std::string>& real_columns) {
+  for (const auto& c : real_columns) column(c);
+}
+
+CsvTable& CsvTable::column(const std::string& name, Kind kind) {
+  if (!data_.empty()) throw std::logic_error("CsvTable: add columns before rows");
+  names_.push_back(name);
+  kinds_.push_back(kind);
+  return *this;
+}
+
+CsvTable& CsvTable::comment(const std::string& line) {
+  comments_.push_back(line);
+  return *this;
+}
+
+CsvTable& CsvTable::footer(const std::string& line) {
+  footers_.push_back(line);
+  return *this;
+}
+
+void CsvTable::row(const std::vector<double>& values) {
+  if (values.size() != names_.size())
+    throw std::invalid_argument(fmt::format("CsvTable: row has {} values, table has {} columns", values.size(),
+                                            names_.size()));
+  for (std::size_t c = 0; c < values.size(); ++c)
+    if (kinds_[c] == Kind::integer && std::trunc(values[c]) != values[c])
+      throw std::invalid_argument(fmt::format("CsvTable: column '{}' is integer, got {}", names_[c], values[c]));
+  data_.insert(data_.end(), values.begin(), values.end());
+}
+
+std::string CsvTable::head() const {
+  std::string out;
+  for (const auto& c : comments_) out += "# " + c + "\n";
+  for (std::size_t c = 0; c < names_.size(); ++c) out += (c ? "," : "") + names_[c];
+  return out + "\n";
+}
+
+std::string CsvTable::format_row(const std::vector<double>& values) const {
+  std::string out;
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    if (c) out += ',';
+    if (c < kinds_.size() && kinds_[c] == Kind::integer)
+      out += fmt::format("{}", static_cast<long long>(values[c]));
+    else
+      out += fmt::format("{:.17g}", values[c]);
+  }
+  return out + "\n";
+}
+
+std::string CsvTable::str() const {
+  std::string out = head();
+  const std::size_t n = names_.size();
+  std::vector<double> r(n);
+  for (std::size_t k = 0; k < rows(); ++k) {
+    std::copy(data_.begin() + static_cast<std::ptrdiff_t>(k * n),
+              data_.begin() + static_cast<std::ptrdiff_t>((k + 1) * n), r.begin());
+    out += format_row(r);
+  }
+  for (const auto& f : footers_) out += "# " + f + "\n";
+  return out;
+}
+
+}  // namespace fvpm
