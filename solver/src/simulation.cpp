@@ -154,6 +154,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   const auto provenance = provenance_lines(info, scene);
   std::vector<std::pair<double, std::string>> snapshots;
   int next_snapshot = 0;
+  std::size_t next_capture = 0;
   Progress progress(opt.quiet, scene.run.t_end);
 
   auto write_snapshot = [&](const std::string& name, double t) {
@@ -203,6 +204,10 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         h.wall = seconds_since(t_start);
         res.history.push_back(h);
         progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, step * s.size());
+      }
+      while (next_capture < opt.capture_times.size() && t >= opt.capture_times[next_capture] * (1.0 - 1e-12)) {
+        res.captures.push_back({t, s.x, s.y, w.geo.free_surface});
+        ++next_capture;
       }
       if (write && scene.output.snapshots > 0 &&
           t >= t_end * next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {

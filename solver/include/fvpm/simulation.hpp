@@ -1,6 +1,7 @@
 #pragma once
 // One run of a scene: set-up, time loop, diagnostics, outputs. Used by `fvpm run` and, in
 // process, by the verification cases.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +14,14 @@ namespace fvpm {
 struct RunOptions {
   std::filesystem::path out_dir;  // empty: keep results in memory only
   bool quiet = false;             // no progress line, no timer table
+  std::vector<double> capture_times;  // [s] keep the particle positions at these times in memory
+};
+
+// Particle positions and free-surface flags at one time, for figures.
+struct Capture {
+  double t = 0;
+  std::vector<double> x, y;
+  std::vector<std::uint8_t> free_surface;
 };
 
 struct HistoryRow {
@@ -23,6 +32,7 @@ struct HistoryRow {
 
 struct RunResult {
   std::vector<HistoryRow> history;
+  std::vector<Capture> captures;
   ParticleState state;  // final state
   Geometry geometry;    // and its geometry
   Primitives prim;

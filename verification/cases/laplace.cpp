@@ -1,0 +1,183 @@
+// Square drop relaxing to a circle (paper section IV.A, Figs. 4-9): Laplace pressure p = sigma/R,
+// its first-order convergence, and the kinetic-energy floor. Gates: reference/laplace.toml.
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "fvpm/simulation.hpp"
+#include "harness/case.hpp"
+#include "harness/metrics.hpp"
+#include "harness/table.hpp"
+
+using namespace fvpm;
+using namespace fvpm::verify;
+
+namespace {
+
+struct DropRun {
+  int L_over_dx;
+  double Oh;
+  RunResult r;
+};
+
+// Nominal Rayleigh period of the final drop (R = L / sqrt(pi)), to state end times in t*.
+double tau_nominal(const Scene& s) {
+  const double R = s.drop.L / std::sqrt(std::numbers::pi);
+  return 2.0 * std::numbers::pi * std::sqrt(s.fluid.rho0 * R * R * R / (6.0 * s.fluid.sigma));
+}
+
+std::string tag(int L_over_dx, double Oh) { return fmt::format("Ldx{}_Oh{}", L_over_dx, Oh); }
+
+DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
+                 const std::vector<double>& capture_stars = {}) {
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace.toml");
+  s.drop.L_over_dx = L_over_dx;
+  s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
+  s.run.t_end = t_end_star * tau_nominal(s);
+  s.run.name = "laplace_" + tag(L_over_dx, Oh);
+  validate_scene(s);
+  RunOptions opt;
+  opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh);
+  opt.quiet = true;
+  for (double c : capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
+  DropRun d{L_over_dx, Oh, run_simulation(s, opt)};
+  std::printf("  laplace: L/dx = %d, Oh = %g: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
+              d.r.final.eps_p, d.r.KE_star, d.r.steps, d.r.wall_seconds);
+  return d;
+}
+
+// Name of a gate for one Ohnesorge number: eps_p_Oh0_0166 for Oh = 0.0166.
+std::string oh_gate(const char* what, double Oh) {
+  std::string s = fmt::format("{}_Oh{}", what, Oh);
+  for (char& c : s) if (c == '.') c = '_';
+  return s;
+}
+
+Rows particle_rows(const std::vector<double>& x, const std::vector<double>& y,
+                   const std::vector<std::uint8_t>& fs, double L) {
+  Rows rows;
+  for (size_t i = 0; i < x.size(); ++i) rows.push_back({x[i] / L, y[i] / L, double(fs[i])});
+  return rows;
+}
+
+Rows history_rows(const RunResult& r) {
+  Rows rows;
+  for (const HistoryRow& h : r.history) rows.push_back({h.t / r.tau, h.KE_star, h.d.eps_p, h.d.Mach_max});
+  return rows;
+}
+
+// Largest conservation defects of a run: mass (relative), momentum and angular momentum (relative to
+// M U and M U L with the capillary speed U = sqrt(sigma / (rho L))).
+struct Conservation {
+  double mass = 0, momentum = 0, angular = 0;
+};
+void add_conservation(Conservation& c, const RunResult& r) {
+  const double M0 = r.history.front().d.mass, U = 1.0, L = 1.0;  // rho = sigma = L = 1 in laplace.toml
+  for (const HistoryRow& h : r.history) {
+    c.mass = std::max(c.mass, std::abs(h.d.mass - M0) / M0);
+    c.momentum = std::max(c.momentum, h.d.momentum.norm() / (M0 * U));
+    c.angular = std::max(c.angular, std::abs(h.d.angular_momentum) / (M0 * U * L));
+  }
+}
+
+void write_common_data(CaseContext& ctx, const std::vector<DropRun>& sweep, const LineFit& fit) {
+  Rows conv, cost;
+  std::vector<Rows> shapes;
+  std::vector<std::string> names;
+  for (const DropRun& d : sweep) {
+    conv.push_back({1.0 / d.L_over_dx, std::abs(d.r.final.eps_p), d.r.final.eps_p});
+    cost.push_back({d.r.wall_seconds, std::abs(d.r.final.eps_p), d.r.KE_star, double(d.L_over_dx),
+                    double(d.r.state.size()), d.r.particle_steps_per_second});
+    shapes.push_back(particle_rows(d.r.state.x, d.r.state.y, d.r.geometry.free_surface, 1.0));
+    names.push_back(fmt::format("L/dx={}", d.L_over_dx));
+  }
+  write_table(ctx.data_dir() / "convergence.dat", {"dx_over_L", "abs_eps_p", "eps_p"}, conv,
+              {fmt::format("fit: slope {:.6g} +- {:.3g}, intercept {:.6g}", fit.slope, fit.slope_stderr, fit.intercept)});
+  write_table(ctx.data_dir() / "fit.dat", {"slope", "intercept", "slope_stderr"},
+              {{fit.slope, fit.intercept, fit.slope_stderr}});
+  write_table(ctx.data_dir() / "cost.dat",
+              {"wall_seconds", "abs_eps_p", "KE_star_final", "L_over_dx", "particles", "particle_steps_per_s"}, cost);
+  write_blocks(ctx.data_dir() / "shapes.dat", {"x_over_L", "y_over_L", "free_surface"}, shapes, {}, names);
+}
+
+void write_run_data(CaseContext& ctx, const DropRun& d, const std::string& name) {
+  const RunResult& r = d.r;
+  Rows eps;
+  for (int i = 0; i < r.state.size(); ++i) {
+    const double rx = r.state.x[i] - r.final.centroid.x(), ry = r.state.y[i] - r.final.centroid.y();
+    eps.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - r.final.p_AN) / r.final.p_AN,
+                   double(r.geometry.free_surface[i])});
+  }
+  write_table(ctx.data_dir() / (name + "_eps_r.dat"), {"r_star", "eps_p_i", "free_surface"}, eps);
+  Rows vel;
+  for (int i = 0; i < r.state.size(); ++i)
+    vel.push_back({r.state.x[i], r.state.y[i], r.prim.u[i], r.prim.v[i], std::hypot(r.prim.u[i], r.prim.v[i])});
+  write_table(ctx.data_dir() / (name + "_velocity.dat"), {"x", "y", "u", "v", "speed"}, vel);
+}
+
+}  // namespace
+
+FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, convergence order, KE floor") {
+  const bool quick = ctx.quick();
+  // Resolution sweep at Oh = 0.0166 (paper Fig. 7) and the Ohnesorge sweep (paper Fig. 8).
+  const std::vector<int> sweep_res = quick ? std::vector<int>{8, 12, 16} : std::vector<int>{10, 15, 20, 25, 35, 50};
+  const std::vector<double> ohs = quick ? std::vector<double>{0.0166} : std::vector<double>{0.0, 0.00166, 0.0166, 0.166};
+  const int res_main = quick ? 10 : 25;
+  // End times t* for the KE floor: the strongly viscous drop creeps to rest more slowly (measured
+  // KE* decay ~ exp(-1.3 t*) at Oh = 0.166 against ~ exp(-3.6 t*) at Oh = 0.0166).
+  auto t_floor = [&](double Oh) { return quick ? 8.0 : (Oh >= 0.1 ? 20.0 : 10.0); };
+  const double t_sweep = quick ? 3.0 : 5.0;
+
+  std::vector<DropRun> oh_runs, coarse_runs, sweep;
+  for (double Oh : ohs)
+    oh_runs.push_back(run_drop(ctx, res_main, Oh, t_floor(Oh),
+                               Oh == 0.0166 ? std::vector<double>{0.0, 0.1, 0.25, 0.5, 1.0, 2.0} : std::vector<double>{}));
+  if (!quick)
+    for (double Oh : ohs) coarse_runs.push_back(run_drop(ctx, 10, Oh, t_floor(Oh)));
+  for (int n : sweep_res) {
+    if (!quick && n == res_main) { sweep.push_back(oh_runs[2]); continue; }  // Oh = 0.0166, L/dx = 25
+    sweep.push_back(run_drop(ctx, n, 0.0166, t_sweep));
+  }
+
+  std::vector<double> h, e;
+  for (const DropRun& d : sweep) { h.push_back(1.0 / d.L_over_dx); e.push_back(d.r.final.eps_p); }
+  const LineFit fit = fit_order(h, e);
+  write_common_data(ctx, sweep, fit);
+  std::vector<Rows> ke_main, ke_coarse;
+  std::vector<std::string> names;
+  for (const DropRun& d : oh_runs) { ke_main.push_back(history_rows(d.r)); names.push_back(fmt::format("Oh={}", d.Oh)); }
+  write_blocks(ctx.data_dir() / "ke_main.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_main, {}, names);
+  for (const DropRun& d : coarse_runs) ke_coarse.push_back(history_rows(d.r));
+  if (!coarse_runs.empty())
+    write_blocks(ctx.data_dir() / "ke_coarse.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_coarse, {}, names);
+  for (const DropRun& d : oh_runs) write_run_data(ctx, d, oh_gate("final", d.Oh));
+  for (const DropRun& d : oh_runs)
+    if (!d.r.captures.empty()) {
+      std::vector<Rows> snaps;
+      std::vector<std::string> snap_names;
+      for (const Capture& c : d.r.captures) {
+        snaps.push_back(particle_rows(c.x, c.y, c.free_surface, 1.0));
+        snap_names.push_back(fmt::format("t*={:.2f}", c.t / d.r.tau));
+      }
+      write_blocks(ctx.data_dir() / "snapshots.dat", {"x_over_L", "y_over_L", "free_surface"}, snaps, {}, snap_names);
+    }
+
+  // Gates.
+  for (const DropRun& d : oh_runs) {
+    ctx.gate(oh_gate(quick ? "quick_eps_p" : "eps_p", d.Oh), std::abs(d.r.final.eps_p));
+    ctx.gate(oh_gate(quick ? "quick_p_spread" : "p_spread", d.Oh), d.r.final.p_spread);
+    ctx.gate(oh_gate(quick ? "quick_KE_star" : "KE_star", d.Oh), d.r.KE_star);
+    if (d.Oh >= 0.0166) ctx.gate(oh_gate(quick ? "quick_u_star" : "u_star", d.Oh), d.r.u_star);
+  }
+  ctx.gate(quick ? "quick_order" : "order", fit.slope);
+  if (quick) ctx.gate("quick_eps_p_finest", std::abs(sweep.back().r.final.eps_p));
+  Conservation c;
+  for (const auto* runs : {&oh_runs, &coarse_runs, &sweep})
+    for (const DropRun& d : *runs) add_conservation(c, d.r);
+  ctx.gate("mass", c.mass);
+  ctx.gate("momentum", c.momentum);
+  ctx.gate("angular_momentum", c.angular);
+}
