@@ -37,6 +37,7 @@ Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsCo
     Iyy += s.m[i] * ry * ry;
     if (d.p_AN > 0) d.p_spread = std::max(d.p_spread, std::abs(P.p[i] - d.p_mean) / d.p_AN);
     if (w.geo.free_surface[i]) ksum += std::hypot(rx, ry);
+    d.V_drift = std::max(d.V_drift, std::abs(s.V_evolved[i] - w.geo.V[i]) / w.geo.V[i]);
   }
   d.K_star = d.n_free_surface > 0 ? ksum / (d.n_free_surface * d.R_drop) : 0.0;
   d.D_moment = (Ixx + Iyy) > 0 ? (Ixx - Iyy) / (Ixx + Iyy) : 0.0;

@@ -24,6 +24,7 @@ void combine(ParticleState& out, double a, const ParticleState& y0, double b, co
   lin(out.m, y0.m, y.m, r.m);
   lin(out.px, y0.px, y.px, r.px);
   lin(out.py, y0.py, y.py, r.py);
+  lin(out.V_evolved, y0.V_evolved, y.V_evolved, r.V);
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, Rates& r)
   for (int i = 0; i < n; ++i) {
     const Vec2 ui(P.u[i], P.v[i]);
     const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
-    double dm = 0, dpx = 0, dpy = 0;
+    double dm = 0, dpx = 0, dpy = 0, dV = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
       const int j = w.nbr.index[q];
       const Vec2 uj(P.u[j], P.v[j]);
@@ -113,6 +113,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, Rates& r)
         dpx -= A * f.momentum.x();
         dpy -= A * f.momentum.y();
       }
+      dV += G.gamma_ij[q].dot(uj - ui);  // corrected eq. (11), Galilean form (method.md 2.4)
       const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(uj - ui);
       const int up = delta > 0.0 ? j : i;  // i gains volume from j: it takes j's material
       dm += P.rho[up] * delta;
@@ -122,6 +123,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, Rates& r)
     r.m[i] += dm;
     r.px[i] += dpx;
     r.py[i] += dpy;
+    r.V[i] = dV;
   }
 }
 

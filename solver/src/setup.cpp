@@ -34,6 +34,7 @@ ParticleState make_drop_lattice(const Scene& scene) {
   s.m.assign(N, 0.0);
   s.px.assign(N, 0.0);
   s.py.assign(N, 0.0);
+  s.V_evolved.assign(N, 0.0);
   return s;
 }
 
@@ -44,6 +45,7 @@ void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0) {
   compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
   for (int i = 0; i < s.size(); ++i) {
     s.m[i] = rho0 * geo.V[i];
+    s.V_evolved[i] = geo.V[i];
     s.px[i] = 0.0;
     s.py[i] = 0.0;
   }

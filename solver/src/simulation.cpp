@@ -69,7 +69,7 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
   for (const char* c : {"KE", "KE_star", "max_speed", "Mach_max", "u_star", "R", "eps_p", "p_spread"}) t.column(c);
   t.column("n_free_surface", CsvTable::Kind::integer);
   for (const char* c : {"centroid_x", "centroid_y", "momentum_x", "momentum_y", "angular_momentum", "mass",
-                        "K_star", "D_moment", "wall_time"})
+                        "K_star", "D_moment", "V_drift", "wall_time"})
     t.column(c);
   for (const auto& p : provenance) t.comment(p);
   t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
@@ -77,7 +77,7 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
     const Diagnostics& d = h.d;
     t.row({h.t, h.t_star, h.dt, double(static_cast<int>(h.limiter)), d.KE, h.KE_star, d.max_speed, d.Mach_max,
            h.u_star, d.R_drop, d.eps_p, d.p_spread, double(d.n_free_surface), d.centroid.x(), d.centroid.y(),
-           d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass, d.K_star, d.D_moment, h.wall});
+           d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass, d.K_star, d.D_moment, d.V_drift, h.wall});
   }
   return t;
 }
@@ -252,7 +252,8 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
     j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
                   {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
                   {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
-                  {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface}};
+                  {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
+                  {"V_drift", d.V_drift}};
     const PhaseTimers& tm = res.timers;
     j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
                    {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};

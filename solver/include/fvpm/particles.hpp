@@ -13,8 +13,13 @@ struct ParticleState {
   std::vector<double> m;       // mass per unit depth [kg/m]
   std::vector<double> px, py;  // momentum per unit depth [kg/s]
   std::vector<double> R;       // support radius [m] (constant in time)
+  // Volume integrated with the corrected eq. (11) of method.md 2.4. A diagnostic only: the fluxes
+  // use the exact geometric volume; the gap between the two measures time-integration error.
+  std::vector<double> V_evolved;
   int size() const { return static_cast<int>(x.size()); }
-  void resize(int n) { x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); R.resize(n); }
+  void resize(int n) {
+    x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); R.resize(n); V_evolved.resize(n);
+  }
 };
 
 struct Primitives {

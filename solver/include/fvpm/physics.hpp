@@ -45,8 +45,8 @@ struct StageWork {
 
 // Time derivatives of the conserved state.
 struct Rates {
-  std::vector<double> x, y, m, px, py;
-  void resize(int n) { x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); }
+  std::vector<double> x, y, m, px, py, V;
+  void resize(int n) { x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); V.resize(n); }
 };
 
 enum class DtLimiter { acoustic, viscous, capillary, gravity, end_time };
