@@ -44,6 +44,15 @@ void check_centres_in_fluid(const std::vector<double>& x, const std::vector<doub
     }
 }
 
+// Half of the circle centred on direction e (unit vector).
+void set_half_circle(Interval& I, const Vec2& e) {
+  I.ua = Vec2(e.y(), -e.x());
+  I.ub = Vec2(-e.y(), e.x());
+  I.a = detail::angle_of(I.ua);
+  I.b = detail::angle_of(I.ub);
+  I.full = false;
+}
+
 // Solid intervals that exclude part of circle (c, Rc) from the fluid domain.
 void add_solid_intervals(const Solids& solids, const Vec2& c, double Rc, CircleSweep& sw) {
   const int nw = static_cast<int>(solids.walls.size());
@@ -185,9 +194,17 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
     const double d = (xj - c).norm();
     Interval I;
     const double tol = same_point_tol * std::max(Rk, R[j]);
-    if (d + Rk <= R[j] + tol && (d > tol || R[j] >= Rk)) I.full = true;  // j covers all of circle k
-    else if (d + R[j] <= Rk + tol) continue;                              // j lies inside S_k
-    else if (!detail::set_cover_interval(I, c, Rk, xj, R[j], d)) continue;
+    if (d <= tol && std::abs(Rk - R[j]) <= tol) {
+      // Same circle twice: take the limit of a vanishing offset along +x for the higher index,
+      // where each covers the half of the other's circle facing it.
+      set_half_circle(I, j > k ? Vec2(1, 0) : Vec2(-1, 0));
+    } else if (d + Rk <= R[j] + tol) {
+      I.full = true;  // j covers all of circle k
+    } else if (d + R[j] <= Rk + tol) {
+      continue;  // j lies inside S_k
+    } else if (!detail::set_cover_interval(I, c, Rk, xj, R[j], d)) {
+      continue;
+    }
     sw.iv.push_back(I);
     slot_of.push_back(s);
   }

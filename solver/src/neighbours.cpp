@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace fvpm {
 namespace {
@@ -56,6 +57,10 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
                       const std::vector<double>& R, NeighbourList& out, double skin) {
   const int n = static_cast<int>(x.size());
   if (n == 0) { out.offset.assign(1, 0); out.index.clear(); out.rev.clear(); return; }
+  for (int i = 0; i < n; ++i)  // a NaN would slip through min/max below and index a random cell
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !(R[i] > 0.0) || !std::isfinite(R[i]))
+      throw std::runtime_error("neighbour search: particle " + std::to_string(i) +
+                               " has a non-finite position or a non-positive radius");
   double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0], rmax = R[0];
   for (int i = 1; i < n; ++i) {
     xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);

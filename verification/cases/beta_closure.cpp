@@ -1,0 +1,448 @@
+// beta_closure: the exact top-hat geometry (method.md 3.1-3.9) against independent references.
+//
+// Clouds: square and hexagonal lattices clipped to a disc, a square and an annulus, exact and
+// jittered by up to 40 % of the spacing, and random clouds with unequal radii (fixed seeds); each
+// with no solid, a planar wall, a solid disc, and both (particles whose centre is in a solid are
+// removed); R/dx = 1.0 and 1.5. For every cloud the solver's geometry (build_neighbours +
+// compute_geometry) is checked for
+//   * closure  sum_j beta_ij + sum_b beta_ib + E_i = 0 (method.md 3.4) and exact antisymmetry;
+//   * sum_i V_i = |Omega| from an independent boundary integral over the outline of Omega
+//     (harness/reference_geometry), itself cross-checked by a row quadrature;
+//   * the free-surface set and E_i against an independent brute-force exposed-arc test, and on
+//     exact lattices with R = dx against a combinatorial outer-ring rule on lattice indices;
+//   * invariance of V_i, |E_i|, |beta_ij| under a translation and a rotation.
+// gamma_ij itself is checked against direct GSL quadrature of its defining integral with a
+// smoothed kernel of width eps, which must converge to the arc formula at order ~1 (method.md 3.2).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <gsl/gsl_fit.h>
+
+#include "fvpm/geometry.hpp"
+#include "fvpm/neighbours.hpp"
+#include "harness/case.hpp"
+#include "harness/clouds.hpp"
+#include "harness/reference_geometry.hpp"
+#include "harness/table.hpp"
+
+namespace {
+
+using namespace fvpm;
+using namespace fvpm::verify;
+
+constexpr double pi = 3.141592653589793;
+
+struct Config {
+  std::string name;
+  Cloud cloud;
+  Solids solids;
+  double dx = 0.0;
+  bool exact_lattice = false;  // unperturbed lattice (tangent pairs at d = 2R exist)
+  Lattice lattice = Lattice::square;
+  double R_over_dx = 1.0;
+  double y_anchor = 0.0;  // row-quadrature anchor (the wall line if there is one)
+};
+
+struct Solve {
+  NeighbourList nbr;
+  Geometry g;
+};
+
+Solve solve(const Cloud& c, const Solids& s) {
+  Solve r;
+  build_neighbours(c.x, c.y, c.R, r.nbr);
+  compute_geometry(c.x, c.y, c.R, s, r.nbr, r.g);
+  return r;
+}
+
+// Solids scaled with the region: a horizontal wall cutting off the bottom, a disc straddling the
+// upper-right edge (so exposed arcs end on both: contact points).
+Solids make_solids(const Region& reg, bool wall, bool disc) {
+  Solids s;
+  if (wall) {
+    Wall w;
+    w.point = reg.centre + Vec2(0.0, -0.64 * reg.outer);
+    w.normal = Vec2(0.0, 1.0);
+    s.walls.push_back(w);
+  }
+  if (disc) {
+    Disc d;
+    d.centre = reg.centre + reg.outer * Vec2(0.5, 0.62);
+    d.radius = 0.3 * reg.outer;
+    s.discs.push_back(d);
+  }
+  return s;
+}
+
+std::vector<Config> make_configs(bool quick) {
+  const double dx = 0.01;                 // [m]
+  const Vec2 c0(0.05, 0.02);              // region centre [m]
+  const double size = quick ? 4.6 : 8.3;  // outer radius / half side [dx]
+  std::vector<std::pair<std::string, Region>> regions = {
+      {"disc", Region::disc(c0, size * dx)},
+      {"square", Region::square(c0, 0.8 * size * dx)},
+      {"annulus", Region::annulus(c0, 0.45 * size * dx, size * dx)}};
+  const std::vector<std::pair<bool, bool>> solid_sets =
+      quick ? std::vector<std::pair<bool, bool>>{{false, false}, {true, true}}
+            : std::vector<std::pair<bool, bool>>{{false, false}, {true, false}, {false, true}, {true, true}};
+  std::vector<Config> out;
+  std::uint64_t seed = 20240601;
+  for (const auto& [rname, reg] : regions)
+    for (Lattice lat : {Lattice::square, Lattice::hexagonal})
+      for (double jit : {0.0, 0.4})
+        for (double Rdx : {1.0, 1.5})
+          for (const auto& [wall, disc] : solid_sets) {
+            Config c;
+            c.dx = dx;
+            c.lattice = lat;
+            c.R_over_dx = Rdx;
+            c.exact_lattice = jit == 0.0;
+            c.cloud = lattice_cloud(lat, dx, reg, Rdx);
+            if (jit > 0.0) jitter(c.cloud, dx, jit, ++seed);
+            c.solids = make_solids(reg, wall, disc);
+            remove_inside(c.cloud, c.solids);
+            c.y_anchor = wall ? c.solids.walls[0].point.y() : c0.y();
+            c.name = fmt::format("{}_{}_{}_R{}{}{}", lat == Lattice::square ? "sq" : "hex", rname,
+                                 jit > 0.0 ? "jit" : "exact", Rdx, wall ? "_wall" : "", disc ? "_disc" : "");
+            out.push_back(std::move(c));
+          }
+  // random clouds with unequal radii (R = R/dx dx (1 +- 0.3))
+  const int n_random = quick ? 60 : 220;
+  const std::vector<std::uint64_t> seeds = quick ? std::vector<std::uint64_t>{7} : std::vector<std::uint64_t>{7, 11, 13};
+  const Region reg = Region::disc(c0, size * dx);
+  for (std::uint64_t sd : seeds)
+    for (double Rdx : {1.0, 1.5})
+      for (const auto& [wall, disc] : solid_sets) {
+        Config c;
+        c.dx = dx;
+        c.R_over_dx = Rdx;
+        c.cloud = random_cloud(n_random, reg, dx, Rdx, 0.3, sd);
+        c.solids = make_solids(reg, wall, disc);
+        remove_inside(c.cloud, c.solids);
+        c.y_anchor = wall ? c.solids.walls[0].point.y() : c0.y();
+        c.name = fmt::format("random{}_R{}{}{}", sd, Rdx, wall ? "_wall" : "", disc ? "_disc" : "");
+        out.push_back(std::move(c));
+      }
+  return out;
+}
+
+// Outer ring of an exact lattice with R = dx, from lattice indices only. Every neighbour's covered
+// arc of circle i is a union of whole 30-degree sectors (square: axis neighbours at distance dx
+// cover +-60 deg about their direction, diagonal neighbours at sqrt(2) dx cover +-45 deg;
+// hexagonal: neighbours at dx cover +-60 deg, second neighbours at sqrt(3) dx cover +-30 deg;
+// sites at 2 dx are tangent and cover nothing), so circle i has an exposed arc iff a sector is
+// uncovered:
+//   square:     some axis site is empty together with one of its two flanking diagonal sites;
+//   hexagonal:  two adjacent nearest-neighbour sites and the second-neighbour site between them
+//               are all empty.
+std::vector<std::uint8_t> lattice_ring(const Cloud& c, Lattice lat) {
+  std::set<std::pair<int, int>> present;
+  for (int k = 0; k < c.size(); ++k) present.insert({c.li[k], c.lj[k]});
+  std::vector<std::uint8_t> ring(c.size(), 0);
+  for (int k = 0; k < c.size(); ++k) {
+    auto has = [&](std::pair<int, int> d) { return present.count({c.li[k] + d.first, c.lj[k] + d.second}) > 0; };
+    if (lat == Lattice::square) {
+      const std::pair<int, int> A[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+      const std::pair<int, int> D[4] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};  // D[m] between A[m], A[m+1]
+      for (int m = 0; m < 4; ++m)
+        if (!has(A[m]) && (!has(D[m]) || !has(D[(m + 3) % 4]))) ring[k] = 1;
+    } else {
+      const std::pair<int, int> nn[6] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
+      const std::pair<int, int> sn[6] = {{1, 1}, {-1, 2}, {-2, 1}, {-1, -1}, {1, -2}, {2, -1}};
+      for (int m = 0; m < 6; ++m)
+        if (!has(nn[m]) && !has(nn[(m + 1) % 6]) && !has(sn[m])) ring[k] = 1;
+    }
+  }
+  return ring;
+}
+
+struct Invariance {
+  double V = 0, E = 0, beta = 0;
+};
+
+// Max relative differences between two solves of the same particles (moved rigidly):
+// |dV_i| / V_i, | |E_i| - |E_i'| | / R_i, | |beta_ij| - |beta_ij'| | / R_i (missing pair: |beta| = 0).
+Invariance compare(const Cloud& c, const Solve& a, const Solve& b) {
+  Invariance r;
+  for (int i = 0; i < c.size(); ++i) {
+    r.V = std::max(r.V, std::abs(a.g.V[i] - b.g.V[i]) / a.g.V[i]);
+    r.E = std::max(r.E, std::abs(a.g.E[i].norm() - b.g.E[i].norm()) / c.R[i]);
+    int sa = a.nbr.offset[i], sb = b.nbr.offset[i];
+    const int ea = a.nbr.offset[i + 1], eb = b.nbr.offset[i + 1];
+    while (sa < ea || sb < eb) {
+      const int ja = sa < ea ? a.nbr.index[sa] : INT32_MAX, jb = sb < eb ? b.nbr.index[sb] : INT32_MAX;
+      double ba = 0, bb = 0;
+      if (ja <= jb) ba = a.g.beta[sa++].norm();
+      if (jb <= ja) bb = b.g.beta[sb++].norm();
+      r.beta = std::max(r.beta, std::abs(ba - bb) / c.R[i]);
+    }
+  }
+  return r;
+}
+
+struct Metrics {
+  double closure = 0, antisym = 0, area_bi = 0, area_rows = 0, area_rows_bound = 0, area_rows_ratio = 0;
+  int fs_mismatch = 0, arc_count_mismatch = 0, n_free = 0;
+  double E_err = 0, E_err_lattice = 0;
+  Invariance tr, rot;
+  double A = 0, perimeter = 0, sumV = 0, A_rows = 0;
+};
+
+// Least-squares slope and intercept of log(err) against log(eps).
+std::pair<double, double> fit_loglog(const std::vector<double>& e, const std::vector<double>& err) {
+  std::vector<double> lx, ly;
+  for (size_t k = 0; k < e.size(); ++k) {
+    lx.push_back(std::log(e[k]));
+    ly.push_back(std::log(err[k]));
+  }
+  double c0, c1, cov00, cov01, cov11, sumsq;
+  gsl_fit_linear(lx.data(), 1, ly.data(), 1, lx.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  return {c1, c0};
+}
+
+}  // namespace
+
+FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
+  const bool quick = ctx.quick();
+  const std::vector<Config> configs = make_configs(quick);
+  const Vec2 shift(0.37, -1.21);  // [m]
+  const double angle = 0.3;       // [rad]
+  const double h_rows_over_dx = 1e-3;
+
+  Metrics all;
+  double lattice_inv_max = 0;  // invariance on exact lattices (own gate: tangent pairs, see toml)
+  int ring_mismatch = 0, ring_count = 0;
+  Rows summary, closure_rows;
+  int plot_config = -1;
+  int particle_offset = 0;
+  for (size_t ci = 0; ci < configs.size(); ++ci) {
+    const Config& cf = configs[ci];
+    const Cloud& c = cf.cloud;
+    const int n = c.size();
+    const Solve s = solve(c, cf.solids);
+    const Geometry& g = s.g;
+    Metrics m;
+    // closure and antisymmetry
+    for (int i = 0; i < n; ++i) {
+      Vec2 sum = g.E[i];
+      for (int q = s.nbr.offset[i]; q < s.nbr.offset[i + 1]; ++q) {
+        sum += g.beta[q];
+        const Vec2 a = g.beta[q] + g.beta[s.nbr.rev[q]];
+        m.antisym = std::max({m.antisym, std::abs(a.x()), std::abs(a.y())});
+      }
+      for (int f = g.solid_face_offset[i]; f < g.solid_face_offset[i + 1]; ++f) sum += g.solid_faces[f].beta;
+      const double res = sum.norm() / c.R[i];
+      m.closure = std::max(m.closure, res);
+      closure_rows.push_back({double(particle_offset + i), double(ci), res, std::max(res, 1e-18)});
+    }
+    particle_offset += n;
+    // independent exposure and area
+    const ref::Exposure ex = ref::exposed_arcs(c.x, c.y, c.R, cf.solids);
+    std::vector<int> n_arcs(n, 0), n_arcs_ref(n, 0);
+    for (const auto& a : g.arcs) ++n_arcs[a.i];
+    for (const auto& a : ex.arcs) ++n_arcs_ref[a.i];
+    for (int i = 0; i < n; ++i) {
+      if (g.free_surface[i] != ex.exposed[i]) ++m.fs_mismatch;
+      if (n_arcs[i] != n_arcs_ref[i]) ++m.arc_count_mismatch;
+      (cf.exact_lattice ? m.E_err_lattice : m.E_err) =
+          std::max(cf.exact_lattice ? m.E_err_lattice : m.E_err, (g.E[i] - ex.E[i]).norm() / c.R[i]);
+      m.n_free += g.free_surface[i];
+    }
+    const ref::Area A = ref::fluid_area_boundary(c.x, c.y, c.R, cf.solids, ex);
+    m.A = A.area;
+    m.perimeter = A.perimeter();
+    for (int i = 0; i < n; ++i) m.sumV += g.V[i];
+    m.area_bi = std::abs(m.sumV - A.area) / A.area;
+    const double h = h_rows_over_dx * cf.dx;
+    m.A_rows = ref::fluid_area_rows(c.x, c.y, c.R, cf.solids, h, cf.y_anchor);
+    m.area_rows = std::abs(m.A_rows - A.area) / A.area;
+    // A priori bound of the row rule: the row length has a sqrt singularity at every top/bottom
+    // point of the outline (<= 2 per exposed arc, 2 per body circle); the midpoint rule errs there
+    // by <= 2 sqrt(2 r) |zeta(-1/2)| h^1.5 = 0.59 sqrt(r) h^1.5 each; a factor 2 covers the O(h^2) kinks.
+    {
+      double b = 0;
+      for (const auto& a : ex.arcs) b += 2.0 * 0.59 * std::sqrt(c.R[a.i]) * std::pow(h, 1.5);
+      for (const Disc& d : cf.solids.discs) b += 2.0 * 0.59 * std::sqrt(d.radius) * std::pow(h, 1.5);
+      m.area_rows_bound = 2.0 * b / A.area;
+      m.area_rows_ratio = m.area_rows / m.area_rows_bound;
+    }
+    // lattice outer ring (exact lattices, R = dx, no solids)
+    if (cf.exact_lattice && cf.R_over_dx == 1.0 && cf.solids.empty()) {
+      const auto ring = lattice_ring(c, cf.lattice);
+      for (int i = 0; i < n; ++i) {
+        ring_count += ring[i];
+        if (ring[i] != g.free_surface[i]) ++ring_mismatch;
+      }
+    }
+    // invariance
+    const Solve st = solve(moved(c, 0.0, shift), moved(cf.solids, 0.0, shift));
+    const Solve sr = solve(moved(c, angle, Vec2(0, 0)), moved(cf.solids, angle, Vec2(0, 0)));
+    m.tr = compare(c, s, st);
+    m.rot = compare(c, s, sr);
+    if (cf.exact_lattice) {
+      lattice_inv_max = std::max({lattice_inv_max, m.tr.V, m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta});
+    } else {
+      all.tr.V = std::max(all.tr.V, m.tr.V);
+      all.tr.E = std::max(all.tr.E, m.tr.E);
+      all.tr.beta = std::max(all.tr.beta, m.tr.beta);
+      all.rot.V = std::max(all.rot.V, m.rot.V);
+      all.rot.E = std::max(all.rot.E, m.rot.E);
+      all.rot.beta = std::max(all.rot.beta, m.rot.beta);
+    }
+    all.closure = std::max(all.closure, m.closure);
+    all.antisym = std::max(all.antisym, m.antisym);
+    all.area_bi = std::max(all.area_bi, m.area_bi);
+    all.area_rows = std::max(all.area_rows, m.area_rows);
+    all.area_rows_bound = std::max(all.area_rows_bound, m.area_rows_bound);
+    all.area_rows_ratio = std::max(all.area_rows_ratio, m.area_rows_ratio);
+    all.E_err_lattice = std::max(all.E_err_lattice, m.E_err_lattice);
+    all.fs_mismatch += m.fs_mismatch;
+    all.arc_count_mismatch += m.arc_count_mismatch;
+    all.E_err = std::max(all.E_err, m.E_err);
+    summary.push_back({double(ci), double(n), double(m.n_free), m.closure, m.antisym, m.area_bi, m.area_rows,
+                       double(m.fs_mismatch), double(m.arc_count_mismatch), std::max(m.E_err, m.E_err_lattice), m.tr.V, m.tr.E, m.tr.beta,
+                       m.rot.V, m.rot.E, m.rot.beta, m.A, m.perimeter, m.area_rows_bound});
+    if (cf.name == "sq_disc_jit_R1_wall_disc") plot_config = static_cast<int>(ci);
+  }
+
+  // ---- gamma_ij against direct quadrature of the smoothed-kernel integral ----
+  // 7 discs of unequal radii (R in [0.75, 1.25] m), free space and with a wall cutting the supports.
+  const Cloud gc = random_cloud(7, Region::disc(Vec2(0.3, -0.2), 0.9), 1.0, 1.0, 0.25, 99);
+  Solids gwall;
+  {
+    Wall w;
+    w.point = Vec2(0.0, *std::min_element(gc.y.begin(), gc.y.end()) - 0.35);
+    w.normal = Vec2(0.0, 1.0);
+    gwall.walls.push_back(w);
+  }
+  const std::vector<double> eps_list = quick ? std::vector<double>{0.016, 0.008, 0.004, 0.002}
+                                             : std::vector<double>{0.064, 0.032, 0.016, 0.008, 0.004, 0.002};
+  std::vector<double> err_free(eps_list.size(), 0.0), err_wall(eps_list.size(), 0.0), err_max(eps_list.size(), 0.0);
+  int gsl_status = 0, n_pairs = 0;
+  double gamma_scale = 0.0;
+  for (int with_wall = 0; with_wall < 2; ++with_wall) {
+    if (quick && with_wall) continue;  // quick tier: free space only
+    const Solids& sol = with_wall ? gwall : Solids{};
+    const Solve s = solve(gc, sol);
+    for (int i = 0; i < gc.size(); ++i)
+      for (int q = s.nbr.offset[i]; q < s.nbr.offset[i + 1]; ++q) {
+        const int j = s.nbr.index[q];
+        const Vec2 exact = s.g.gamma_ij[q];
+        gamma_scale = std::max(gamma_scale, exact.norm());
+        ++n_pairs;
+        for (size_t e = 0; e < eps_list.size(); ++e) {
+          const ref::GammaQuad gq = ref::gamma_smoothed(gc.x, gc.y, gc.R, sol, i, j, eps_list[e]);
+          if (gq.status != 0) gsl_status = gq.status;
+          const double err = (gq.gamma - exact).norm();
+          (with_wall ? err_wall : err_free)[e] = std::max((with_wall ? err_wall : err_free)[e], err);
+          err_max[e] = std::max(err_max[e], err);
+        }
+      }
+  }
+  const auto [order, log_c] = fit_loglog(eps_list, err_max);
+  const double err_smallest = err_max.back();
+
+  // ---- data files (before the gates) ----
+  const auto& dir = ctx.data_dir();
+  const std::string tier = std::string("tier: ") + (quick ? "quick" : "full");
+  {
+    std::vector<std::string> names;
+    for (size_t ci = 0; ci < configs.size(); ++ci) names.push_back(fmt::format("config {} = {}", ci, configs[ci].name));
+    names.insert(names.begin(), {"beta_closure: per-cloud metrics", tier,
+                                 "closure = max_i |sum_j beta_ij + sum_b beta_ib + E_i| / R_i; inv_* = max relative differences",
+                                 fmt::format("row quadrature spacing h = {} dx", h_rows_over_dx)});
+    write_table(dir / "summary.dat",
+                {"config", "N", "n_free", "closure", "antisym", "area_bi_rel", "area_rows_rel", "fs_mismatch",
+                 "arc_count_mismatch", "E_err", "tr_V", "tr_E", "tr_beta", "rot_V", "rot_E", "rot_beta", "area_m2",
+                 "perimeter_m", "area_rows_bound"},
+                summary, names);
+  }
+  write_table(dir / "closure.dat", {"particle", "config", "residual", "residual_plot"}, closure_rows,
+              {"closure residual |sum_j beta_ij + sum_b beta_ib + E_i| / R_i per particle, all clouds", tier,
+               "residual_plot = max(residual, 1e-18) so exact zeros show on a log axis"});
+  if (plot_config >= 0) {
+    const Config& cf = configs[plot_config];
+    const Cloud& c = cf.cloud;
+    const Solve s = solve(c, cf.solids);
+    Rows parts;
+    for (int i = 0; i < c.size(); ++i) parts.push_back({c.x[i], c.y[i], c.R[i], double(s.g.free_surface[i])});
+    write_table(dir / "cloud_particles.dat", {"x_m", "y_m", "R_m", "free_surface"}, parts,
+                {"cloud " + cf.name + ": particle centres, support radii, free-surface flag", tier});
+    std::vector<Rows> arcs;
+    for (const ExposedArc& a : s.g.arcs) {
+      Rows r;
+      const int np = 2 + static_cast<int>(std::ceil((a.theta_b - a.theta_a) / (2.0 * pi) * 90.0));
+      for (int k = 0; k <= np; ++k) {
+        const double t = a.theta_a + (a.theta_b - a.theta_a) * k / np;
+        r.push_back({c.x[a.i] + c.R[a.i] * std::cos(t), c.y[a.i] + c.R[a.i] * std::sin(t), double(a.i)});
+      }
+      arcs.push_back(r);
+    }
+    write_blocks(dir / "cloud_arcs.dat", {"x_m", "y_m", "particle"}, arcs,
+                 {"exposed arcs (Geometry::arcs, theta_a..theta_b) sampled, one block per arc"});
+    Rows wall, disc;
+    double xlo = 1e300, xhi = -1e300;
+    for (int i = 0; i < c.size(); ++i) {
+      xlo = std::min(xlo, c.x[i] - 2 * c.R[i]);
+      xhi = std::max(xhi, c.x[i] + 2 * c.R[i]);
+    }
+    for (const Wall& w : cf.solids.walls) {
+      const Vec2 t(-w.normal.y(), w.normal.x());
+      for (double tau : {xlo - w.point.x(), xhi - w.point.x()}) wall.push_back({(w.point + tau * t).x(), (w.point + tau * t).y()});
+    }
+    for (const Disc& d : cf.solids.discs)
+      for (int k = 0; k <= 180; ++k)
+        disc.push_back({d.centre.x() + d.radius * std::cos(2 * pi * k / 180), d.centre.y() + d.radius * std::sin(2 * pi * k / 180)});
+    write_blocks(dir / "cloud_solids.dat", {"x_m", "y_m"}, {wall, disc}, {"wall line and body outline"}, {"wall", "disc"});
+  }
+  {
+    Rows r;
+    for (size_t e = 0; e < eps_list.size(); ++e)
+      r.push_back({eps_list[e], err_max[e], err_free[e], quick ? std::nan("") : err_wall[e],
+                   std::exp(log_c) * std::pow(eps_list[e], order)});
+    write_table(dir / "gamma_convergence.dat", {"eps_m", "err_max_m", "err_free_m", "err_wall_m", "fit_m"}, r,
+                {"max over pairs |gamma_ij(quadrature, eps) - gamma_ij(arc formula)|, 7 discs R in [0.75,1.25] m",
+                 fmt::format("pairs = {}, max |gamma_ij| = {:.6g} m, GSL status = {}", n_pairs, gamma_scale, gsl_status),
+                 fmt::format("fitted order = {:.6g}, constant = {:.6g}", order, std::exp(log_c)), tier});
+  }
+
+  // ---- log ----
+  fmt::print("beta_closure: {} clouds, {} particles, {} free-surface particles on lattice rings\n", configs.size(),
+             particle_offset, ring_count);
+  fmt::print("  area: sum V vs boundary integral {:.3g}; rows {:.3g} (max a-priori bound {:.3g}, max ratio {:.3g})\n",
+             all.area_bi, all.area_rows, all.area_rows_bound, all.area_rows_ratio);
+  fmt::print("  E vs reference: generic {:.3g}, exact lattices {:.3g}; arc count mismatches {}\n", all.E_err,
+             all.E_err_lattice, all.arc_count_mismatch);
+  fmt::print("  invariance on exact lattices {:.3g} (gate invariance_lattice); gamma: order {:.4g}, err(eps_min) {:.4g} m, status {}\n",
+             lattice_inv_max, order, err_smallest, gsl_status);
+  for (size_t e = 0; e < eps_list.size(); ++e)
+    fmt::print("  eps {:.4g}: err free {:.4g} wall {}\n", eps_list[e], err_free[e],
+               quick ? std::string("(full tier only)") : fmt::format("{:.4g}", err_wall[e]));
+
+  // ---- gates ----
+  ctx.gate("closure_residual", all.closure);
+  ctx.gate("antisymmetry", all.antisym);
+  ctx.gate("volume_sum_vs_boundary", all.area_bi);
+  ctx.gate("area_rows_err_over_bound", all.area_rows_ratio);
+  ctx.gate("free_surface_mismatches", all.fs_mismatch);
+  ctx.gate("exposed_arc_count_mismatch", all.arc_count_mismatch);
+  ctx.gate("exposed_vector_vs_ref", all.E_err);
+  ctx.gate("exposed_vector_lattice", all.E_err_lattice);
+  ctx.gate("lattice_ring_mismatches", ring_count > 0 ? ring_mismatch : std::nan(""));
+  ctx.gate("translation_V", all.tr.V);
+  ctx.gate("translation_E", all.tr.E);
+  ctx.gate("translation_beta", all.tr.beta);
+  ctx.gate("rotation_V", all.rot.V);
+  ctx.gate("rotation_E", all.rot.E);
+  ctx.gate("rotation_beta", all.rot.beta);
+  ctx.gate("invariance_lattice", lattice_inv_max);
+  ctx.gate("gamma_quad_status", gsl_status);
+  ctx.gate("gamma_err_smallest_eps", err_smallest);
+  ctx.gate("gamma_observed_order", order);
+}
