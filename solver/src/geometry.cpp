@@ -2,6 +2,7 @@
 // circle k covered by n other supports has kernel sums n outside and n + 1 inside: its weight in
 // gamma and lambda is 1/(n (n + 1)), in the own-boundary term Lambda 1/(n + 1).
 #include "fvpm/geometry.hpp"
+#include "fvpm/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -276,7 +277,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   std::vector<Vec2>& gr = g;
   std::vector<double>& lr = l;
   std::vector<double>& Lr = Lam;
-#pragma omp parallel num_threads(nthreads)
+#pragma omp parallel num_threads(nthreads) if (n >= parallel_min_particles)
   {
     CircleSweep sw;
     auto& arcs = arcs_of_thread[omp_get_thread_num()];
@@ -287,7 +288,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
 
   // Gather pass: beta_ij = gamma_ij - gamma_ji and V_i (method.md 3.5); each i writes only its own slots.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 xi(x[i], y[i]);
     double V = 0.5 * R[i] * Lr[i] + sc.V[i];

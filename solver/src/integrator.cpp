@@ -1,4 +1,5 @@
 #include "fvpm/integrator.hpp"
+#include "fvpm/parallel.hpp"
 
 #include <chrono>
 #include <stdexcept>
@@ -16,7 +17,7 @@ void combine(ParticleState& out, double a, const ParticleState& y0, double b, co
   const int n = y.size();
   auto lin = [&](std::vector<double>& o, const std::vector<double>& u0, const std::vector<double>& u,
                  const std::vector<double>& du) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
     for (int i = 0; i < n; ++i) o[i] = a * u0[i] + b * (u[i] + dt * du[i]);
   };
   lin(out.x, y0.x, y.x, r.x);

@@ -1,4 +1,5 @@
 #include "fvpm/neighbours.hpp"
+#include "fvpm/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@ namespace {
 template <class ForEachCandidate>
 void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   out.offset.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     candidates(i, [&](int) { ++c; });
@@ -21,13 +22,13 @@ void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   out.index.resize(out.offset[n]);
   out.rev.resize(out.offset[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     int s = out.offset[i];
     candidates(i, [&](int j) { out.index[s++] = j; });
     std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     for (int s = out.offset[i]; s < out.offset[i + 1]; ++s) {
       const int j = out.index[s];

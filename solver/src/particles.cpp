@@ -1,11 +1,12 @@
 #include "fvpm/particles.hpp"
+#include "fvpm/parallel.hpp"
 
 namespace fvpm {
 
 void Primitives::compute(const ParticleState& s, const Geometry& g, const TaitEOS& eos) {
   const int n = s.size();
   rho.resize(n); u.resize(n); v.resize(n); p.resize(n); c.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     rho[i] = s.m[i] / g.V[i];
     u[i] = s.px[i] / s.m[i];

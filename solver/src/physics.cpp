@@ -1,4 +1,5 @@
 #include "fvpm/physics.hpp"
+#include "fvpm/parallel.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -71,7 +72,7 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
   const int n = s.size();
   r.resize(n);
   double t0 = now();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {  // Lagrangian transport: x_dot = u
     r.x[i] = w.prim.u[i];
     r.y[i] = w.prim.v[i];
@@ -96,7 +97,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, Rates& r)
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 ui(P.u[i], P.v[i]);
     const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
@@ -133,7 +134,7 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
   const auto& P = w.prim;
   const int n = s.size();
   w.grad.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     GradientLSQ lsq;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
@@ -143,7 +144,7 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
     }
     w.grad[i] = lsq.solve();
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 xi(s.x[i], s.y[i]), ui(P.u[i], P.v[i]);
     Vec2 f(0, 0);

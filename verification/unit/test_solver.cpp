@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fvpm/integrator.hpp"
+#include "fvpm/parallel.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/surface_tension.hpp"
 
@@ -17,11 +18,11 @@ struct SmallRun {
   long neighbour_builds = 0;
 };
 
-// A viscous square drop of 8 x 8 particles, jittered, advanced by `steps` steps.
-SmallRun advance(int threads, double skin_over_R, int steps, int rk_stages = 2) {
+// A viscous square drop of n x n particles, jittered, advanced by `steps` steps.
+SmallRun advance(int threads, double skin_over_R, int steps, int rk_stages = 2, int n = 8) {
   omp_set_num_threads(threads);
   Scene scene;
-  scene.drop.L_over_dx = 8;
+  scene.drop.L_over_dx = n;
   scene.drop.jitter = 0.1;
   scene.kernel.R_over_dx = 1.2;
   PhysicsConfig cfg;
@@ -58,7 +59,10 @@ void require_identical(const ParticleState& a, const ParticleState& b) {
 }  // namespace
 
 TEST_CASE("one and two threads give bit-identical runs", "[solver][determinism]") {
-  const SmallRun one = advance(1, 0.2, 60), two = advance(2, 0.2, 60);
+  // Large enough that the loops really run threaded (parallel_min_particles).
+  const int n = 48;
+  static_assert(48 * 48 >= parallel_min_particles);
+  const SmallRun one = advance(1, 0.2, 20, 2, n), two = advance(2, 0.2, 20, 2, n);
   require_identical(one.s, two.s);
 }
 
