@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "harness/case.hpp"
@@ -39,6 +40,21 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
     if (!f) throw std::runtime_error("cannot write " + tmp.string());
   }
   fs::rename(tmp, out / "results.json");
+  // The same gates as a Markdown table, for README.md's gates section.
+  std::string md = "| case | gate | value | op | threshold | result | why |\n|---|---|---|---|---|---|---|\n";
+  auto cell = [](std::string t) {
+    for (size_t k = 0; (k = t.find('|', k)) != std::string::npos; k += 2) t.replace(k, 1, "\\|");
+    return t;
+  };
+  for (const auto& r : results)
+    md += fmt::format("| {} | {} | {:.4g} | {} | {:.4g} | {} | {} |\n", r.case_name, r.gate, r.value,
+                      r.op == "<=" ? "&le;" : r.op == ">=" ? "&ge;" : r.op, r.threshold, r.pass ? "PASS" : "FAIL", cell(r.why));
+  {
+    std::ofstream f(out / "results.md.tmp");
+    f << md;
+    if (!f) throw std::runtime_error("cannot write " + (out / "results.md.tmp").string());
+  }
+  fs::rename(out / "results.md.tmp", out / "results.md");
 }
 
 }  // namespace
