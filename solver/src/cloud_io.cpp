@@ -35,12 +35,11 @@ bool skip(const std::string& t) { return t.empty() || t.front() == '#'; }
 
 }  // namespace
 
-Cloud read_cloud_csv(std::istream& in, const std::string& src) {
-  static const std::array<const char*, 3> wanted = {"x", "y", "R"};
-  std::array<std::size_t, 3> col{};
+CsvColumns read_csv_columns(std::istream& in, const std::string& src, const std::vector<std::string>& wanted) {
+  std::vector<std::size_t> col(wanted.size());
   std::size_t ncols = 0;
   bool have_header = false;
-  Cloud c;
+  CsvColumns c(wanted.size());
   std::string line;
   for (std::size_t lineno = 1; std::getline(in, line); ++lineno) {
     const std::string t = trim(line);
@@ -67,27 +66,38 @@ Cloud read_cloud_csv(std::istream& in, const std::string& src) {
     }
     if (f.size() != ncols)
       throw CloudError(fmt::format("{}:{}: {} fields, the header has {}", src, lineno, f.size(), ncols));
-    std::array<double, 3> v{};
     for (std::size_t w = 0; w < wanted.size(); ++w) {
       const std::string& s = f[col[w]];
       const char* first = s.data() + (!s.empty() && s.front() == '+' ? 1 : 0);  // from_chars has no '+'
       const char* last = s.data() + s.size();
-      const auto r = std::from_chars(first, last, v[w]);
+      double v = 0;
+      const auto r = std::from_chars(first, last, v);
       if (first == last || r.ec != std::errc() || r.ptr != last)
         throw CloudError(fmt::format("{}:{}: column '{}' = '{}': not a number", src, lineno, wanted[w], s));
-      if (!std::isfinite(v[w]))
+      if (!std::isfinite(v))
         throw CloudError(fmt::format("{}:{}: column '{}' = {}: must be finite", src, lineno, wanted[w], s));
+      if (wanted[w] == "R" && !(v > 0))
+        throw CloudError(fmt::format("{}:{}: column 'R' = {}: must be > 0", src, lineno, s));
+      c[w].push_back(v);
     }
-    if (!(v[2] > 0))
-      throw CloudError(fmt::format("{}:{}: column 'R' = {}: must be > 0", src, lineno, f[col[2]]));
-    c.x.push_back(v[0]);
-    c.y.push_back(v[1]);
-    c.R.push_back(v[2]);
   }
   if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", src));
-  if (!have_header) throw CloudError(fmt::format("{}: no header line (expected columns x,y,R)", src));
-  if (c.size() == 0) throw CloudError(fmt::format("{}: no particles after the header", src));
+  std::string names;
+  for (const auto& w : wanted) names += (names.empty() ? "" : ",") + w;
+  if (!have_header) throw CloudError(fmt::format("{}: no header line (expected columns {})", src, names));
+  if (c.empty() || c[0].empty()) throw CloudError(fmt::format("{}: no particles after the header", src));
   return c;
+}
+
+Cloud read_cloud_csv(std::istream& in, const std::string& src) {
+  CsvColumns c = read_csv_columns(in, src, {"x", "y", "R"});
+  return Cloud{std::move(c[0]), std::move(c[1]), std::move(c[2])};
+}
+
+CsvColumns load_csv_columns(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
+  return read_csv_columns(in, path.string(), wanted);
 }
 
 Cloud load_cloud_csv(const std::filesystem::path& path) {

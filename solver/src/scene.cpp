@@ -76,6 +76,10 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"drop.centre_y", FVPM_FIELD(Scene, drop.centre_y), any(), "m", "drop centre, y"},
       {"drop.jitter", FVPM_FIELD(Scene, drop.jitter), closed(0, 0.45), "", "random lattice displacement per coordinate, fraction of dx"},
       {"drop.seed", FVPM_FIELD(Scene, drop.seed), any(), "", "random seed of the jitter"},
+      {"initial.from", FVPM_FIELD(Scene, initial.from), any(), "", "final.csv of an earlier run to start from; empty = the drop lattice"},
+      {"initial.deform", FVPM_FIELD(Scene, initial.deform), one_of({"none", "ellipse"}), "", "map applied about the centroid: none | ellipse (paper eq. 21)"},
+      {"initial.e", FVPM_FIELD(Scene, initial.e), open(0, 1), "", "ellipse map parameter e, phi = e pi (paper eq. 21)"},
+      {"initial.zero_velocity", FVPM_FIELD(Scene, initial.zero_velocity), any(), "", "start from rest"},
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
       {"gravity.g_y", FVPM_FIELD(Scene, gravity.g_y), any(), "m/s^2", "gravity, y"},
       {"output.history_every", FVPM_FIELD(Scene, output.history_every), ge(1), "steps", "history.csv row every N steps"},
@@ -458,7 +462,7 @@ std::uint64_t Scene::scene_hash() const { return fnv1a64(to_toml()); }
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && ausm == o.ausm && drop == o.drop &&
-         gravity == o.gravity && walls == o.walls && output == o.output;
+         initial == o.initial && gravity == o.gravity && walls == o.walls && output == o.output;
 }
 
 void apply_override(Scene& s, const std::string& key_eq_value) {

@@ -1,6 +1,9 @@
 #include "fvpm/setup.hpp"
 
+#include "fvpm/cloud_io.hpp"
+
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -49,6 +52,54 @@ void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0) {
     s.px[i] = 0.0;
     s.py[i] = 0.0;
   }
+}
+
+}  // namespace fvpm
+
+namespace fvpm {
+
+void apply_ellipse_map(ParticleState& s, double e, double cx, double cy) {
+  const double phi = e * std::numbers::pi, k = std::sqrt(2.0 / std::sin(phi));
+  const double ax = k * std::sin(0.5 * phi), ay = k * std::cos(0.5 * phi);
+  for (int i = 0; i < s.size(); ++i) {
+    s.x[i] = cx + ax * (s.x[i] - cx);
+    s.y[i] = cy + ay * (s.y[i] - cy);
+  }
+}
+
+ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
+  ParticleState s;
+  if (scene.initial.from.empty()) {
+    s = make_drop_lattice(scene);
+    initialise_at_rest(s, solids, scene.fluid.rho0);
+  } else {
+    CsvColumns c = load_csv_columns(scene.initial.from, {"x", "y", "u", "v", "m", "R"});
+    const int n = static_cast<int>(c[0].size());
+    s.x = c[0];
+    s.y = c[1];
+    s.m = c[4];
+    s.R = c[5];
+    s.px.resize(n);
+    s.py.resize(n);
+    for (int i = 0; i < n; ++i) {
+      if (!(s.m[i] > 0.0))
+        throw std::invalid_argument(scene.initial.from + ": particle " + std::to_string(i) + ": m = " +
+                                    std::to_string(s.m[i]) + ": must be > 0");
+      s.px[i] = scene.initial.zero_velocity ? 0.0 : s.m[i] * c[2][i];
+      s.py[i] = scene.initial.zero_velocity ? 0.0 : s.m[i] * c[3][i];
+    }
+  }
+  if (scene.initial.deform == "ellipse") {
+    double M = 0, mx = 0, my = 0;
+    for (int i = 0; i < s.size(); ++i) { M += s.m[i]; mx += s.m[i] * s.x[i]; my += s.m[i] * s.y[i]; }
+    apply_ellipse_map(s, scene.initial.e, mx / M, my / M);
+  }
+  NeighbourList nbr;  // the evolved-volume diagnostic starts from the geometric volume
+  Geometry geo;
+  build_neighbours(s.x, s.y, s.R, nbr);
+  compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
+  s.V_evolved = geo.V;
+  return s;
 }
 
 }  // namespace fvpm

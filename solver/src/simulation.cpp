@@ -142,8 +142,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
 
   const PhysicsConfig cfg = physics_config(scene);
   const Physics physics(cfg, scene_solids(scene));
-  ParticleState s = make_drop_lattice(scene);
-  initialise_at_rest(s, physics.solids(), cfg.eos.rho0);
+  ParticleState s = make_initial_state(scene, physics.solids());
   Integrator integrator(scene.run.rk_stages);
   StageWork w;
   RunResult res;
@@ -155,7 +154,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   std::vector<std::pair<double, std::string>> snapshots;
   int next_snapshot = 0;
   std::size_t next_capture = 0;
-  Progress progress(opt.quiet, scene.run.t_end);
+  Progress progress(opt.quiet || !scene.output.progress, scene.run.t_end);
 
   auto write_snapshot = [&](const std::string& name, double t) {
     const auto t0 = Clock::now();

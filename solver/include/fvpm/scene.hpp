@@ -62,6 +62,15 @@ struct Scene {
     bool operator==(const Drop&) const = default;
   } drop;
 
+  // Start from an earlier run's final.csv instead of a lattice, optionally deformed (paper eq. 21).
+  struct Initial {
+    std::string from;               // path of a final.csv; empty: the [drop] lattice
+    std::string deform = "none";    // none | ellipse
+    double e = 0.55;                // eq. (21) parameter, phi = e pi, in (0, 1)
+    bool zero_velocity = true;      // start at rest
+    bool operator==(const Initial&) const = default;
+  } initial;
+
   struct Gravity {
     double g_x = 0, g_y = 0;  // [m/s^2]
     bool operator==(const Gravity&) const = default;

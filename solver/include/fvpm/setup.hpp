@@ -13,6 +13,14 @@ ParticleState make_drop_lattice(const Scene& scene);
 // Sets m = rho0 V_i and zero momentum.
 void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0);
 
+// The scene's initial state: the drop lattice at rest, or an earlier run's final.csv
+// ([initial] from), with the optional deformation map applied about the mass centroid.
+ParticleState make_initial_state(const Scene& scene, const Solids& solids);
+
+// Paper eq. (21): x' = sqrt(2/sin phi) sin(phi/2) x, y' = sqrt(2/sin phi) cos(phi/2) y, phi = e pi,
+// about (cx, cy). Area preserving (Jacobian 1); aspect ratio tan(phi/2).
+void apply_ellipse_map(ParticleState& s, double e, double cx, double cy);
+
 // Lattice spacing of the scene's drop [m].
 double lattice_spacing(const Scene& scene);
 
