@@ -44,18 +44,24 @@ file(GLOB FVPM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/app/*.cp
 add_executable(fvpm ${FVPM_APP_SOURCES})
 target_link_libraries(fvpm PRIVATE fvpm_core CLI11::CLI11)
 
-# --- verification harness and cases (one executable, cases self-register) ---
-file(GLOB FVPM_VERIFY_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/verification/harness/*.cpp ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
-add_executable(fvpm_verify ${FVPM_VERIFY_SOURCES})
-target_include_directories(fvpm_verify PRIVATE ${CMAKE_SOURCE_DIR}/verification)
-target_link_libraries(fvpm_verify PRIVATE fvpm_core GSL::gsl CLI11::CLI11)
+# --- verification harness (fits, reference computations, gates) and cases ---
+# The harness minus its main is a library, so unit tests can check its fits too; the cases
+# self-register through static objects and therefore live in the executable itself.
+file(GLOB FVPM_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/harness/*.cpp)
+list(FILTER FVPM_HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(fvpm_harness STATIC ${FVPM_HARNESS_SOURCES})
+target_include_directories(fvpm_harness PUBLIC ${CMAKE_SOURCE_DIR}/verification)
+target_link_libraries(fvpm_harness PUBLIC fvpm_core GSL::gsl)
+target_compile_definitions(fvpm_harness PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
+add_executable(fvpm_verify ${CMAKE_SOURCE_DIR}/verification/harness/main.cpp ${FVPM_CASE_SOURCES})
+target_link_libraries(fvpm_verify PRIVATE fvpm_harness CLI11::CLI11)
 target_compile_definitions(fvpm_verify PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --- unit tests ---
 file(GLOB FVPM_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/unit/*.cpp)
 add_executable(fvpm_unit ${FVPM_UNIT_SOURCES})
-target_link_libraries(fvpm_unit PRIVATE fvpm_core GSL::gsl Catch2::Catch2)
+target_link_libraries(fvpm_unit PRIVATE fvpm_harness Catch2::Catch2)
 target_compile_definitions(fvpm_unit PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --- benchmarks (not part of the tests) ---
