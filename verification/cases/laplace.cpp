@@ -126,9 +126,10 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   const std::vector<int> sweep_res = quick ? std::vector<int>{8, 12, 16} : std::vector<int>{10, 15, 20, 25, 35, 50};
   const std::vector<double> ohs = quick ? std::vector<double>{0.0166} : std::vector<double>{0.0, 0.00166, 0.0166, 0.166};
   const int res_main = quick ? 10 : 25;
-  // End times t* for the KE floor: the strongly viscous drop creeps to rest more slowly (measured
-  // KE* decay ~ exp(-1.3 t*) at Oh = 0.166 against ~ exp(-3.6 t*) at Oh = 0.0166).
-  auto t_floor = [&](double Oh) { return quick ? 8.0 : (Oh >= 0.1 ? 20.0 : 10.0); };
+  // End times (in the nominal tau of L / sqrt(pi)) for the KE floor, from measured decays: KE*
+  // falls as ~exp(-3.6 t*) at Oh = 0.0166 and for the inviscid drop, but the strongly viscous drop
+  // creeps to rest: ~exp(-0.59 t*) at Oh = 0.166, L/dx = 25 (KE* 1.1e-12 at t* = 18.7).
+  auto t_floor = [&](double Oh) { return quick ? 8.0 : (Oh >= 0.1 ? 32.0 : 10.0); };
   const double t_sweep = quick ? 3.0 : 5.0;
 
   std::vector<DropRun> oh_runs, coarse_runs, sweep;
