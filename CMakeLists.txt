@@ -73,5 +73,6 @@ endif()
 
 enable_testing()
 add_test(NAME unit COMMAND fvpm_unit)
+add_test(NAME cli COMMAND bash ${CMAKE_SOURCE_DIR}/verification/cli/cli_tests.sh $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR})
 add_test(NAME verify_quick COMMAND fvpm_verify --tier quick --out ${CMAKE_BINARY_DIR}/verification-quick)
 set_tests_properties(verify_quick PROPERTIES TIMEOUT 1200)
