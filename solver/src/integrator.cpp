@@ -12,20 +12,19 @@ double now() {
 }
 
 // out = a * y0 + b * (y + dt * r), element-wise over the evolving fields (R is constant).
+// One parallel region for all fields: a region's fork/join costs more than this loop's work.
 void combine(ParticleState& out, double a, const ParticleState& y0, double b, const ParticleState& y,
              double dt, const Rates& r) {
   const int n = y.size();
-  auto lin = [&](std::vector<double>& o, const std::vector<double>& u0, const std::vector<double>& u,
-                 const std::vector<double>& du) {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i) o[i] = a * u0[i] + b * (u[i] + dt * du[i]);
-  };
-  lin(out.x, y0.x, y.x, r.x);
-  lin(out.y, y0.y, y.y, r.y);
-  lin(out.m, y0.m, y.m, r.m);
-  lin(out.px, y0.px, y.px, r.px);
-  lin(out.py, y0.py, y.py, r.py);
-  lin(out.V_evolved, y0.V_evolved, y.V_evolved, r.V);
+  for (int i = 0; i < n; ++i) {
+    out.x[i] = a * y0.x[i] + b * (y.x[i] + dt * r.x[i]);
+    out.y[i] = a * y0.y[i] + b * (y.y[i] + dt * r.y[i]);
+    out.m[i] = a * y0.m[i] + b * (y.m[i] + dt * r.m[i]);
+    out.px[i] = a * y0.px[i] + b * (y.px[i] + dt * r.px[i]);
+    out.py[i] = a * y0.py[i] + b * (y.py[i] + dt * r.py[i]);
+    out.V_evolved[i] = a * y0.V_evolved[i] + b * (y.V_evolved[i] + dt * r.V[i]);
+  }
 }
 
 }  // namespace
