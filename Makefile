@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify report bench clean
+.PHONY: all deps configure build test verify report bench fuzz clean
 
 all: build
 
@@ -33,6 +33,11 @@ bench: build
 	@mkdir -p $(BUILD)/bench
 	@$(BUILD)/fvpm_bench --benchmark_out=$(BUILD)/bench/bench.json --benchmark_out_format=json \
 	   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+# libFuzzer on the scene parser and the CSV readers (clang; not part of the tests).
+FUZZ_SECONDS ?= 60
+fuzz:
+	@bash verification/fuzz/run-fuzz $(CURDIR) $(BUILD) $(FUZZ_SECONDS)
 
 clean:
 	@rm -rf $(BUILD)

@@ -124,15 +124,21 @@ if (n_eps > 0) {
   array EPS_MEAN[n_eps]
   array EPS_SPREAD[n_eps]
   dev_max = 0
+  dev_min = 1e300
   do for [k = 1:n_eps] {
     stats eps_file(word(eps_vals, k)) using 2 nooutput
     EPS_MEAN[k] = STATS_mean
-    stats eps_file(word(eps_vals, k)) using (abs($2 - EPS_MEAN[k])) nooutput
-    EPS_SPREAD[k] = STATS_max
-    dev_max = STATS_max > dev_max ? STATS_max : dev_max
+    undefine STATS_*
+    stats eps_file(word(eps_vals, k)) using (abs($2 - EPS_MEAN[k]) > 0 ? abs($2 - EPS_MEAN[k]) : NaN) nooutput
+    if (exists("STATS_max")) {
+      EPS_SPREAD[k] = STATS_max
+      dev_max = STATS_max > dev_max ? STATS_max : dev_max
+      dev_min = STATS_min < dev_min ? STATS_min : dev_min
+    }
   }
-  # Deviations span a few decades below their maximum; exact zeros are not drawn on the log axis.
-  dev_lo = dev_max > 0 ? 10**floor(log10(dev_max) - 3) : 1e-16
+  # Exact zeros are not drawn on the log axis; at most 8 decades below the largest deviation.
+  dev_min = dev_min > dev_max * 1e-8 ? dev_min : dev_max * 1e-8
+  dev_lo = dev_max > 0 ? 10**floor(log10(dev_min) - 0.3) : 1e-16
   dev_hi = 10**ceil(log10(GATE_SPREAD > dev_max ? GATE_SPREAD : dev_max) + 1.5)
   fig = 'eps_r'
   do for [ext in FIG_FORMATS] {
@@ -291,7 +297,8 @@ if (file_ok(dat('convergence.dat'))) {
     set samples 50
     fit_line(h) = exp(fit_icpt) * h**fit_slope
     plot (has_fit ? fit_line(x) : NaN) with lines lt 2 \
-             title (has_fit ? sprintf('least-squares fit: slope %.3f ± %.1g (gate: ≥ 0.8)', fit_slope, fit_err) : ''), \
+             title (has_fit ? sprintf('fit: |ε_p| = %.3g (Δx/L)^{%.3f ± %.1g}', exp(fit_icpt), fit_slope, fit_err) : ''), \
+         e_fine * (x / h_min)**0.8 with lines ls GATE lw 2 title 'gate: fitted slope ≥ 0.8 (slope-0.8 line, finest point)', \
          e_fine * x / h_min with lines ls REF title 'slope 1 (reference, through the finest point)', \
          f_conv using 1:($3 >= 0 ? $2 : NaN) with points lt 1 pt 7 ps psz(1.8) title 'FVPM, ε_p > 0', \
          f_conv using 1:($3 < 0 ? $2 : NaN) with points lt 1 pt 6 ps psz(1.8) title (any_negative ? 'FVPM, ε_p < 0' : ''), \
@@ -313,17 +320,23 @@ do for [ke in "ke_main ke_coarse"] {
     stats f_ke using 1 nooutput
     n_ke = STATS_blocks
     t_last = STATS_max
-    stats f_ke using 4 nooutput
-    mach_max = STATS_max
+    stats f_ke using 1:4 nooutput
+    mach_max = STATS_max_y
+    mach_t = STATS_pos_max_y
+    # The first steps of the square carry a start-up transient; the paper's M_max is the settled one.
+    stats f_ke using ($1 > 1 ? $4 : NaN) nooutput
+    mach_late = STATS_max
     # Which KE gates apply: 1e-10 for Oh = 0 and 0.00166, 1e-14 for Oh = 0.0166 and 0.166.
     gate10 = strstrt(' '.ke_names.' ', ' Oh=0 ') > 0 || strstrt(' '.ke_names.' ', ' Oh=0.00166 ') > 0
     gate14 = strstrt(' '.ke_names.' ', ' Oh=0.0166 ') > 0 || strstrt(' '.ke_names.' ', ' Oh=0.166 ') > 0
     ldx_ke = (ke eq 'ke_coarse') ? 10 : ldx_main
+    # The KE gates apply at the main resolution; at L/dx = 10 the same levels are drawn for comparison.
+    gate_word = (ke eq 'ke_coarse') ? 'level' : 'gate'
     fig = ke
     do for [ext in FIG_FORMATS] {
       reset
       load 'begin_fig.gp'
-      set title sprintf('Kinetic-energy decay, L/Δx = %d, M_{max} = %.3f', ldx_ke, mach_max)
+      set title sprintf("Kinetic-energy decay, L/Δx = %d\n{/=10 M_{max} = %.3f at t^* = %.2g (start-up), %.3f after t^* = 1}", ldx_ke, mach_max, mach_t, mach_late)
       set xlabel 't^* = t/τ [-]'
       set ylabel 'KE^* = KE / (4 L σ) [-]'
       set logscale y
@@ -334,10 +347,11 @@ do for [ke in "ke_main ke_coarse"] {
       set mytics 10
       set rmargin at screen 0.665
       set key at screen 0.675, graph 1 left top Left reverse font ',10' samplen 2.5 nobox
+      if (ke eq 'ke_coarse') { set label 1 '{/=10 (levels of the L/Δx = 25 gates)}' at screen 0.69, graph 0.64 left }
       plot for [k = 0:n_ke - 1] f_ke index k using 1:($2 > 0 ? $2 : NaN) with lines \
                lt oh_lt(name_value(word(ke_names, k + 1))) title sprintf('Oh = %s', name_value(word(ke_names, k + 1))), \
-           (gate10 ? 1e-10 : NaN) with lines ls GATE lw 2.5 title (gate10 ? 'gate 10^{-10}, Oh ≤ 0.00166' : ''), \
-           (gate14 ? 1e-14 : NaN) with lines ls GATE lw 2.5 dt 4 title (gate14 ? 'gate 10^{-14}, Oh ≥ 0.0166' : '')
+           (gate10 ? 1e-10 : NaN) with lines ls GATE lw 2.5 title (gate10 ? gate_word.' 10^{-10}, Oh ≤ 0.00166' : ''), \
+           (gate14 ? 1e-14 : NaN) with lines ls GATE lw 2.5 dt 4 title (gate14 ? gate_word.' 10^{-14}, Oh ≥ 0.0166' : '')
       load 'end_fig.gp'
     }
   }
@@ -360,9 +374,9 @@ if (n_vel > 0) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set multiplot title sprintf("Steady velocity field at the end, L/Δx = %d\n{/=10 arrows scaled by the panel maximum (longest = 1.2 Δx); |u| in units of √(σ/ρL), u^* = |u| / (σ/μ)}", ldx_main) font ',13'
+    set multiplot title sprintf("Steady velocity field at the end, L/Δx = %d\n{/=10 arrows centred on the particles, longest = 1.2 Δx per panel; |u| in units of √(σ/ρL); u^* = |u| μ/σ}", ldx_main) font ',13'
     n_panels = n_vel
-    g_rows = 1; g_cols = n_vel; g_left = 0.115; g_right = 0.98; g_bottom = 0.12; g_top = 0.80; g_gx = 0.10; g_gy = 0
+    g_rows = 1; g_cols = n_vel; g_left = 0.115; g_right = 0.98; g_bottom = 0.12; g_top = 0.74; g_gx = 0.10; g_gy = 0
     eval GRID_INIT
     set xrange [-0.65:0.65]
     set yrange [-0.65:0.65]
@@ -377,8 +391,8 @@ if (n_vel > 0) {
       s = 1.2 * VEL_H[k + 1] / VEL_MAX[k + 1]
       # u* = |u| mu / sigma = Oh |u| with rho = sigma = L = 1 (laplace.toml).
       set title sprintf("Oh = %s\n|u|_{max} = %.2e,  u^*_{max} = %.2e", v, VEL_MAX[k + 1], VEL_MAX[k + 1] * v) font ',11' offset 0, -0.5
-      plot vel_file(v) using 1:2 with points pt 7 ps psz(0.35) lc rgb '#bbbbbb' notitle, \
-           vel_file(v) using 1:2:($3 * s):($4 * s) with vectors head filled size screen 0.006, 22 lw 1 lt 1 notitle
+      plot vel_file(v) using 1:2 with points pt 7 ps psz(0.4) lc rgb '#999999' notitle, \
+           vel_file(v) using ($1 - 0.5 * $3 * s):($2 - 0.5 * $4 * s):($3 * s):($4 * s) with vectors head filled size screen 0.006, 22 lw 1 lt 1 notitle
     }
     unset multiplot
     load 'end_fig.gp'
@@ -409,6 +423,8 @@ if (file_ok(dat('cost.dat'))) {
     set xlabel 'wall time [s]' offset 0, 0.4
     set xrange [w_lo:w_hi]
     set format x '%g'
+    # Less than two decades of wall time: 1-2-5 tics, else one per decade.
+    if (w_hi / w_lo < 100) { set xtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 1e4, 2e4, 5e4) }
     unset key
     set bmargin at screen 0.13
     set tmargin at screen 0.80

@@ -139,7 +139,9 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   if (!quick)
     for (double Oh : ohs) coarse_runs.push_back(run_drop(ctx, 10, Oh, t_floor(Oh)));
   for (int n : sweep_res) {
-    if (!quick && n == res_main) { sweep.push_back(oh_runs[2]); continue; }  // Oh = 0.0166, L/dx = 25
+    // The Oh sweeps already ran Oh = 0.0166 at L/dx = 25 and 10 (longer): reuse them.
+    if (!quick && n == res_main) { sweep.push_back(oh_runs[2]); continue; }
+    if (!quick && n == 10) { sweep.push_back(coarse_runs[2]); continue; }
     sweep.push_back(run_drop(ctx, n, 0.0166, t_sweep));
   }
 
