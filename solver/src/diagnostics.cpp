@@ -1,12 +1,14 @@
 #include "fvpm/diagnostics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace fvpm {
 
 // Serial sums in particle order: the same numbers for any thread count.
-Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsConfig& cfg) {
+Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsConfig& cfg,
+                     const DiagnoseOptions& opt) {
   Diagnostics d;
   const int n = s.size();
   const auto& P = w.prim;
@@ -41,6 +43,15 @@ Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsCo
   }
   d.K_star = d.n_free_surface > 0 ? ksum / (d.n_free_surface * d.R_drop) : 0.0;
   d.D_moment = (Ixx + Iyy) > 0 ? (Ixx - Iyy) / (Ixx + Iyy) : 0.0;
+  if (opt.solids && !opt.solids->empty()) {
+    d.min_wall_distance = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < opt.solids->count(); ++b)
+      for (int i = 0; i < n; ++i)
+        d.min_wall_distance = std::min(d.min_wall_distance, fluid_distance(*opt.solids, b, Vec2(s.x[i], s.y[i])));
+    if (opt.contact_wall >= 0)
+      d.contact = measure_contact_angle(s.x, s.y, s.R, w.geo.V, w.geo, *opt.solids, opt.contact_wall, w.st.contacts,
+                                        opt.exclusion);
+  }
   return d;
 }
 

@@ -8,6 +8,9 @@
 #include "fvpm/surface_tension.hpp"
 #include "fvpm/timestep.hpp"
 #include "fvpm/viscous.hpp"
+#include "fvpm/walls.hpp"
+
+#include <fmt/format.h>
 
 namespace fvpm {
 namespace {
@@ -32,9 +35,22 @@ const char* to_string(DtLimiter l) {
   return "?";
 }
 
-Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
-  if (!solids_.empty())
-    throw std::invalid_argument("the flow solver has no wall or body fluxes yet: remove [[wall]] from the scene");
+SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, double distance_)
+    : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached solid {} (signed distance {:.3g} m): "
+                                     "a particle centre may not cross a wall",
+                                     particle_, x_.x(), x_.y(), solid_, distance_)),
+      particle(particle_), solid(solid_), x(x_), distance(distance_) {}
+
+// Walls and discs are fixed here (prescribed surface velocity, no rigid-body dynamics yet).
+Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {}
+
+void Physics::check_centres(const ParticleState& s) const {
+  for (int b = 0; b < solids_.count(); ++b)
+    for (int i = 0; i < s.size(); ++i) {
+      const Vec2 xi(s.x[i], s.y[i]);
+      const double d = fluid_distance(solids_, b, xi);
+      if (!(d > 0.0)) throw SolidCrossingError(i, b, xi, d);
+    }
 }
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
@@ -61,6 +77,7 @@ void Physics::prepare(const ParticleState& s, StageWork& w, PhaseTimers& t) cons
   double t0 = now();
   update_neighbours(s, w);
   double t1 = now();
+  if (!solids_.empty()) check_centres(s);
   compute_geometry(s.x, s.y, s.R, solids_, w.nbr, w.geo);
   w.prim.compute(s, w.geo, cfg_.eos);
   double t2 = now();
@@ -72,16 +89,25 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
   const int n = s.size();
   r.resize(n);
   double t0 = now();
+  // Transport velocity: Lagrangian x_dot = u, except the wall-approach correction near solids.
+  const std::vector<double>* tx = &w.prim.u;
+  const std::vector<double>* ty = &w.prim.v;
+  if (!solids_.empty()) {
+    wall_transport(s, w);
+    tx = &w.xdot;
+    ty = &w.ydot;
+  }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {  // Lagrangian transport: x_dot = u
-    r.x[i] = w.prim.u[i];
-    r.y[i] = w.prim.v[i];
+  for (int i = 0; i < n; ++i) {
+    r.x[i] = (*tx)[i];
+    r.y[i] = (*ty)[i];
     r.m[i] = 0.0;
     r.px[i] = cfg_.gravity() ? s.m[i] * cfg_.g.x() : 0.0;
     r.py[i] = cfg_.gravity() ? s.m[i] * cfg_.g.y() : 0.0;
   }
-  add_inviscid(s, w, r);
+  add_inviscid(s, w, *tx, *ty, r);
   if (cfg_.viscous()) add_viscous(s, w, r);
+  if (!solids_.empty()) add_walls(s, w, *tx, *ty, r);
   double t1 = now();
   if (cfg_.cohesion()) add_surface_tension(s, w, r);
   double t2 = now();
@@ -89,33 +115,57 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
   t.surface_tension += t2 - t1;
 }
 
+// Transport velocity near solids (walls.hpp wall_approach_correction), summed over the faces of i.
+void Physics::wall_transport(const ParticleState& s, StageWork& w) const {
+  const auto& P = w.prim;
+  const auto& G = w.geo;
+  const int n = s.size();
+  w.xdot.resize(n);
+  w.ydot.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    const Vec2 ui(P.u[i], P.v[i]);
+    Vec2 x_dot = ui;
+    const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
+    for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
+      const SolidFace& face = G.solid_faces[q];
+      x_dot += wall_approach_correction(ui, solid_velocity(solids_, face.solid),
+                                        solid_normal_at(solids_, face.solid, face.foot), face.distance, layer);
+    }
+    w.xdot[i] = x_dot.x();
+    w.ydot[i] = x_dot.y();
+  }
+}
+
 // Interparticle AUSM+-up fluxes (method.md 2.3, 5). The flux is solved in the frame of the mean
 // transport velocity of the pair; the rest of the moving-interface term,
 // Delta = (gamma_ij x_j - gamma_ji x_i) - beta_ij (x_i + x_j)/2 = (gamma_ij + gamma_ji)(x_j - x_i)/2,
 // is carried by the upwind state (method.md 5.4). Both pieces are antisymmetric in (i, j).
-void Physics::add_inviscid(const ParticleState& s, const StageWork& w, Rates& r) const {
+// tx, ty: transport velocities x_dot (the fluid velocity u, or u corrected near walls).
+void Physics::add_inviscid(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+                           const std::vector<double>& ty, Rates& r) const {
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
-    const Vec2 ui(P.u[i], P.v[i]);
+    const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
     const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
     double dm = 0, dpx = 0, dpy = 0, dV = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
       const int j = w.nbr.index[q];
-      const Vec2 uj(P.u[j], P.v[j]);
+      const Vec2 uj(P.u[j], P.v[j]), xj_dot(tx[j], ty[j]);
       const double A = G.beta[q].norm();
       if (A > min_face_over_R * s.R[i]) {
         const Vec2 nij = G.beta[q] / A;
         const FaceState Rj{P.rho[j], uj, P.p[j], P.c[j]};
-        const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (ui + uj).dot(nij), cfg_.ausm);
+        const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + xj_dot).dot(nij), cfg_.ausm);
         dm -= A * f.mass;
         dpx -= A * f.momentum.x();
         dpy -= A * f.momentum.y();
       }
-      dV += G.gamma_ij[q].dot(uj - ui);  // corrected eq. (11), Galilean form (method.md 2.4)
-      const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(uj - ui);
+      dV += G.gamma_ij[q].dot(xj_dot - xi_dot);  // corrected eq. (11), Galilean form (method.md 2.4)
+      const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(xj_dot - xi_dot);
       const int up = delta > 0.0 ? j : i;  // i gains volume from j: it takes j's material
       dm += P.rho[up] * delta;
       dpx += P.rho[up] * P.u[up] * delta;
@@ -142,6 +192,18 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
       if (!supports_overlap(s.x[j] - s.x[i], s.y[j] - s.y[i], s.R[i], s.R[j])) continue;  // skin pair
       lsq.add(Vec2(s.x[j] - s.x[i], s.y[j] - s.y[i]), Vec2(P.u[j] - P.u[i], P.v[j] - P.v[i]));
     }
+    // No-slip ghost point (method.md 6): the wall foot point with the wall velocity, placed no
+    // closer than the wall-distance floor of the shear stress (method.md 4.1), so a centre that
+    // comes very near a wall cannot make the gradient (and the explicit viscous step) blow up.
+    if (!solids_.empty())
+      for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f) {
+        const SolidFace& face = w.geo.solid_faces[f];
+        const Vec2 ub = solid_velocity(solids_, face.solid);
+        const Vec2 xi(s.x[i], s.y[i]);
+        const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
+        const Vec2 r = face.distance >= floor ? Vec2(face.foot - xi) : Vec2((face.foot - xi) * (floor / face.distance));
+        lsq.add(r, Vec2(ub.x() - P.u[i], ub.y() - P.v[i]));
+      }
     w.grad[i] = lsq.solve();
   }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
@@ -158,11 +220,46 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
   }
 }
 
+// Wall terms (method.md 2.3, 4.1), per solid face (i, b): pressure -p_b beta_ib from AUSM+-up
+// against the mirror state, no mass flux (impermeable), the no-slip shear force when viscous, and
+// the wall term beta_ib . (u_b - u_i) of the corrected volume equation (method.md 2.4). Each
+// particle writes only its own rates.
+void Physics::add_walls(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+                        const std::vector<double>& ty, Rates& r) const {
+  const auto& P = w.prim;
+  const auto& G = w.geo;
+  const int n = s.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    const int f0 = G.solid_face_offset[i], f1 = G.solid_face_offset[i + 1];
+    if (f0 == f1) continue;
+    const Vec2 ui(P.u[i], P.v[i]);
+    const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
+    Vec2 f(0, 0);
+    double dV = 0;
+    for (int q = f0; q < f1; ++q) {
+      const SolidFace& face = G.solid_faces[q];
+      const double A = face.beta.norm();
+      if (!(A > min_face_over_R * s.R[i])) continue;
+      const Vec2 ub = solid_velocity(solids_, face.solid);
+      f += wall_pressure_force(Li, face.beta, ub, cfg_.ausm);
+      if (cfg_.viscous()) {
+        const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
+        f += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, cfg_.mu);
+      }
+      dV += face.beta.dot(ub - Vec2(tx[i], ty[i]));
+    }
+    r.px[i] += f.x();
+    r.py[i] += f.y();
+    r.V[i] += dV;
+  }
+}
+
 void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const {
   const int n = s.size();
   w.fst_x.assign(n, 0.0);
   w.fst_y.assign(n, 0.0);
-  add_cohesion(s.x, s.y, s.R, w.geo, cfg_.sigma, w.fst_x, w.fst_y);
+  fvpm::add_surface_tension(s.x, s.y, s.R, w.geo, solids_, cfg_.sigma, w.st, w.fst_x, w.fst_y);
   for (int i = 0; i < n; ++i) {
     r.px[i] += w.fst_x[i];
     r.py[i] += w.fst_y[i];
@@ -177,6 +274,9 @@ double Physics::stable_dt(const ParticleState& s, const StageWork& w, DtLimiter&
   for (int i = 0; i < n; ++i) {
     double area = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) area += w.geo.beta[q].norm();
+    if (!solids_.empty())
+      for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f)
+        area += w.geo.solid_faces[f].beta.norm();
     const double speed = w.prim.c[i] + std::hypot(w.prim.u[i], w.prim.v[i]);
     if (area > 0) dt_a = std::min(dt_a, cfg_.cfl * w.geo.V[i] / (area * speed));
     h_min = std::min(h_min, std::sqrt(w.geo.V[i]));

@@ -76,6 +76,7 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"drop.centre_y", FVPM_FIELD(Scene, drop.centre_y), any(), "m", "drop centre, y"},
       {"drop.jitter", FVPM_FIELD(Scene, drop.jitter), closed(0, 0.45), "", "random lattice displacement per coordinate, fraction of dx"},
       {"drop.seed", FVPM_FIELD(Scene, drop.seed), any(), "", "random seed of the jitter"},
+      {"drop.on_wall", FVPM_FIELD(Scene, drop.on_wall), ge(-1), "", "index of the [[wall]] the drop rests on (lattice at (k+1/2) dx from it, base centred below drop.centre); -1 = free drop"},
       {"initial.from", FVPM_FIELD(Scene, initial.from), any(), "", "final.csv of an earlier run to start from; empty = the drop lattice"},
       {"initial.deform", FVPM_FIELD(Scene, initial.deform), one_of({"none", "ellipse"}), "", "map applied about the centroid: none | ellipse (paper eq. 21)"},
       {"initial.e", FVPM_FIELD(Scene, initial.e), open(0, 1), "", "ellipse map parameter e, phi = e pi (paper eq. 21)"},
@@ -530,6 +531,10 @@ void validate_scene(const Scene& scene) {
       fail(source, fmt::format("{}.{}.normal", wall_section, k),
            fmt::format("({}, {})", shortest(w.normal_x), shortest(w.normal_y)), "must be non-zero", "");
   }
+  // A drop on a wall needs that wall.
+  if (s.drop.on_wall >= static_cast<int>(s.walls.size()))
+    fail(source, "drop.on_wall", std::to_string(s.drop.on_wall),
+         fmt::format("must name a [[wall]] (index 0..{}) or be -1", static_cast<int>(s.walls.size()) - 1), "");
   // Every point must lie inside some support circle, or the fluid has holes that the geometry
   // reports as free surface. A square lattice needs R > dx/sqrt2; displacing every particle by up
   // to jitter*dx per coordinate moves the worst point away by up to sqrt2*jitter*dx more.

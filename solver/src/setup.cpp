@@ -21,17 +21,42 @@ ParticleState make_drop_lattice(const Scene& scene) {
   // Explicit uniform in [-1, 1): std distributions are implementation-defined.
   auto uniform = [&] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
   ParticleState s;
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) {
-      double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * L;
-      if (circle && px * px + py * py > 0.25 * L * L) continue;
-      if (scene.drop.jitter > 0) {
-        px += scene.drop.jitter * dx * uniform();
-        py += scene.drop.jitter * dx * uniform();
+  if (scene.drop.on_wall >= 0) {
+    // Drop resting on a wall, laid in the wall frame: normal N into the fluid, tangent T = (N_y, -N_x)
+    // (T = +x for a floor). Offsets from the base centre are (a + 1/2 - n/2) dx along T, exact
+    // mirror images of each other, and (b + 1/2) dx along N, so a lattice centred at x = 0 on a
+    // floor is bit-for-bit symmetric about x = 0.
+    if (scene.drop.on_wall >= static_cast<int>(scene.walls.size()))
+      throw std::invalid_argument("drop.on_wall = " + std::to_string(scene.drop.on_wall) + " names no [[wall]]");
+    const auto& w = scene.walls[scene.drop.on_wall];
+    const Vec2 N = Vec2(w.normal_x, w.normal_y).normalized(), T(N.y(), -N.x()), P0(w.point_x, w.point_y);
+    const Vec2 c(scene.drop.centre_x, scene.drop.centre_y);
+    const Vec2 base = c - (c - P0).dot(N) * N;  // foot of the centre on the wall
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        double t = (a + 0.5 - 0.5 * n) * dx, h = (b + 0.5) * dx;
+        if (circle && t * t + (h - 0.5 * L) * (h - 0.5 * L) > 0.25 * L * L) continue;
+        if (scene.drop.jitter > 0) {  // jitter <= 0.45 dx keeps every centre above the wall
+          t += scene.drop.jitter * dx * uniform();
+          h += scene.drop.jitter * dx * uniform();
+        }
+        const Vec2 p = base + t * T + h * N;
+        s.x.push_back(p.x());
+        s.y.push_back(p.y());
       }
-      s.x.push_back(px + scene.drop.centre_x);
-      s.y.push_back(py + scene.drop.centre_y);
-    }
+  } else {
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * L;
+        if (circle && px * px + py * py > 0.25 * L * L) continue;
+        if (scene.drop.jitter > 0) {
+          px += scene.drop.jitter * dx * uniform();
+          py += scene.drop.jitter * dx * uniform();
+        }
+        s.x.push_back(px + scene.drop.centre_x);
+        s.y.push_back(py + scene.drop.centre_y);
+      }
+  }
   const int N = static_cast<int>(s.x.size());
   s.R.assign(N, scene.kernel.R_over_dx * dx);
   s.m.assign(N, 0.0);

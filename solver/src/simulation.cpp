@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -35,9 +36,12 @@ Solids scene_solids(const Scene& scene) {
   return s;
 }
 
-// Energy scale of KE*: sigma times the initial perimeter (paper: 4 L sigma for the square).
+// Energy scale of KE*: sigma times the initial free perimeter (paper: 4 L sigma for the square,
+// 3 L sigma for the square resting on a wall, Fig. 15).
 double surface_energy_scale(const Scene& scene) {
-  const double perimeter = scene.drop.shape == "circle" ? std::numbers::pi * scene.drop.L : 4.0 * scene.drop.L;
+  const bool on_wall = scene.drop.on_wall >= 0;
+  const double perimeter = scene.drop.shape == "circle" ? std::numbers::pi * scene.drop.L
+                                                        : (on_wall ? 3.0 : 4.0) * scene.drop.L;
   return scene.fluid.sigma * perimeter;
 }
 
@@ -63,7 +67,12 @@ std::string snapshot_vtp(const ParticleState& s, const StageWork& w) {
                     {{"velocity", {&w.prim.u, &w.prim.v}}}, VtkEncoding::base64);
 }
 
-CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance) {
+// Contact-angle columns, written when the drop rests on a wall (drop.on_wall >= 0).
+constexpr const char* contact_columns[] = {"theta", "theta_hb", "theta_area", "theta_d", "base_width",
+                                           "base_mid", "cap_height", "R_c", "fit_rms", "min_wall_distance"};
+
+CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance,
+                       bool contact) {
   CsvTable t({"t", "t_star", "dt"});
   t.column("dt_limiter", CsvTable::Kind::integer);
   for (const char* c : {"KE", "KE_star", "max_speed", "Mach_max", "u_star", "R", "eps_p", "p_spread"}) t.column(c);
@@ -71,13 +80,29 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
   for (const char* c : {"centroid_x", "centroid_y", "momentum_x", "momentum_y", "angular_momentum", "mass",
                         "K_star", "D_moment", "V_drift", "wall_time"})
     t.column(c);
+  if (contact)
+    for (const char* c : contact_columns) t.column(c);
   for (const auto& p : provenance) t.comment(p);
   t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
+  if (contact)
+    t.comment("contact angle through the liquid [deg] (method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
+              "theta_area from sum V_i = R_c^2 (theta - sin theta cos theta), theta_d paper Fig. 3 at the contact "
+              "points; base_width, base_mid (along the wall tangent), cap_height, R_c, fit_rms, min_wall_distance [m]");
   for (const HistoryRow& h : rows) {
     const Diagnostics& d = h.d;
-    t.row({h.t, h.t_star, h.dt, double(static_cast<int>(h.limiter)), d.KE, h.KE_star, d.max_speed, d.Mach_max,
-           h.u_star, d.R_drop, d.eps_p, d.p_spread, double(d.n_free_surface), d.centroid.x(), d.centroid.y(),
-           d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass, d.K_star, d.D_moment, d.V_drift, h.wall});
+    std::vector<double> v{h.t, h.t_star, h.dt, double(static_cast<int>(h.limiter)), d.KE, h.KE_star, d.max_speed,
+                          d.Mach_max, h.u_star, d.R_drop, d.eps_p, d.p_spread, double(d.n_free_surface),
+                          d.centroid.x(), d.centroid.y(), d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass,
+                          d.K_star, d.D_moment, d.V_drift, h.wall};
+    if (contact) {
+      const ContactAngle& c = d.contact;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (double x : {c.ok ? c.theta : nan, c.ok ? c.theta_hb : nan, c.ok ? c.theta_area : nan,
+                       c.ok ? c.theta_d : nan, c.ok ? c.base : nan, c.ok ? c.base_mid : nan, c.ok ? c.height : nan,
+                       c.ok ? c.R_c : nan, c.ok ? c.fit_rms : nan, d.min_wall_distance})
+        v.push_back(x);
+    }
+    t.row(v);
   }
   return t;
 }
@@ -131,6 +156,8 @@ PhysicsConfig physics_config(const Scene& scene) {
   c.sigma = scene.fluid.sigma;
   c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
   c.cfl = scene.run.cfl;
+  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // method.md 4.1
+  c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
   return c;
 }
 
@@ -151,6 +178,11 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   RunInfo info = run_info();
   info.threads = res.threads;
   const auto provenance = provenance_lines(info, scene);
+  const bool contact = scene.drop.on_wall >= 0;
+  DiagnoseOptions dopt;
+  dopt.solids = &physics.solids();
+  dopt.contact_wall = scene.drop.on_wall;
+  dopt.exclusion = 2.0 * lattice_spacing(scene);  // method.md 9.3: leave out ~2 dx next to the wall
   std::vector<std::pair<double, std::string>> snapshots;
   int next_snapshot = 0;
   std::size_t next_capture = 0;
@@ -164,7 +196,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   };
   auto write_outputs = [&]() {
     const auto t0 = Clock::now();
-    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance).str());
+    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
     write_file_atomic(opt.out_dir / "final.csv", final_table(s, w, provenance).str());
     write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(snapshots));
     res.timers.output += seconds_since(t0);
@@ -177,13 +209,24 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   if (write) write_file_atomic(opt.out_dir / "scene.toml", scene.to_toml());
   try {
     for (;;) {
-      integrator.begin_step(s, physics, w, res.timers);
+      // A centre reaching a wall stops the run with the same one-line diagnosis as an instability.
+      auto crossed = [&](const SolidCrossingError& e) {
+        return InstabilityError(fmt::format(
+            "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached solid {} "
+            "(signed distance {:.3g} m), particles may not cross walls",
+            step, t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
+      };
+      try {
+        integrator.begin_step(s, physics, w, res.timers);
+      } catch (const SolidCrossingError& e) {
+        throw crossed(e);
+      }
       check_state(s, w, step, t);
       DtLimiter lim;
       double dt = physics.stable_dt(s, w, lim);
       if (step == 0) {
         dt_first = dt;
-        const Diagnostics d0 = diagnose(s, w, cfg);
+        const Diagnostics d0 = diagnose(s, w, cfg, dopt);
         res.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
       }
       if (!(dt > 1e-6 * dt_first))
@@ -197,7 +240,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         h.t_star = res.tau > 0 ? t / res.tau : 0.0;
         h.dt = dt;
         h.limiter = lim;
-        h.d = diagnose(s, w, cfg);
+        h.d = diagnose(s, w, cfg, dopt);
         h.KE_star = h.d.KE / res.E_surface;
         h.u_star = cfg.mu > 0 ? h.d.max_speed / (cfg.sigma / cfg.mu) : 0.0;
         h.wall = seconds_since(t_start);
@@ -217,7 +260,11 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         res.stop_reason = step >= scene.run.max_steps ? "max_steps" : "t_end";
         break;
       }
-      integrator.finish_step(s, dt, physics, w, res.timers);
+      try {
+        integrator.finish_step(s, dt, physics, w, res.timers);
+      } catch (const SolidCrossingError& e) {
+        throw crossed(e);
+      }
       t += dt;
       ++step;
     }
@@ -225,7 +272,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
     if (write) {
       progress.done();
       write_snapshot("unstable.vtp", t);
-      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance).str());
+      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
     }
     throw;
   }
@@ -253,6 +300,15 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
                   {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
                   {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
                   {"V_drift", d.V_drift}};
+    if (contact && d.contact.ok) {
+      const ContactAngle& c = d.contact;
+      j["final"]["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
+                                     {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
+                                     {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
+                                     {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
+                                     {"cap_height", c.height}, {"contact_points", c.contact_points}};
+    }
+    if (!physics.solids().empty()) j["final"]["min_wall_distance"] = d.min_wall_distance;
     const PhaseTimers& tm = res.timers;
     j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
                    {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};

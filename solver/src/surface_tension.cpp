@@ -1,6 +1,9 @@
 #include "fvpm/surface_tension.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "fvpm/walls.hpp"
 
 namespace fvpm {
 
@@ -15,20 +18,70 @@ Vec2 cohesion_direction(const Vec2& x_i, double R_i, const Vec2& x_j, double R_j
   return std::sqrt(std::max(0.0, 1.0 - s * s)) * e - s * perp;
 }
 
-void add_cohesion(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
-                  const Geometry& g, double sigma, std::vector<double>& fx, std::vector<double>& fy) {
-  auto pair = [&](int i, const ArcEnd& end, const Vec2& P) {
+void add_surface_tension(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                         const Geometry& g, const Solids& solids, double sigma, SurfaceTensionWork& work,
+                         std::vector<double>& fx, std::vector<double>& fy) {
+  using Sighting = SurfaceTensionWork::Sighting;
+  auto& sv = work.sightings;
+  sv.clear();
+  work.contacts.clear();
+  // Each exposed-arc end on another particle's circle is a sighting of a vertex. The other end of
+  // the same arc tells whether the owner is a contact particle for this vertex.
+  auto sight = [&](int i, const ArcEnd& end, const Vec2& P, const ArcEnd& other, const Vec2& P_other) {
     if (!end.is_particle()) return;
     const int j = end.who;
-    const Vec2 f = 0.5 * sigma * cohesion_direction(Vec2(x[i], y[i]), R[i], Vec2(x[j], y[j]), R[j], P);
-    fx[i] += f.x(); fy[i] += f.y();
-    fx[j] -= f.x(); fy[j] -= f.y();
+    const int lo = std::min(i, j), hi = std::max(i, j);
+    const Vec2 xlo(x[lo], y[lo]), xhi(x[hi], y[hi]);
+    const int side = cross(xhi - xlo, P - xlo) >= 0.0 ? 1 : 0;
+    sv.push_back({lo, hi, side, i, other.is_solid() ? other.solid() : -1, P, P_other});
   };
-  // Serial: the arc list is O(surface) and a fixed order keeps the sums reproducible.
   for (const ExposedArc& a : g.arcs) {
-    pair(a.i, a.start, a.point_a);
-    pair(a.i, a.end, a.point_b);
+    sight(a.i, a.start, a.point_a, a.end, a.point_b);
+    sight(a.i, a.end, a.point_b, a.start, a.point_a);
   }
+  // Group the sightings of one vertex; a fixed total order keeps the sums reproducible.
+  std::sort(sv.begin(), sv.end(), [](const Sighting& a, const Sighting& b) {
+    if (a.lo != b.lo) return a.lo < b.lo;
+    if (a.hi != b.hi) return a.hi < b.hi;
+    if (a.side != b.side) return a.side < b.side;
+    return a.owner < b.owner;
+  });
+  for (std::size_t k = 0; k < sv.size();) {
+    std::size_t e = k + 1;
+    while (e < sv.size() && sv[e].lo == sv[k].lo && sv[e].hi == sv[k].hi && sv[e].side == sv[k].side) ++e;
+    const int lo = sv[k].lo, hi = sv[k].hi;
+    const Vec2 xlo(x[lo], y[lo]), xhi(x[hi], y[hi]);
+    const Vec2 F = sigma * cohesion_direction(xlo, R[lo], xhi, R[hi], sv[k].P);  // on lo, toward hi
+    Vec2 F_lo = F, F_hi = -F;
+    for (std::size_t q = k; q < e; ++q) {
+      const Sighting& s = sv[q];
+      if (s.solid < 0) continue;
+      // Contact particle: its share of this vertex becomes eq. (17).
+      const bool is_lo = s.owner == lo;
+      const Vec2 xo = is_lo ? xlo : xhi;
+      ContactPoint c;
+      c.i = s.owner;
+      c.j = is_lo ? hi : lo;
+      c.solid = s.solid;
+      c.P_f = s.P_f;
+      c.n_t = contact_tangent(s.P_f, solid_normal_at(solids, s.solid, s.P_f), solid_foot(solids, s.solid, xo));
+      c.F_c = is_lo ? F : Vec2(-F);
+      c.F = adhesion_force(c.F_c, c.n_t, sigma, solid_theta_e(solids, s.solid));
+      const double Fn = c.F_c.norm();
+      c.cos_theta_d = Fn > 0 ? c.F_c.dot(c.n_t) / Fn : 0.0;
+      (is_lo ? F_lo : F_hi) = c.F;
+      work.contacts.push_back(c);
+    }
+    fx[lo] += F_lo.x(); fy[lo] += F_lo.y();
+    fx[hi] += F_hi.x(); fy[hi] += F_hi.y();
+    k = e;
+  }
+}
+
+void add_cohesion(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                  const Geometry& g, double sigma, std::vector<double>& fx, std::vector<double>& fy) {
+  SurfaceTensionWork work;
+  add_surface_tension(x, y, R, g, Solids{}, sigma, work, fx, fy);
 }
 
 }  // namespace fvpm

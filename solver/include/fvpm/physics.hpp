@@ -2,6 +2,10 @@
 // Right-hand side of the semi-discrete FVPM system (method.md 2.3) for one Runge-Kutta stage:
 // neighbours -> exact geometry -> primitives -> the terms the scene enabled. A term that is not
 // enabled is never called and allocates nothing.
+// Solids (walls, fixed discs) add, only when present: the wall pressure and no-slip shear
+// (walls.hpp, method.md 4.1), the foot point in the velocity gradient, the wall term of the
+// volume equation, adhesion at contact points (surface_tension.hpp, eq. 17), the wall-approach
+// transport correction (walls.hpp) and a check that no centre has reached a solid.
 #include <string>
 #include <vector>
 
@@ -9,6 +13,7 @@
 #include "fvpm/geometry.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/solids.hpp"
+#include "fvpm/surface_tension.hpp"
 
 namespace fvpm {
 
@@ -19,6 +24,12 @@ struct PhysicsConfig {
   double sigma = 0.0;  // surface tension [N/m]; 0 disables cohesion
   Vec2 g{0.0, 0.0};    // gravity [m/s^2]; 0 disables it
   double cfl = 0.4;
+  // Floor of the wall distance delta_i in the no-slip shear stress mu u_t / delta_i [m]
+  // (method.md 4.1: 0.25 dx; physics_config() sets it from the scene). 0: 0.25 R_i.
+  double wall_delta_min = 0.0;
+  // Wall layer of the transport correction (walls.hpp wall_approach_correction) [m]
+  // (physics_config(): 0.5 dx, the initial lattice distance). 0: 0.5 R_i.
+  double wall_layer = 0.0;
   // Verlet skin of the neighbour list, as a fraction of the largest support radius: the list is
   // rebuilt only when some particle has moved more than half the skin. Results do not depend on it.
   double skin_over_R = 0.2;
@@ -40,7 +51,9 @@ struct StageWork {
   Geometry geo;
   Primitives prim;
   std::vector<Mat2> grad;       // velocity gradients (viscous only)
+  std::vector<double> xdot, ydot;  // transport velocity (solids only; = u elsewhere)
   std::vector<double> fst_x, fst_y;  // surface-tension forces
+  SurfaceTensionWork st;             // vertex list scratch; contact points of the last stage
 };
 
 // Time derivatives of the conserved state.
@@ -65,9 +78,14 @@ class Physics {
   double stable_dt(const ParticleState& s, const StageWork& w, DtLimiter& limiter) const;
 
  private:
-  void add_inviscid(const ParticleState& s, const StageWork& w, Rates& r) const;
+  void add_inviscid(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+                    const std::vector<double>& ty, Rates& r) const;
+  void wall_transport(const ParticleState& s, StageWork& w) const;
   void add_viscous(const ParticleState& s, StageWork& w, Rates& r) const;
   void add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const;
+  void add_walls(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+                 const std::vector<double>& ty, Rates& r) const;
+  void check_centres(const ParticleState& s) const;
   void update_neighbours(const ParticleState& s, StageWork& w) const;
   PhysicsConfig cfg_;
   Solids solids_;
@@ -76,6 +94,15 @@ class Physics {
 // Stops a run that went unstable: one line naming step, time, particle and quantity.
 struct InstabilityError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// A particle centre reached a solid (Physics::prepare checks before the geometry, which cannot
+// represent it). The run loop turns it into an InstabilityError with the step and time.
+struct SolidCrossingError : std::runtime_error {
+  SolidCrossingError(int particle, int solid, Vec2 x, double distance);
+  int particle, solid;
+  Vec2 x;           // the centre [m]
+  double distance;  // signed distance from the solid surface, <= 0 [m]
 };
 
 }  // namespace fvpm

@@ -59,6 +59,11 @@ struct Scene {
     double centre_x = 0, centre_y = 0;  // [m]
     double jitter = 0.0;           // fraction of dx, [0, 0.45]
     unsigned seed = 1;
+    // >= 0: the drop rests on wall `on_wall` (index into walls): the lattice is laid in the wall's
+    // frame, centres at (k + 1/2) dx from the wall, the base centred on the foot point of
+    // (centre_x, centre_y) on the wall (the centre's distance from the wall is not used).
+    // -1: free drop centred at (centre_x, centre_y).
+    int on_wall = -1;
     bool operator==(const Drop&) const = default;
   } drop;
 

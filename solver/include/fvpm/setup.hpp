@@ -8,6 +8,8 @@ namespace fvpm {
 
 // Centres and radii of the scene's drop: square lattice of spacing dx = L / L_over_dx,
 // centres at (k + 1/2) dx, optionally jittered (fixed seed), support radius R_over_dx * dx.
+// With drop.on_wall = b >= 0 the lattice sits on wall b: centres at (k + 1/2) dx from the wall,
+// the base centred on the foot point of (centre_x, centre_y) (scene.hpp).
 ParticleState make_drop_lattice(const Scene& scene);
 
 // Sets m = rho0 V_i and zero momentum.

@@ -1,0 +1,149 @@
+# reports/contact_angle.gp - figures of the contact_angle case: square drop on a wall relaxing to
+# its equilibrium contact angle (Moghimi & Quinlan 2018, section IV.C, Figs. 14-15; conventions:
+# reports/common.gp). Data: verification/cases/contact_angle.cpp. Gate values drawn here mirror
+# reference/contact_angle.toml: |theta - theta_e| <= 1.5 deg at L/dx = 50, 3 deg at L/dx = 25 and
+# in the sweep (L/dx = 20), 5 deg in the quick tier (L/dx = 12).
+# Blocks are named Ldx<N>_theta<deg> (shapes.dat, circles.dat, history.dat); the figure set adapts
+# to the tier (quick: Ldx12_theta60 and Ldx12_theta120; full: L/dx = 50 and 25, plus the sweep).
+
+file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
+block_names(f) = system("awk '/^# Ldx[0-9]+_theta/ { sub(/^# /, \"\"); printf \"%s \", $0 }' '".f."'")
+# "Ldx50_theta80" -> 50 and 80
+ldx_of(s) = int(s[4:strstrt(s, '_') - 1])
+theta_of(s) = real(s[strstrt(s, 'theta') + 5:])
+FS_RED = '#d00000'
+INNER_C = '#6a9fcf'
+WALL_C = '#b0b0b0'
+psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
+
+names = block_names(dat('history.dat'))
+n_runs = words(names)
+# The finest resolution present: its runs are the Fig. 14 panels.
+ldx_max = 0
+do for [k = 1:n_runs] { if (ldx_of(word(names, k)) > ldx_max) { ldx_max = ldx_of(word(names, k)) } }
+fine = ''
+do for [k = 1:n_runs] { if (ldx_of(word(names, k)) == ldx_max) { fine = fine.word(names, k).' ' } }
+gate_of(n) = (n >= 50 ? 1.5 : n >= 20 ? 3.0 : 5.0)
+
+# Measured angles per run, from summary.dat (columns: L_over_dx theta_e theta error ...).
+meas(n, th) = real(system(sprintf("awk '!/^#/ && $1 == %d && $2 == %g { print $3 }' '%s'", n, th, dat('summary.dat'))))
+hbm(n, th) = real(system(sprintf("awk '!/^#/ && $1 == %d && $2 == %g { print $5 }' '%s'", n, th, dat('summary.dat'))))
+aream(n, th) = real(system(sprintf("awk '!/^#/ && $1 == %d && $2 == %g { print $6 }' '%s'", n, th, dat('summary.dat'))))
+
+# ---------------------------------------------------------------- 1. equilibrium shapes (Fig. 14)
+# Common ranges for both panels (equal scaling, same axes): the supports' extent plus a margin.
+nf = words(fine)
+x_lo = 0; x_hi = 0; y_hi = 0
+do for [k = 1:nf] {
+  stats dat('shapes.dat') index word(fine, k) using ($1 - $4):($2 + $4) nooutput
+  x_lo = (STATS_min_x < x_lo ? STATS_min_x : x_lo); y_hi = (STATS_max_y > y_hi ? STATS_max_y : y_hi)
+  stats dat('shapes.dat') index word(fine, k) using ($1 + $4) nooutput
+  x_hi = (STATS_max > x_hi ? STATS_max : x_hi)
+}
+x_pad = 0.05 * (x_hi - x_lo)
+x_lo = x_lo - x_pad; x_hi = x_hi + x_pad
+y_lo = -0.08 * (x_hi - x_lo); y_hi = y_hi + x_pad
+ASPECT = 7.0 / 4.5
+p_w = 0.41
+p_h = p_w * (y_hi - y_lo) / (x_hi - x_lo) * ASPECT
+if (p_h > 0.56) { p_w = p_w * 0.56 / p_h; p_h = 0.56 }
+p_b = 0.19 + 0.5 * (0.56 - p_h)
+fig = 'shapes'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot title sprintf("Drops on a wall at the end of the run, L/Δx = %d, Oh = 0.1\n(thin red: supports of the free-surface particles; the circle is fitted to their outer boundary)", ldx_max) font ',11'
+  do for [k = 1:nf] {
+    b = word(fine, k)
+    th = theta_of(b)
+    x0 = 0.1 + (k - 1) * 0.46
+    set lmargin at screen x0
+    set rmargin at screen x0 + p_w
+    set bmargin at screen p_b
+    set tmargin at screen p_b + p_h
+    set title sprintf("θ_e = %g°: circle fit θ = %.2f°\n(height/base %.2f°, area %.2f°)", th, meas(ldx_max, th), hbm(ldx_max, th), aream(ldx_max, th)) font ',11'
+    set xlabel 'x/L [-]'
+    if (k == 1) { set ylabel 'y/L [-]' offset 1.5, 0 } else { unset ylabel }
+    set xrange [x_lo:x_hi]
+    set yrange [y_lo:y_hi]
+    set xtics 0.4
+    set ytics 0.2
+    if (k == 1) { set key at screen 0.5, 0.01 center bottom horizontal maxcols 4 font ',10' samplen 1.5 noopaque nobox } else { unset key }
+    set object 1 rect from graph 0, graph 0 to graph 1, first 0 fc rgb WALL_C fs solid 0.6 noborder behind
+    set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#000000' lw 2 front
+    plot dat('shapes.dat') index b using 1:($3 == 1 ? $2 : NaN):4 with circles lc rgb FS_RED lw 0.5 fs empty notitle, \
+         '' index b using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps psz(0.3) lc rgb INNER_C title 'interior particles', \
+         '' index b using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps psz(0.45) lc rgb FS_RED title 'free-surface particles', \
+         dat('circles.dat') index b using 1:2 with lines lc rgb '#000000' lw 1.5 dt 2 title 'fitted circle', \
+         NaN with lines lc rgb '#000000' lw 2 title 'wall y = 0 (solid below)'
+    unset object 1
+    unset arrow 1
+  }
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 2. kinetic energy (Fig. 15)
+fig = 'kinetic_energy'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set title 'Kinetic energy KE* = KE / (3 L σ) of the drop on the wall (Oh = 0.1)'
+  set xlabel 't* = t / τ, τ = 2π (ρ R^3/(6σ))^{1/2}, R = L/π^{1/2} (free drop of area L^2) [-]'
+  set ylabel 'KE* [-]'
+  set logscale y
+  set format y '10^{%L}'
+  set yrange [1e-14:1]
+  set key at graph 0.98, graph 0.4 right top font ',10'
+  plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:2 with lines lt k \
+         title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
+       1e-12 with lines ls GATE title 'issue 5 target 10^{-12} (not gated, reference/README.md)'
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 3. angle against time
+fig = 'angle_history'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set title 'Contact angle by circle fit during the run (dashed: prescribed θ_e)'
+  set xlabel 't* [-]'
+  set ylabel 'θ [deg]'
+  set yrange [40:160]
+  set key bottom right font ',10'
+  plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:3 with lines lt k \
+         title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
+       for [k = 1:n_runs] theta_of(word(names, k)) with lines ls REF notitle
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 4. sweep: measured vs prescribed
+if (file_ok(dat('sweep.dat'))) {
+  fig = 'sweep'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title 'Measured vs prescribed angle, L/Δx = 20, t* = 5' font ',11'
+    set xlabel 'prescribed θ_e [deg]'
+    set ylabel 'measured θ [deg]'
+    set xrange [20:160]
+    set yrange [20:160]
+    set size ratio -1
+    set lmargin at screen 0.15
+    set rmargin at screen 0.52
+    set bmargin at screen 0.17
+    set tmargin at screen 0.88
+    set key at screen 0.56, 0.6 left top Left reverse font ',10' spacing 1.2 noopaque nobox
+    # Not gated (reference/contact_angle.toml): theta_e = 30, 45 (dewetting) and 150 (not settled).
+    set label 1 'not gated' at 32, 48 center font ',9' tc rgb '#555555'
+    set label 2 'not gated' at 45, 88 center font ',9' tc rgb '#555555'
+    set label 3 'not gated' at 150, 127 center font ',9' tc rgb '#555555'
+    plot x with lines ls REF title 'θ = θ_e', \
+         x - 3 with lines ls GATE title 'gate ±3°', x + 3 with lines ls GATE notitle, \
+         dat('sweep.dat') using 1:2 with points lt 1 pt 7 ps psz(1.4) title 'circle fit (gated)', \
+         '' using 1:4 with points lt 2 pt 4 ps psz(1.2) title 'height/base, 2 atan(2h/b)', \
+         '' using 1:5 with points lt 3 pt 8 ps psz(1.2) title 'area, A = R_c^2(θ - sinθ cosθ)', \
+         '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles'
+    load 'end_fig.gp'
+  }
+}
