@@ -1,6 +1,7 @@
 #include "fvpm/physics.hpp"
 #include "fvpm/parallel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -156,7 +157,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, const std
       const int j = w.nbr.index[q];
       const Vec2 uj(P.u[j], P.v[j]), xj_dot(tx[j], ty[j]);
       const double A = G.beta[q].norm();
-      if (A > min_face_over_R * s.R[i]) {
+      if (A > min_face_over_R * std::max(s.R[i], s.R[j])) {  // the same test from both sides
         const Vec2 nij = G.beta[q] / A;
         const FaceState Rj{P.rho[j], uj, P.p[j], P.c[j]};
         const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + xj_dot).dot(nij), cfg_.ausm);
