@@ -9,6 +9,7 @@
 
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
+#include "harness/drop_data.hpp"
 #include "harness/metrics.hpp"
 #include "harness/table.hpp"
 
@@ -105,13 +106,7 @@ void write_common_data(CaseContext& ctx, const std::vector<DropRun>& sweep, cons
 
 void write_run_data(CaseContext& ctx, const DropRun& d, const std::string& name) {
   const RunResult& r = d.r;
-  Rows eps;
-  for (int i = 0; i < r.state.size(); ++i) {
-    const double rx = r.state.x[i] - r.final.centroid.x(), ry = r.state.y[i] - r.final.centroid.y();
-    eps.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - r.final.p_AN) / r.final.p_AN,
-                   double(r.geometry.free_surface[i])});
-  }
-  write_table(ctx.data_dir() / (name + "_eps_r.dat"), {"r_star", "eps_p_i", "free_surface"}, eps);
+  write_table(ctx.data_dir() / (name + "_eps_r.dat"), {"r_star", "eps_p_i", "free_surface"}, pressure_error_rows(r));
   Rows vel;
   for (int i = 0; i < r.state.size(); ++i)
     vel.push_back({r.state.x[i], r.state.y[i], r.prim.u[i], r.prim.v[i], std::hypot(r.prim.u[i], r.prim.v[i])});

@@ -41,6 +41,7 @@
 #include "fvpm/eos.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
+#include "harness/drop_data.hpp"
 #include "harness/metrics.hpp"
 #include "harness/oscillation_fit.hpp"
 #include "harness/table.hpp"
@@ -243,13 +244,7 @@ Rows history_rows(const EllipseRun& er) {
 
 void write_eps_r(CaseContext& ctx, const EllipseRun& er, const std::string& file) {
   const RunResult& r = er.r;
-  Rows rows;
-  for (int i = 0; i < r.state.size(); ++i) {
-    const double rx = r.state.x[i] - r.final.centroid.x(), ry = r.state.y[i] - r.final.centroid.y();
-    rows.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - r.final.p_AN) / r.final.p_AN,
-                    double(r.geometry.free_surface[i])});
-  }
-  write_table(ctx.data_dir() / file, {"r_star", "eps_p_i", "free_surface"}, rows,
+  write_table(ctx.data_dir() / file, {"r_star", "eps_p_i", "free_surface"}, pressure_error_rows(r),
               {fmt::format("{}: t* = {:.4g}, eps_p = {:.6g}, p_spread = {:.3g}", er.spec.tag,
                            r.t_final / er.relaxed->tau, r.final.eps_p, r.final.p_spread)});
 }

@@ -1,0 +1,17 @@
+#include "harness/drop_data.hpp"
+
+#include <cmath>
+
+namespace fvpm::verify {
+
+Rows pressure_error_rows(const RunResult& r) {
+  Rows rows;
+  for (int i = 0; i < r.state.size(); ++i) {
+    const double rx = r.state.x[i] - r.final.centroid.x(), ry = r.state.y[i] - r.final.centroid.y();
+    rows.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - r.final.p_AN) / r.final.p_AN,
+                    double(r.geometry.free_surface[i])});
+  }
+  return rows;
+}
+
+}  // namespace fvpm::verify

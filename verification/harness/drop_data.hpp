@@ -1,0 +1,12 @@
+#pragma once
+// Data rows shared by the drop cases' figures.
+#include "fvpm/simulation.hpp"
+#include "harness/table.hpp"
+
+namespace fvpm::verify {
+
+// Per particle at the end of a run: r* = |x_i - centroid| / R, eps_p_i = (p_i - p_AN) / p_AN,
+// free-surface flag (paper Figs. 5 and 13).
+Rows pressure_error_rows(const RunResult& r);
+
+}  // namespace fvpm::verify
