@@ -25,6 +25,7 @@ void combine(ParticleState& out, double a, const ParticleState& y0, double b, co
     out.py[i] = a * y0.py[i] + b * (y.py[i] + dt * r.py[i]);
     out.V_evolved[i] = a * y0.V_evolved[i] + b * (y.V_evolved[i] + dt * r.V[i]);
   }
+  for (std::size_t k = 0; k < y.body.size(); ++k) out.body[k] = a * y0.body[k] + b * (y.body[k] + dt * r.body[k]);
 }
 
 }  // namespace

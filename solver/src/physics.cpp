@@ -42,14 +42,34 @@ SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, doubl
                                      particle_, x_.x(), x_.y(), solid_, distance_)),
       particle(particle_), solid(solid_), x(x_), distance(distance_) {}
 
-// Walls and discs are fixed here (prescribed surface velocity, no rigid-body dynamics yet).
-Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {}
+// Gravity always runs about a hydrostatic state; without a datum from the caller it is at 0.
+Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
+  if (cfg_.gravity() && !cfg_.hydro.enabled()) cfg_.hydro = Hydrostatic(cfg_.eos, cfg_.g, 0.0);
+}
 
-void Physics::check_centres(const ParticleState& s) const {
-  for (int b = 0; b < solids_.count(); ++b)
+std::vector<double> initial_body_state(const Solids& solids) {
+  std::vector<double> b;
+  for (const Disc& d : solids.discs)
+    for (double v : {d.centre.x(), d.centre.y(), d.velocity.x(), d.velocity.y()}) b.push_back(v);
+  return b;
+}
+
+// The solids as this stage sees them: every disc at the position and velocity of the state.
+void Physics::stage_solids(const ParticleState& s, StageWork& w) const {
+  w.solids = solids_;
+  if (s.body.empty()) return;
+  for (std::size_t k = 0; k < w.solids.discs.size(); ++k) {
+    Disc& d = w.solids.discs[k];
+    d.centre = Vec2(s.body[4 * k], s.body[4 * k + 1]);
+    d.velocity = Vec2(s.body[4 * k + 2], s.body[4 * k + 3]);
+  }
+}
+
+void Physics::check_centres(const ParticleState& s, const Solids& solids) const {
+  for (int b = 0; b < solids.count(); ++b)
     for (int i = 0; i < s.size(); ++i) {
       const Vec2 xi(s.x[i], s.y[i]);
-      const double d = fluid_distance(solids_, b, xi);
+      const double d = fluid_distance(solids, b, xi);
       if (!(d > 0.0)) throw SolidCrossingError(i, b, xi, d);
     }
 }
@@ -78,8 +98,9 @@ void Physics::prepare(const ParticleState& s, StageWork& w, PhaseTimers& t) cons
   double t0 = now();
   update_neighbours(s, w);
   double t1 = now();
-  if (!solids_.empty()) check_centres(s);
-  compute_geometry(s.x, s.y, s.R, solids_, w.nbr, w.geo);
+  stage_solids(s, w);
+  if (!w.solids.empty()) check_centres(s, w.solids);
+  compute_geometry(s.x, s.y, s.R, w.solids, w.nbr, w.geo);
   w.prim.compute(s, w.geo, cfg_.eos);
   double t2 = now();
   t.neighbours += t1 - t0;
@@ -88,12 +109,12 @@ void Physics::prepare(const ParticleState& s, StageWork& w, PhaseTimers& t) cons
 
 void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers& t) const {
   const int n = s.size();
-  r.resize(n);
+  r.resize(n, static_cast<int>(s.body.size()));
   double t0 = now();
   // Transport velocity: Lagrangian x_dot = u, except the wall-approach correction near solids.
   const std::vector<double>* tx = &w.prim.u;
   const std::vector<double>* ty = &w.prim.v;
-  if (!solids_.empty()) {
+  if (!w.solids.empty()) {
     wall_transport(s, w);
     tx = &w.xdot;
     ty = &w.ydot;
@@ -103,14 +124,16 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
     r.x[i] = (*tx)[i];
     r.y[i] = (*ty)[i];
     r.m[i] = 0.0;
-    r.px[i] = cfg_.gravity() ? s.m[i] * cfg_.g.x() : 0.0;
-    r.py[i] = cfg_.gravity() ? s.m[i] * cfg_.g.y() : 0.0;
+    r.px[i] = 0.0;
+    r.py[i] = 0.0;
   }
+  if (cfg_.gravity()) add_gravity(s, w, r);
   add_inviscid(s, w, *tx, *ty, r);
   if (cfg_.viscous()) add_viscous(s, w, r);
-  if (!solids_.empty()) add_walls(s, w, *tx, *ty, r);
+  if (!w.solids.empty()) add_walls(s, w, *tx, *ty, r);
   double t1 = now();
   if (cfg_.cohesion()) add_surface_tension(s, w, r);
+  if (!s.body.empty()) body_rates(w, r);
   double t2 = now();
   t.fluxes += t1 - t0;
   t.surface_tension += t2 - t1;
@@ -130,8 +153,8 @@ void Physics::wall_transport(const ParticleState& s, StageWork& w) const {
     const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
     for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
       const SolidFace& face = G.solid_faces[q];
-      x_dot += wall_approach_correction(ui, solid_velocity(solids_, face.solid),
-                                        solid_normal_at(solids_, face.solid, face.foot), face.distance, layer);
+      x_dot += wall_approach_correction(ui, solid_velocity(w.solids, face.solid),
+                                        solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer);
     }
     w.xdot[i] = x_dot.x();
     w.ydot[i] = x_dot.y();
@@ -148,10 +171,11 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, const std
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
+  const std::vector<double>& pf = cfg_.gravity() ? w.p_flux : P.p;
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
-    const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
+    const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
     double dm = 0, dpx = 0, dpy = 0, dV = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
       const int j = w.nbr.index[q];
@@ -159,7 +183,7 @@ void Physics::add_inviscid(const ParticleState& s, const StageWork& w, const std
       const double A = G.beta[q].norm();
       if (A > min_face_over_R * std::max(s.R[i], s.R[j])) {  // the same test from both sides
         const Vec2 nij = G.beta[q] / A;
-        const FaceState Rj{P.rho[j], uj, P.p[j], P.c[j]};
+        const FaceState Rj{P.rho[j], uj, pf[j], P.c[j]};
         const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + xj_dot).dot(nij), cfg_.ausm);
         dm -= A * f.mass;
         dpx -= A * f.momentum.x();
@@ -196,10 +220,10 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
     // No-slip ghost point (method.md 6): the wall foot point with the wall velocity, placed no
     // closer than the wall-distance floor of the shear stress (method.md 4.1), so a centre that
     // comes very near a wall cannot make the gradient (and the explicit viscous step) blow up.
-    if (!solids_.empty())
+    if (!w.solids.empty())
       for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f) {
         const SolidFace& face = w.geo.solid_faces[f];
-        const Vec2 ub = solid_velocity(solids_, face.solid);
+        const Vec2 ub = solid_velocity(w.solids, face.solid);
         const Vec2 xi(s.x[i], s.y[i]);
         const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
         const Vec2 r = face.distance >= floor ? Vec2(face.foot - xi) : Vec2((face.foot - xi) * (floor / face.distance));
@@ -224,30 +248,34 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
 // Wall terms (method.md 2.3, 4.1), per solid face (i, b): pressure -p_b beta_ib from AUSM+-up
 // against the mirror state, no mass flux (impermeable), the no-slip shear force when viscous, and
 // the wall term beta_ib . (u_b - u_i) of the corrected volume equation (method.md 2.4). Each
-// particle writes only its own rates.
-void Physics::add_walls(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+// particle writes only its own rates; the force of each face is kept for the body's reaction.
+void Physics::add_walls(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                         const std::vector<double>& ty, Rates& r) const {
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
+  const std::vector<double>& pf = cfg_.gravity() ? w.p_flux : P.p;
+  w.face_force.assign(G.solid_faces.size(), Vec2(0, 0));
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const int f0 = G.solid_face_offset[i], f1 = G.solid_face_offset[i + 1];
     if (f0 == f1) continue;
     const Vec2 ui(P.u[i], P.v[i]);
-    const FaceState Li{P.rho[i], ui, P.p[i], P.c[i]};
+    const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
     Vec2 f(0, 0);
     double dV = 0;
     for (int q = f0; q < f1; ++q) {
       const SolidFace& face = G.solid_faces[q];
       const double A = face.beta.norm();
       if (!(A > min_face_over_R * s.R[i])) continue;
-      const Vec2 ub = solid_velocity(solids_, face.solid);
-      f += wall_pressure_force(Li, face.beta, ub, cfg_.ausm);
+      const Vec2 ub = solid_velocity(w.solids, face.solid);
+      Vec2 fq = wall_pressure_force(Li, face.beta, ub, cfg_.ausm);
       if (cfg_.viscous()) {
         const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
-        f += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, cfg_.mu);
+        fq += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, cfg_.mu);
       }
+      w.face_force[q] = fq;
+      f += fq;
       dV += face.beta.dot(ub - Vec2(tx[i], ty[i]));
     }
     r.px[i] += f.x();
@@ -256,11 +284,64 @@ void Physics::add_walls(const ParticleState& s, const StageWork& w, const std::v
   }
 }
 
+// Gravity about the hydrostatic state (hydrostatic.hpp): p' = p - p_h for the fluxes, the body
+// force (m_i - rho_h(x_i) V_i) g, and the hydrostatic pressure on the exposed arcs, the part of
+// the free-surface term -p_ambient E_i (p_ambient = 0) that the split leaves.
+void Physics::add_gravity(const ParticleState& s, StageWork& w, Rates& r) const {
+  const Hydrostatic& h = cfg_.hydro;
+  const Vec2 g = cfg_.g;
+  const int n = s.size();
+  w.p_flux.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xi(s.x[i], s.y[i]);
+    const double ph = h.pressure(xi);
+    w.p_flux[i] = w.prim.p[i] - ph;
+    const double excess = s.m[i] - cfg_.eos.density(ph) * w.geo.V[i];
+    r.px[i] += excess * g.x();
+    r.py[i] += excess * g.y();
+  }
+  for (const ExposedArc& a : w.geo.arcs) {
+    const Vec2 f = h.arc_force(Vec2(s.x[a.i], s.y[a.i]), s.R[a.i], a.theta_a, a.theta_b);
+    r.px[a.i] += f.x();
+    r.py[a.i] += f.y();
+  }
+}
+
+// Rigid discs (method.md 4.2): the reaction of every solid face and of the capillary forces at
+// the disc's contact points (the part F_c - F_i the particle does not keep, surface_tension.hpp),
+// plus, with gravity, the hydrostatic pressure the split took out of the faces (p_h at the foot
+// point). Serial sums in face order: the same result on any number of threads.
+void Physics::body_rates(StageWork& w, Rates& r) const {
+  const int nw = static_cast<int>(w.solids.walls.size());
+  const int nd = static_cast<int>(w.solids.discs.size());
+  w.body_force.assign(nd, Vec2(0, 0));
+  for (std::size_t q = 0; q < w.geo.solid_faces.size(); ++q) {
+    const SolidFace& face = w.geo.solid_faces[q];
+    if (face.solid < nw) continue;
+    Vec2 F = -w.face_force[q];
+    if (cfg_.gravity()) F += cfg_.hydro.pressure(face.foot) * face.beta;
+    w.body_force[face.solid - nw] += F;
+  }
+  if (cfg_.cohesion())
+    for (const ContactPoint& c : w.st.contacts)
+      if (c.solid >= nw) w.body_force[c.solid - nw] += c.F_c - c.F;
+  for (int k = 0; k < nd; ++k) {
+    const Disc& d = w.solids.discs[k];
+    r.body[4 * k] = d.velocity.x();
+    r.body[4 * k + 1] = d.velocity.y();
+    if (!d.dynamic()) continue;
+    const Vec2 a = cfg_.g + w.body_force[k] / d.mass;
+    r.body[4 * k + 2] = d.vertical_only ? 0.0 : a.x();
+    r.body[4 * k + 3] = a.y();
+  }
+}
+
 void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const {
   const int n = s.size();
   w.fst_x.assign(n, 0.0);
   w.fst_y.assign(n, 0.0);
-  fvpm::add_surface_tension(s.x, s.y, s.R, w.geo, solids_, cfg_.sigma, w.st, w.fst_x, w.fst_y);
+  fvpm::add_surface_tension(s.x, s.y, s.R, w.geo, w.solids, cfg_.sigma, w.st, w.fst_x, w.fst_y);
   for (int i = 0; i < n; ++i) {
     r.px[i] += w.fst_x[i];
     r.py[i] += w.fst_y[i];
@@ -275,7 +356,7 @@ double Physics::stable_dt(const ParticleState& s, const StageWork& w, DtLimiter&
   for (int i = 0; i < n; ++i) {
     double area = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) area += w.geo.beta[q].norm();
-    if (!solids_.empty())
+    if (!w.solids.empty())
       for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f)
         area += w.geo.solid_faces[f].beta.norm();
     const double speed = w.prim.c[i] + std::hypot(w.prim.u[i], w.prim.v[i]);

@@ -69,8 +69,9 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"ausm.K_p", FVPM_FIELD(Scene, ausm.K_p), closed(0, 1), "", "AUSM+-up pressure diffusion K_p"},
       {"ausm.K_u", FVPM_FIELD(Scene, ausm.K_u), closed(0, 1), "", "AUSM+-up velocity diffusion K_u"},
       {"ausm.sigma_p", FVPM_FIELD(Scene, ausm.sigma_p), closed(0, 1), "", "AUSM+-up pressure diffusion scaling sigma"},
-      {"drop.shape", FVPM_FIELD(Scene, drop.shape), one_of({"square", "circle"}), "", "initial drop shape: square | circle"},
-      {"drop.L", FVPM_FIELD(Scene, drop.L), gt(0), "m", "side of the square or diameter of the circle"},
+      {"drop.shape", FVPM_FIELD(Scene, drop.shape), one_of({"square", "circle", "rectangle"}), "", "initial fluid shape: square | circle | rectangle (a bath)"},
+      {"drop.L", FVPM_FIELD(Scene, drop.L), gt(0), "m", "side of the square, diameter of the circle, width of the rectangle"},
+      {"drop.height", FVPM_FIELD(Scene, drop.height), ge(0), "m", "height of the rectangle; 0 = L"},
       {"drop.L_over_dx", FVPM_FIELD(Scene, drop.L_over_dx), closed(4, 400), "", "lattice spacings across L"},
       {"drop.centre_x", FVPM_FIELD(Scene, drop.centre_x), any(), "m", "drop centre, x"},
       {"drop.centre_y", FVPM_FIELD(Scene, drop.centre_y), any(), "m", "drop centre, y"},
@@ -81,6 +82,15 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"initial.deform", FVPM_FIELD(Scene, initial.deform), one_of({"none", "ellipse"}), "", "map applied about the centroid: none | ellipse (paper eq. 21)"},
       {"initial.e", FVPM_FIELD(Scene, initial.e), open(0, 1), "", "ellipse map parameter e, phi = e pi (paper eq. 21)"},
       {"initial.zero_velocity", FVPM_FIELD(Scene, initial.zero_velocity), any(), "", "start from rest"},
+      {"body.radius", FVPM_FIELD(Scene, body.radius), ge(0), "m", "radius of the rigid disc; 0 = no body"},
+      {"body.centre_x", FVPM_FIELD(Scene, body.centre_x), any(), "m", "initial centre of the body, x"},
+      {"body.centre_y", FVPM_FIELD(Scene, body.centre_y), any(), "m", "initial centre of the body, y"},
+      {"body.velocity_x", FVPM_FIELD(Scene, body.velocity_x), any(), "m/s", "initial (or prescribed) body velocity, x"},
+      {"body.velocity_y", FVPM_FIELD(Scene, body.velocity_y), any(), "m/s", "initial (or prescribed) body velocity, y"},
+      {"body.density", FVPM_FIELD(Scene, body.density), ge(0), "kg/m^3", "body density rho_s; 0 = prescribed motion"},
+      {"body.motion", FVPM_FIELD(Scene, body.motion), one_of({"vertical", "free"}), "", "dynamic body: vertical | free translation"},
+      {"body.theta_e", FVPM_FIELD(Scene, body.theta_e), open(0, 180), "deg", "equilibrium contact angle on the body"},
+      {"body.sink_depth", FVPM_FIELD(Scene, body.sink_depth), ge(0), "m", "float/sink classifier: depth of the body top below the datum that counts as sunk; 0 = off"},
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
       {"gravity.g_y", FVPM_FIELD(Scene, gravity.g_y), any(), "m/s^2", "gravity, y"},
       {"output.history_every", FVPM_FIELD(Scene, output.history_every), ge(1), "steps", "history.csv row every N steps"},
@@ -463,7 +473,7 @@ std::uint64_t Scene::scene_hash() const { return fnv1a64(to_toml()); }
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && ausm == o.ausm && drop == o.drop &&
-         initial == o.initial && gravity == o.gravity && walls == o.walls && output == o.output;
+         initial == o.initial && gravity == o.gravity && body == o.body && walls == o.walls && output == o.output;
 }
 
 void apply_override(Scene& s, const std::string& key_eq_value) {

@@ -11,12 +11,32 @@ namespace fvpm {
 
 double lattice_spacing(const Scene& scene) { return scene.drop.L / scene.drop.L_over_dx; }
 
+int lattice_rows(const Scene& scene) {
+  if (scene.drop.shape != "rectangle") return scene.drop.L_over_dx;
+  const double h = scene.drop.height > 0 ? scene.drop.height : scene.drop.L;
+  return static_cast<int>(std::lround(h / lattice_spacing(scene)));
+}
+
+void apply_hydrostatic_density(ParticleState& s, const Geometry& geo, const Hydrostatic& h) {
+  for (int i = 0; i < s.size(); ++i) {
+    s.m[i] = h.density(Vec2(s.x[i], s.y[i])) * geo.V[i];
+    s.px[i] = 0.0;
+    s.py[i] = 0.0;
+  }
+}
+
 ParticleState make_drop_lattice(const Scene& scene) {
   const double dx = lattice_spacing(scene), L = scene.drop.L;
   const int n = scene.drop.L_over_dx;
   const bool circle = scene.drop.shape == "circle";
-  if (!circle && scene.drop.shape != "square")
-    throw std::invalid_argument("drop.shape '" + scene.drop.shape + "' is not square or circle");
+  const bool rectangle = scene.drop.shape == "rectangle";
+  if (!circle && !rectangle && scene.drop.shape != "square")
+    throw std::invalid_argument("drop.shape '" + scene.drop.shape + "' is not square, circle or rectangle");
+  const int n_up = rectangle ? lattice_rows(scene) : n;
+  // Lattice points within dx/2 of the body are left out, as next to a wall.
+  const Vec2 body_c(scene.body.centre_x, scene.body.centre_y);
+  const double body_r = scene.body.radius > 0 ? scene.body.radius + 0.5 * dx : -1.0;
+  auto in_body = [&](const Vec2& p) { return (p - body_c).norm() < body_r; };
   std::mt19937_64 rng(scene.drop.seed);
   // Explicit uniform in [-1, 1): std distributions are implementation-defined.
   auto uniform = [&] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
@@ -33,7 +53,7 @@ ParticleState make_drop_lattice(const Scene& scene) {
     const Vec2 c(scene.drop.centre_x, scene.drop.centre_y);
     const Vec2 base = c - (c - P0).dot(N) * N;  // foot of the centre on the wall
     for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) {
+      for (int b = 0; b < n_up; ++b) {
         double t = (a + 0.5 - 0.5 * n) * dx, h = (b + 0.5) * dx;
         if (circle && t * t + (h - 0.5 * L) * (h - 0.5 * L) > 0.25 * L * L) continue;
         if (scene.drop.jitter > 0) {  // jitter <= 0.45 dx keeps every centre above the wall
@@ -41,18 +61,20 @@ ParticleState make_drop_lattice(const Scene& scene) {
           h += scene.drop.jitter * dx * uniform();
         }
         const Vec2 p = base + t * T + h * N;
+        if (in_body(p)) continue;
         s.x.push_back(p.x());
         s.y.push_back(p.y());
       }
   } else {
     for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) {
-        double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * L;
+      for (int b = 0; b < n_up; ++b) {
+        double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * n_up * dx;
         if (circle && px * px + py * py > 0.25 * L * L) continue;
         if (scene.drop.jitter > 0) {
           px += scene.drop.jitter * dx * uniform();
           py += scene.drop.jitter * dx * uniform();
         }
+        if (in_body(Vec2(px + scene.drop.centre_x, py + scene.drop.centre_y))) continue;
         s.x.push_back(px + scene.drop.centre_x);
         s.y.push_back(py + scene.drop.centre_y);
       }

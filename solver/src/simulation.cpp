@@ -33,6 +33,16 @@ Solids scene_solids(const Scene& scene) {
     wall.theta_e = w.theta_e;
     s.walls.push_back(wall);
   }
+  if (scene.body.radius > 0) {
+    Disc d;
+    d.centre = Vec2(scene.body.centre_x, scene.body.centre_y);
+    d.radius = scene.body.radius;
+    d.theta_e = scene.body.theta_e;
+    d.velocity = Vec2(scene.body.velocity_x, scene.body.velocity_y);
+    d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius;
+    d.vertical_only = scene.body.motion == "vertical";
+    s.discs.push_back(d);
+  }
   return s;
 }
 
@@ -167,9 +177,19 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   const bool write = !opt.out_dir.empty();
   if (write) ensure_output_dir(opt.out_dir);
 
-  const PhysicsConfig cfg = physics_config(scene);
-  const Physics physics(cfg, scene_solids(scene));
-  ParticleState s = make_initial_state(scene, physics.solids());
+  PhysicsConfig cfg = physics_config(scene);
+  const Solids solids = scene_solids(scene);
+  ParticleState s = make_initial_state(scene, solids);
+  s.body = initial_body_state(solids);
+  if (cfg.gravity()) {
+    NeighbourList nbr;
+    Geometry geo;
+    build_neighbours(s.x, s.y, s.R, nbr);
+    compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
+    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, s.x, s.y, s.R, geo.arcs));
+    if (scene.initial.from.empty()) apply_hydrostatic_density(s, geo, cfg.hydro);  // a lattice starts at rest
+  }
+  const Physics physics(cfg, solids);
   Integrator integrator(scene.run.rk_stages);
   StageWork w;
   RunResult res;
@@ -180,7 +200,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   const auto provenance = provenance_lines(info, scene);
   const bool contact = scene.drop.on_wall >= 0;
   DiagnoseOptions dopt;
-  dopt.solids = &physics.solids();
+  dopt.solids = &w.solids;  // this stage's solids: a dynamic body moves
   dopt.contact_wall = scene.drop.on_wall;
   dopt.exclusion = 2.0 * lattice_spacing(scene);  // method.md 9.3: leave out ~2 dx next to the wall
   std::vector<std::pair<double, std::string>> snapshots;

@@ -17,18 +17,14 @@
 #include <gsl/gsl_sf_bessel.h>
 #include <gsl/gsl_vector.h>
 
+#include "harness/gsl_guard.hpp"
+
 namespace fvpm::verify {
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// GSL's default error handler aborts; the fit reports failures through status codes instead.
-struct GslHandlerOff {
-  gsl_error_handler_t* old;
-  GslHandlerOff() : old(gsl_set_error_handler_off()) {}
-  ~GslHandlerOff() { gsl_set_error_handler(old); }
-};
 
 // Data in scaled time s = (t - t0) / ts, so all parameters are O(1) for the solver.
 struct FitData {

@@ -198,7 +198,7 @@ TEST_CASE("scene: out-of-range values are errors naming file, key, value and ran
   CHECK(error_of("[run]\nrk_stages = 4\n") == "scene.toml:2: key 'run.rk_stages' = 4: must be one of 2, 3");
   CHECK(error_of("[run]\nrk_stages = 2.0\n") == "scene.toml:2: key 'run.rk_stages' = 2.0: must be an integer, one of 2, 3");
   CHECK(error_of("[drop]\nshape = \"blob\"\n") ==
-        "scene.toml:2: key 'drop.shape' = \"blob\": must be one of square, circle");
+        "scene.toml:2: key 'drop.shape' = \"blob\": must be one of square, circle, rectangle");
   CHECK(error_of("\n[[wall]]\ntheta_e = 180\n") ==
         "scene.toml:3: key 'wall.0.theta_e' = 180: must be in (0, 180) [deg]");
   CHECK(error_of("[drop]\nseed = -1\n").find("must be in [0, 4294967295]") != std::string::npos);

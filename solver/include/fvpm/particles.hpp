@@ -16,6 +16,9 @@ struct ParticleState {
   // Volume integrated with the corrected eq. (11) of method.md 2.4. A diagnostic only: the fluxes
   // use the exact geometric volume; the gap between the two measures time-integration error.
   std::vector<double> V_evolved;
+  // Rigid discs, 4 numbers each: centre x, y [m], velocity u, v [m/s] (Solids::discs order). A
+  // disc with mass moves by its equation of motion; the others keep their prescribed velocity.
+  std::vector<double> body;
   int size() const { return static_cast<int>(x.size()); }
   void resize(int n) {
     x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); R.resize(n); V_evolved.resize(n);

@@ -11,6 +11,7 @@
 
 #include "fvpm/flux.hpp"
 #include "fvpm/geometry.hpp"
+#include "fvpm/hydrostatic.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/solids.hpp"
 #include "fvpm/surface_tension.hpp"
@@ -23,6 +24,8 @@ struct PhysicsConfig {
   double mu = 0.0;     // dynamic viscosity [Pa s]; 0 disables the viscous term
   double sigma = 0.0;  // surface tension [N/m]; 0 disables cohesion
   Vec2 g{0.0, 0.0};    // gravity [m/s^2]; 0 disables it
+  // Hydrostatic reference of the well-balanced gravity terms (hydrostatic.hpp); set with g.
+  Hydrostatic hydro;
   double cfl = 0.4;
   // Floor of the wall distance delta_i in the no-slip shear stress mu u_t / delta_i [m]
   // (method.md 4.1: 0.25 dx; physics_config() sets it from the scene). 0: 0.25 R_i.
@@ -45,6 +48,7 @@ struct PhaseTimers {
 
 // Everything a stage computes, kept between stages so a step allocates nothing once warm.
 struct StageWork {
+  Solids solids;  // the solids at this stage: discs moved to the state's body positions
   NeighbourList nbr;
   std::vector<double> x_built, y_built;  // positions at the last neighbour-list build
   long neighbour_builds = 0;
@@ -53,13 +57,19 @@ struct StageWork {
   std::vector<Mat2> grad;       // velocity gradients (viscous only)
   std::vector<double> xdot, ydot;  // transport velocity (solids only; = u elsewhere)
   std::vector<double> fst_x, fst_y;  // surface-tension forces
+  std::vector<double> p_flux;        // p - p_h: the pressure the fluxes see (gravity only)
+  std::vector<Vec2> face_force;      // force on the particle through each solid face [N/m]
+  std::vector<Vec2> body_force;      // fluid force on each disc [N/m] (dynamic discs only)
   SurfaceTensionWork st;             // vertex list scratch; contact points of the last stage
 };
 
 // Time derivatives of the conserved state.
 struct Rates {
   std::vector<double> x, y, m, px, py, V;
-  void resize(int n) { x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); V.resize(n); }
+  std::vector<double> body;  // d/dt of ParticleState::body
+  void resize(int n, int n_body) {
+    x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); V.resize(n); body.assign(n_body, 0.0);
+  }
 };
 
 enum class DtLimiter { acoustic, viscous, capillary, gravity, end_time };
@@ -83,13 +93,19 @@ class Physics {
   void wall_transport(const ParticleState& s, StageWork& w) const;
   void add_viscous(const ParticleState& s, StageWork& w, Rates& r) const;
   void add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const;
-  void add_walls(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+  void add_walls(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                  const std::vector<double>& ty, Rates& r) const;
-  void check_centres(const ParticleState& s) const;
+  void add_gravity(const ParticleState& s, StageWork& w, Rates& r) const;
+  void body_rates(StageWork& w, Rates& r) const;
+  void stage_solids(const ParticleState& s, StageWork& w) const;
+  void check_centres(const ParticleState& s, const Solids& solids) const;
   void update_neighbours(const ParticleState& s, StageWork& w) const;
   PhysicsConfig cfg_;
   Solids solids_;
 };
+
+// Initial body entries of ParticleState::body for these solids (centres and velocities).
+std::vector<double> initial_body_state(const Solids& solids);
 
 // Stops a run that went unstable: one line naming step, time, particle and quantity.
 struct InstabilityError : std::runtime_error {

@@ -53,8 +53,9 @@ struct Scene {
   } ausm;
 
   struct Drop {
-    std::string shape = "square";  // square | circle
-    double L = 1.0;                // [m] side of the square or diameter of the circle
+    std::string shape = "square";  // square | circle | rectangle
+    double L = 1.0;                // [m] side of the square, diameter of the circle, width of the rectangle
+    double height = 0.0;           // [m] height of the rectangle (a bath); 0 = L
     int L_over_dx = 25;            // 4..400
     double centre_x = 0, centre_y = 0;  // [m]
     double jitter = 0.0;           // fraction of dx, [0, 0.45]
@@ -80,6 +81,20 @@ struct Scene {
     double g_x = 0, g_y = 0;  // [m/s^2]
     bool operator==(const Gravity&) const = default;
   } gravity;
+
+  // One rigid disc (the cylinder of the impact case, method.md 4.2); radius 0 = no body.
+  struct Body {
+    double radius = 0;                   // [m]
+    double centre_x = 0, centre_y = 0;   // [m] initial centre
+    double velocity_x = 0, velocity_y = 0;  // [m/s] initial (or prescribed) velocity
+    double density = 0;                  // [kg/m^3] rho_s; 0 = prescribed motion
+    std::string motion = "vertical";     // vertical | free (translation; no rotation)
+    double theta_e = 90;                 // [deg] equilibrium contact angle on the body
+    // Float/sink classifier (simulation.hpp): sunk when the top of the body is this far below
+    // the undisturbed surface with the menisci closed over it; 0 = no classification.
+    double sink_depth = 0;               // [m]
+    bool operator==(const Body&) const = default;
+  } body;
 
   struct WallSpec {
     double point_x = 0, point_y = 0;   // [m]

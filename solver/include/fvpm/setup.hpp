@@ -1,6 +1,7 @@
 #pragma once
 // Initial particle sets from the scene: lattice drops (method.md 8.4). Masses are rho0 * V_i with
 // the exact geometric volume, so every particle starts at rho0 (p = 0) whatever its exposure.
+#include "fvpm/hydrostatic.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/scene.hpp"
 
@@ -9,7 +10,8 @@ namespace fvpm {
 // Centres and radii of the scene's drop: square lattice of spacing dx = L / L_over_dx,
 // centres at (k + 1/2) dx, optionally jittered (fixed seed), support radius R_over_dx * dx.
 // With drop.on_wall = b >= 0 the lattice sits on wall b: centres at (k + 1/2) dx from the wall,
-// the base centred on the foot point of (centre_x, centre_y) (scene.hpp).
+// the base centred on the foot point of (centre_x, centre_y) (scene.hpp). A rectangle (a bath) has
+// lattice_rows() rows. Points within dx/2 of the [body] disc are left out.
 ParticleState make_drop_lattice(const Scene& scene);
 
 // Sets m = rho0 V_i and zero momentum.
@@ -23,7 +25,12 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids);
 // about (cx, cy). Area preserving (Jacobian 1); aspect ratio tan(phi/2).
 void apply_ellipse_map(ParticleState& s, double e, double cx, double cy);
 
-// Lattice spacing of the scene's drop [m].
+// Lattice spacing of the scene's drop [m], and its number of rows (L_over_dx but for a rectangle).
 double lattice_spacing(const Scene& scene);
+int lattice_rows(const Scene& scene);
+
+// Sets m = rho_h(x_i) V_i (the hydrostatic density, hydrostatic.hpp) and zero momentum: a bath
+// that starts in the discrete equilibrium of the well-balanced gravity terms.
+void apply_hydrostatic_density(ParticleState& s, const Geometry& geo, const Hydrostatic& h);
 
 }  // namespace fvpm

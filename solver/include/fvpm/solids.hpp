@@ -16,12 +16,17 @@ struct Wall {
   Vec2 velocity{0.0, 0.0};
 };
 
-// Rigid disc, fluid outside.
+// Rigid disc, fluid outside (the cylinder of the impact case, method.md 4.2).
 struct Disc {
   Vec2 centre{0.0, 0.0};
   double radius = 0.0;
   double theta_e = 90.0;  // [deg]
   Vec2 velocity{0.0, 0.0};
+  // Mass per unit depth [kg/m]. 0: the disc moves with its prescribed velocity; > 0: by its
+  // equation of motion under gravity and the fluid forces, integrated with the fluid.
+  double mass = 0.0;
+  bool vertical_only = true;  // dynamic disc: translation along y only (symmetric impact)
+  bool dynamic() const { return mass > 0.0; }
 };
 
 // Solids are numbered walls first, then discs: solid id b in [0, walls.size() + discs.size()).
