@@ -56,7 +56,9 @@ target_compile_definitions(fvpm_harness PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_
 file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
 add_executable(fvpm_verify ${CMAKE_SOURCE_DIR}/verification/harness/main.cpp ${FVPM_CASE_SOURCES})
 target_link_libraries(fvpm_verify PRIVATE fvpm_harness CLI11::CLI11)
-target_compile_definitions(fvpm_verify PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Cases that run the solver as separate processes (vella_impact) call the `fvpm` built here.
+target_compile_definitions(fvpm_verify PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FVPM_EXE="$<TARGET_FILE:fvpm>")
+add_dependencies(fvpm_verify fvpm)
 
 # --- unit tests ---
 file(GLOB FVPM_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/unit/*.cpp)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "fvpm/body_watch.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/run_info.hpp"
@@ -81,8 +82,11 @@ std::string snapshot_vtp(const ParticleState& s, const StageWork& w) {
 constexpr const char* contact_columns[] = {"theta", "theta_hb", "theta_area", "theta_d", "base_width",
                                            "base_mid", "cap_height", "R_c", "fit_rms", "min_wall_distance"};
 
+// Body columns, written when the scene has a [body].
+constexpr const char* body_columns[] = {"body_x", "body_y", "body_u", "body_v", "body_Fx", "body_Fy", "body_contacts"};
+
 CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance,
-                       bool contact) {
+                       bool contact, bool body) {
   CsvTable t({"t", "t_star", "dt"});
   t.column("dt_limiter", CsvTable::Kind::integer);
   for (const char* c : {"KE", "KE_star", "max_speed", "Mach_max", "u_star", "R", "eps_p", "p_spread"}) t.column(c);
@@ -92,7 +96,12 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
     t.column(c);
   if (contact)
     for (const char* c : contact_columns) t.column(c);
+  if (body)
+    for (const char* c : body_columns) t.column(c);
   for (const auto& p : provenance) t.comment(p);
+  if (body)
+    t.comment("body_x, body_y [m], body_u, body_v [m/s]: centre and velocity of the disc; body_Fx, body_Fy: fluid "
+              "force on it [N/m] (pressure incl. hydrostatic, shear, capillary); body_contacts: contact points");
   t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
   if (contact)
     t.comment("contact angle through the liquid [deg] (method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
@@ -112,6 +121,10 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
                        c.ok ? c.R_c : nan, c.ok ? c.fit_rms : nan, d.min_wall_distance})
         v.push_back(x);
     }
+    if (body)
+      for (double x : {h.body_centre.x(), h.body_centre.y(), h.body_velocity.x(), h.body_velocity.y(),
+                       h.body_force.x(), h.body_force.y(), double(h.body_contacts)})
+        v.push_back(x);
     t.row(v);
   }
   return t;
@@ -199,6 +212,13 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   info.threads = res.threads;
   const auto provenance = provenance_lines(info, scene);
   const bool contact = scene.drop.on_wall >= 0;
+  const bool has_body = !solids.discs.empty();
+  const int body_solid = static_cast<int>(solids.walls.size());  // solid id of the first disc
+  const bool watch_body = has_body && solids.discs[0].dynamic() && cfg.gravity() && scene.body.sink_depth > 0;
+  BodyWatch watch(watch_body ? cfg.g : Vec2(0, -1), cfg.hydro.datum(), scene.body.radius, scene.body.sink_depth);
+  auto body_sample = [&](double t_now) {
+    return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]), solid_contacts(w.geo, body_solid)};
+  };
   DiagnoseOptions dopt;
   dopt.solids = &w.solids;  // this stage's solids: a dynamic body moves
   dopt.contact_wall = scene.drop.on_wall;
@@ -216,7 +236,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   };
   auto write_outputs = [&]() {
     const auto t0 = Clock::now();
-    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
+    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact, has_body).str());
     write_file_atomic(opt.out_dir / "final.csv", final_table(s, w, provenance).str());
     write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(snapshots));
     res.timers.output += seconds_since(t0);
@@ -252,7 +272,8 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       if (!(dt > 1e-6 * dt_first))
         throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: time step collapsed to {:.3g} s ({} limit)",
                                            step, t, dt, to_string(lim)));
-      const bool last = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
+      const bool decided = watch_body && watch.observe(body_sample(t)) != Outcome::open;
+      const bool last = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps || decided;
       if (!last && t + dt > t_end) { dt = t_end - t; lim = DtLimiter::end_time; }
       if (step % scene.output.history_every == 0 || last) {
         HistoryRow h;
@@ -264,11 +285,17 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         h.KE_star = h.d.KE / res.E_surface;
         h.u_star = cfg.mu > 0 ? h.d.max_speed / (cfg.sigma / cfg.mu) : 0.0;
         h.wall = seconds_since(t_start);
+        if (has_body) {
+          h.body_centre = Vec2(s.body[0], s.body[1]);
+          h.body_velocity = Vec2(s.body[2], s.body[3]);
+          h.body_force = w.body_force.empty() ? Vec2(0, 0) : w.body_force[0];
+          h.body_contacts = solid_contacts(w.geo, body_solid);
+        }
         res.history.push_back(h);
         progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, step * s.size());
       }
       while (next_capture < opt.capture_times.size() && t >= opt.capture_times[next_capture] * (1.0 - 1e-12)) {
-        res.captures.push_back({t, s.x, s.y, w.geo.free_surface});
+        res.captures.push_back({t, s.x, s.y, w.geo.free_surface, s.body});
         ++next_capture;
       }
       if (write && scene.output.snapshots > 0 &&
@@ -277,7 +304,9 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         ++next_snapshot;
       }
       if (last) {
-        res.stop_reason = step >= scene.run.max_steps ? "max_steps" : "t_end";
+        if (watch_body && !decided) watch.finish(body_sample(t));
+        res.stop_reason = decided ? std::string("body ") + to_string(watch.outcome())
+                                  : step >= scene.run.max_steps ? "max_steps" : "t_end";
         break;
       }
       try {
@@ -292,7 +321,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
     if (write) {
       progress.done();
       write_snapshot("unstable.vtp", t);
-      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
+      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact, has_body).str());
     }
     throw;
   }
@@ -304,6 +333,10 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   res.u_star = res.history.back().u_star;
   res.wall_seconds = seconds_since(t_start);
   res.particle_steps_per_second = res.wall_seconds > 0 ? double(step) * s.size() / res.wall_seconds : 0.0;
+  if (watch_body) {
+    res.impact = ImpactResult{true, to_string(watch.outcome()), watch.t_decided(), watch.max_depth(),
+                              cfg.hydro.datum(), watch.evidence()};
+  }
   if (write) {
     write_outputs();
     nlohmann::json j;
@@ -329,6 +362,16 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
                                      {"cap_height", c.height}, {"contact_points", c.contact_points}};
     }
     if (!physics.solids().empty()) j["final"]["min_wall_distance"] = d.min_wall_distance;
+    if (has_body) {
+      const HistoryRow& hb = res.history.back();
+      j["body"] = {{"centre", {hb.body_centre.x(), hb.body_centre.y()}},
+                   {"velocity", {hb.body_velocity.x(), hb.body_velocity.y()}},
+                   {"force", {hb.body_force.x(), hb.body_force.y()}}, {"contacts", hb.body_contacts}};
+    }
+    if (cfg.gravity()) j["hydrostatic_datum"] = cfg.hydro.datum();
+    if (res.impact.watched)
+      j["impact"] = {{"outcome", res.impact.outcome}, {"t_decided", res.impact.t_decided},
+                     {"max_depth", res.impact.max_depth}, {"evidence", res.impact.evidence}};
     const PhaseTimers& tm = res.timers;
     j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
                    {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};

@@ -34,6 +34,7 @@ class Hydrostatic {
   double pressure(const Vec2& x) const;  // p_h [Pa]
   double density(const Vec2& x) const;   // rho_h [kg/m^3]
   const Vec2& g() const { return g_; }
+  double datum() const { return datum_; }
   // int p_h n ds over the arc of the circle (centre xc, radius R) from angle a to b > a [rad],
   // n the outward normal, with p_h linearised about xc (its curvature is O(rho g^2 R^2 / c^2)).
   Vec2 arc_force(const Vec2& xc, double R, double a, double b) const;

@@ -22,12 +22,24 @@ struct Capture {
   double t = 0;
   std::vector<double> x, y;
   std::vector<std::uint8_t> free_surface;
+  std::vector<double> body;  // ParticleState::body at that time
 };
 
 struct HistoryRow {
   double t = 0, t_star = 0, dt = 0, KE_star = 0, u_star = 0, wall = 0;
   DtLimiter limiter = DtLimiter::acoustic;
   Diagnostics d;
+  // The first disc, when the scene has a [body]: centre, velocity, fluid force, contact points.
+  Vec2 body_centre{0, 0}, body_velocity{0, 0}, body_force{0, 0};
+  int body_contacts = 0;
+};
+
+// Float/sink result of a scene with a dynamic [body] and body.sink_depth > 0 (body_watch.hpp).
+struct ImpactResult {
+  bool watched = false;
+  std::string outcome = "open";  // open | floats | sinks
+  double t_decided = -1, max_depth = 0, datum = 0;
+  std::string evidence;
 };
 
 struct RunResult {
@@ -44,6 +56,7 @@ struct RunResult {
   int threads = 1;
   PhaseTimers timers;
   std::string stop_reason;
+  ImpactResult impact;
 };
 
 // Physics settings of a scene.

@@ -1,0 +1,285 @@
+// A horizontal cylinder released onto a liquid bath floats or sinks (paper section IV.D, Figs.
+// 16-17; Vella & Metcalfe 2007): the quiescent bath (well-balanced gravity), float/sink outcomes
+// on either side of a wide margin, the paper's pair at W = 0.36, and the critical Froude number
+// by bisection against the quasi-static models of harness/vella_model.hpp.
+// Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact.toml).
+// Every run is a separate `fvpm run` process (two at a time); gates: reference/vella_impact.toml;
+// how and why: reference/README.md "vella_impact".
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "fvpm/cloud_io.hpp"
+#include "fvpm/scene.hpp"
+#include "harness/case.hpp"
+#include "harness/table.hpp"
+#include "harness/vella_model.hpp"
+
+using namespace fvpm;
+using namespace fvpm::verify;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// One impact configuration (dimensionless groups of method.md 10.1).
+struct Impact {
+  double W = 0.36, F = 3.0;
+  double R = 0.2;              // r / l_c
+  double theta_deg = 100.0;    // contact angle on the cylinder
+  double Re = 220.0;           // rho U_ref 2r / mu, U_ref = F_ref sqrt(g l_c)
+  double F_ref = 3.2;          // the paper's boundary at W = 0.36
+  int two_r_over_dx = 8;
+  double width = 4.0, depth = 2.5;  // bath [l_c]
+  double t_end = 4.0;
+  bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
+};
+
+struct ImpactRun {
+  Impact in;
+  std::string tag, outcome = "error", evidence, error;
+  double t_decided = -1, max_depth = 0, wall_seconds = 0;
+  long steps = 0;
+  int particles = 0;
+  Rows trajectory;  // t, depth of the centre below the surface, velocity along g, force, contacts
+  Rows speeds;      // bath alone: t, max particle speed
+};
+
+Scene impact_scene(const Impact& c) {
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  const double r = c.R, dx = 2.0 * r / c.two_r_over_dx;
+  s.drop.L = c.width;
+  s.drop.L_over_dx = static_cast<int>(std::lround(c.width / dx));
+  s.drop.height = c.depth;
+  s.walls.at(1).point_x = -0.5 * c.width;
+  s.walls.at(2).point_x = 0.5 * c.width;
+  s.body.radius = r;
+  s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
+  s.body.velocity_y = -c.F;
+  s.body.density = c.W / (pi * r * r);
+  s.body.theta_e = c.theta_deg;
+  s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * pi / 180.0);  // deepest fixed-angle meniscus
+  s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
+  s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
+  s.run.t_end = c.t_end;
+  if (!c.body) {
+    s.body = Scene::Body{};
+    s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
+  }
+  validate_scene(s);
+  return s;
+}
+
+std::mutex print_mutex;
+void report(const ImpactRun& run);
+
+// Runs one impact as its own `fvpm run` process and reads back summary.json and history.csv.
+void run_impact(CaseContext& ctx, ImpactRun& run) {
+  const auto dir = ctx.data_dir() / "runs" / run.tag;
+  std::filesystem::create_directories(dir);
+  const Scene s = impact_scene(run.in);
+  {
+    std::ofstream f(dir / "scene.toml");
+    f << s.to_toml();
+  }
+  const std::string cmd = fmt::format("'{}' run '{}' --out '{}' --quiet > '{}' 2>&1", FVPM_EXE,
+                                      (dir / "scene.toml").string(), dir.string(), (dir / "log.txt").string());
+  const int rc = std::system(cmd.c_str());
+  try {
+    if (rc != 0) throw std::runtime_error(fmt::format("fvpm run exited with status {} (see {})", rc, (dir / "log.txt").string()));
+    std::ifstream in(dir / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    run.wall_seconds = j.at("wall_seconds").get<double>();
+    run.steps = j.at("steps").get<long>();
+    run.particles = j.at("particles").get<int>();
+    if (!run.in.body) {
+      const auto h = load_csv_columns(dir / "history.csv", {"t", "max_speed"});
+      for (std::size_t k = 0; k < h[0].size(); ++k) run.speeds.push_back({h[0][k], h[1][k]});
+      run.outcome = "at rest";
+      return report(run);
+    }
+    run.outcome = j.at("impact").at("outcome").get<std::string>();
+    run.evidence = j.at("impact").at("evidence").get<std::string>();
+    run.t_decided = j.at("impact").at("t_decided").get<double>();
+    run.max_depth = j.at("impact").at("max_depth").get<double>();
+    const double datum = -j.at("hydrostatic_datum").get<double>();  // surface height (g along -y)
+    const auto h = load_csv_columns(dir / "history.csv", {"t", "body_y", "body_v", "body_Fy", "body_contacts"});
+    for (std::size_t k = 0; k < h[0].size(); ++k)
+      run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k]});
+  } catch (const std::exception& e) {
+    run.error = e.what();
+  }
+  report(run);
+}
+
+void report(const ImpactRun& run) {
+  std::lock_guard<std::mutex> lock(print_mutex);
+  std::printf("  vella_impact: %s: W = %g, F = %g: %s%s (%d particles, %ld steps, %.1f s)\n", run.tag.c_str(),
+              run.in.W, run.in.F, run.error.empty() ? run.outcome.c_str() : "ERROR ",
+              run.error.empty() ? "" : run.error.c_str(), run.particles, run.steps, run.wall_seconds);
+  std::fflush(stdout);
+}
+
+// Two processes at a time (the machine has two cores; each run is serial at these sizes).
+void run_all(CaseContext& ctx, std::vector<ImpactRun*> runs) {
+  std::mutex m;
+  std::size_t next = 0;
+  auto worker = [&] {
+    for (;;) {
+      ImpactRun* r;
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (next >= runs.size()) return;
+        r = runs[next++];
+      }
+      run_impact(ctx, *r);
+    }
+  };
+  std::thread a(worker), b(worker);
+  a.join();
+  b.join();
+}
+
+double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
+
+// Critical F by bisection, two runs per round (the bracket's thirds): [lo, hi] with lo floating,
+// hi sinking, until (hi - lo) < 2% of F.
+struct Bisection {
+  double lo, hi;
+  std::vector<ImpactRun> runs;
+};
+Bisection bisect(CaseContext& ctx, Impact base, double lo, double hi, const std::string& tag) {
+  Bisection b{lo, hi, {}};
+  for (int round = 0; b.hi - b.lo > 0.02 * 0.5 * (b.lo + b.hi) && round < 8; ++round) {
+    ImpactRun r1, r2;
+    r1.in = r2.in = base;
+    r1.in.F = b.lo + (b.hi - b.lo) / 3.0;
+    r2.in.F = b.lo + 2.0 * (b.hi - b.lo) / 3.0;
+    r1.tag = fmt::format("{}_F{:.4f}", tag, r1.in.F);
+    r2.tag = fmt::format("{}_F{:.4f}", tag, r2.in.F);
+    run_all(ctx, {&r1, &r2});
+    const bool s1 = r1.outcome == "sinks", s2 = r2.outcome == "sinks";
+    if (!r1.error.empty() || !r2.error.empty() || r1.outcome == "open" || r2.outcome == "open") {
+      b.runs.push_back(r1);
+      b.runs.push_back(r2);
+      b.lo = b.hi = NAN;
+      return b;
+    }
+    if (s1) b.hi = r1.in.F;
+    else if (s2) { b.lo = r1.in.F; b.hi = r2.in.F; }
+    else b.lo = r2.in.F;
+    b.runs.push_back(r1);
+    b.runs.push_back(r2);
+  }
+  return b;
+}
+
+Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{NAN, NAN, NAN, NAN, NAN}} : r.trajectory; }
+
+}  // namespace
+
+FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
+  const bool quick = ctx.quick();
+  // Quick tier: a coarse pair far on either side of the boundary (F = 2 floats, F = 10 sinks at
+  // W = 0.36), which a sign error in the body force or the capillary pull turns around.
+  Impact base;
+  if (quick) {
+    base.two_r_over_dx = 6;
+    base.width = 3.0;
+    base.depth = 2.2;
+  }
+  ImpactRun slow, fast;
+  slow.in = fast.in = base;
+  slow.in.F = 2.0;
+  fast.in.F = 10.0;
+  slow.tag = fmt::format("margin_F{}", slow.in.F);
+  fast.tag = fmt::format("margin_F{}", fast.in.F);
+  // The bath alone for 10 sqrt(l_c/g): quick tier at dx = 0.1 l_c, full tier at the runs' dx.
+  ImpactRun bath;
+  bath.in = base;
+  bath.in.body = false;
+  bath.in.t_end = 10.0;
+  if (quick) bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
+  bath.tag = "bath_at_rest";
+  std::vector<ImpactRun*> runs{&bath, &slow, &fast};
+  ImpactRun paper_float, paper_sink;
+  if (!quick) {
+    paper_float.in = paper_sink.in = base;
+    paper_float.in.F = ctx.reference_value("paper_F_float");
+    paper_sink.in.F = ctx.reference_value("paper_F_sink");
+    paper_float.tag = "paper_float";
+    paper_sink.tag = "paper_sink";
+    runs.push_back(&paper_float);
+    runs.push_back(&paper_sink);
+  }
+  run_all(ctx, runs);
+
+  const double theta = base.theta_deg * pi / 180.0;
+  const double Fc_model = critical_froude_fixed_angle(base.W, base.R, theta);
+  const double Fc_point = critical_froude_point_load(base.W);
+  Bisection bis{NAN, NAN, {}};
+  if (!quick) {
+    // Start from the margin pair's outcomes; the model value is not assumed.
+    double lo = slow.outcome == "floats" ? slow.in.F : NAN, hi = fast.outcome == "sinks" ? fast.in.F : NAN;
+    if (paper_float.outcome == "floats") lo = std::max(lo, paper_float.in.F);
+    if (paper_sink.outcome == "sinks") hi = std::min(hi, paper_sink.in.F);
+    if (paper_sink.outcome == "floats") lo = std::max(lo, paper_sink.in.F);
+    if (std::isfinite(lo) && std::isfinite(hi)) bis = bisect(ctx, base, lo, hi, "bisect_W0.36");
+  }
+
+  // ---- data for reports/vella_impact.gp ----
+  std::vector<ImpactRun*> all{&slow, &fast};
+  if (!quick) {
+    all.push_back(&paper_float);
+    all.push_back(&paper_sink);
+  }
+  for (auto& r : bis.runs) all.push_back(&r);
+  Rows regime;
+  for (const ImpactRun* r : all)
+    regime.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
+                      r->t_decided, r->wall_seconds, double(r->particles), double(r->steps)});
+  const std::vector<std::string> params{
+      fmt::format("R = r/l_c = {}, theta = {} deg on the cylinder, Re = {} (U_ref = {} sqrt(g l_c)), 2r/dx = {}, "
+                  "bath {} x {} l_c",
+                  base.R, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth)};
+  write_table(ctx.data_dir() / "runs.dat",
+              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, regime, params);
+  Rows model;
+  for (double W = 0.1; W <= 1.3001; W += 0.02)
+    model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
+                     W < 1.3 ? point_load_small_W(W) : NAN});
+  write_table(ctx.data_dir() / "model.dat", {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W"}, model, params);
+  write_table(ctx.data_dir() / "boundary.dat", {"W", "Fc", "lo", "hi"},
+              {{base.W, 0.5 * (bis.lo + bis.hi), bis.lo, bis.hi}}, params);
+  write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
+               {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
+  std::printf("  vella_impact: model F_c(W = %g, R = %g, theta = %g) = %.4f (point load %.4f); bisected [%g, %g]\n",
+              base.W, base.R, base.theta_deg, Fc_model, Fc_point, bis.lo, bis.hi);
+
+  double bath_max = bath.error.empty() ? 0.0 : NAN;
+  for (const auto& row : bath.speeds) bath_max = std::max(bath_max, row[1]);
+  write_table(ctx.data_dir() / "bath_at_rest.dat", {"t", "max_speed"}, bath.speeds.empty() ? Rows{{NAN, NAN}} : bath.speeds,
+              {fmt::format("bath {} x {} l_c, dx = {} l_c, c0 = 20 sqrt(g l_c)", base.width, base.depth,
+                           2.0 * base.R / bath.in.two_r_over_dx)});
+
+  // ---- gates ----
+  ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
+  ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(slow, "floats"));
+  ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(fast, "sinks"));
+  if (!quick) {
+    ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
+    ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
+    ctx.gate("Fc_vs_model_W0.36", std::abs(0.5 * (bis.lo + bis.hi) / Fc_model - 1.0));
+  }
+}
