@@ -8,7 +8,6 @@
 #include <mutex>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -17,6 +16,7 @@
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
 #include "harness/table.hpp"
+#include "harness/workers.hpp"
 
 using namespace fvpm;
 using namespace fvpm::verify;
@@ -78,26 +78,7 @@ void run_angle(CaseContext& ctx, AngleRun& a) {
 // Runs on two worker threads (each run is serial below parallel_min_particles particles; the
 // large runs go one at a time with OpenMP inside). Results do not depend on the scheduling.
 void run_all(CaseContext& ctx, std::vector<AngleRun*> runs, bool two_workers) {
-  if (!two_workers) {
-    for (AngleRun* a : runs) run_angle(ctx, *a);
-    return;
-  }
-  std::mutex m;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      AngleRun* a;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next >= runs.size()) return;
-        a = runs[next++];
-      }
-      run_angle(ctx, *a);
-    }
-  };
-  std::thread t1(worker), t2(worker);
-  t1.join();
-  t2.join();
+  run_on_workers(runs, two_workers ? 2 : 1, [&](AngleRun& a) { run_angle(ctx, a); });
 }
 
 double angle_error(const AngleRun& a) {

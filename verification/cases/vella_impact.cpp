@@ -14,7 +14,6 @@
 #include <mutex>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -25,6 +24,7 @@
 #include "harness/case.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
+#include "harness/workers.hpp"
 
 using namespace fvpm;
 using namespace fvpm::verify;
@@ -132,23 +132,8 @@ void report(const ImpactRun& run) {
 }
 
 // Two processes at a time (the machine has two cores; each run is serial at these sizes).
-void run_all(CaseContext& ctx, std::vector<ImpactRun*> runs) {
-  std::mutex m;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      ImpactRun* r;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next >= runs.size()) return;
-        r = runs[next++];
-      }
-      run_impact(ctx, *r);
-    }
-  };
-  std::thread a(worker), b(worker);
-  a.join();
-  b.join();
+void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) {
+  run_on_workers(runs, 2, [&](ImpactRun& r) { run_impact(ctx, r); });
 }
 
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
