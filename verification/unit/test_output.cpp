@@ -11,29 +11,13 @@
 
 #include "fvpm/output.hpp"
 #include "fvpm/vtk.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
+using fvpm::test::slurp;
+using fvpm::test::TempDir;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / name) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 std::size_t count(const std::string& s, const std::string& what) {
   std::size_t n = 0;
