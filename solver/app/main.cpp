@@ -1,4 +1,5 @@
-// The `fvpm` command. Exit codes: 0 ok, 2 bad input (scene, cloud, arguments), 3 I/O failure,
+// The `fvpm` command. Exit codes: 0 ok, 2 bad input (scene, cloud, checkpoint, arguments), 3 I/O
+// failure, 4 unstable run, 5 stopped at the wall-time limit, 128 + N stopped by signal N,
 // 1 anything unexpected.
 #include <omp.h>
 
@@ -12,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cmd_run.hpp"
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/neighbours.hpp"
@@ -170,9 +172,6 @@ int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& 
 
 }  // namespace
 
-int cmd_run(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& out_dir,
-            bool quiet);  // cmd_run.cpp
-
 int main(int argc, char** argv) {
   CLI::App app{"fvpm: 2D finite volume particle method with surface tension"};
   app.require_subcommand(1);
@@ -204,16 +203,26 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   geometry->add_option("--out", out_path, "output CSV")->required();
 
-  std::string run_out;
-  bool quiet = false;
+  RunArgs run_args;
   auto* run = app.add_subcommand("run", "run a scene; outputs go to --out");
-  run->add_option("scene", scene_path, "scene file (TOML)")->required();
-  run->add_option("--set", sets, "override a key, e.g. --set drop.L_over_dx=50 (repeatable)")
+  run->add_option("scene", run_args.scene, "scene file (TOML)")->required();
+  run->add_option("--set", run_args.sets, "override a key, e.g. --set drop.L_over_dx=50 (repeatable)")
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run->add_option("--out", run_out, "output folder")->required();
-  run->add_flag("--quiet", quiet, "no progress line or timer table");
+  run->add_option("--out", run_args.out, "output folder")->required();
+  run->add_flag("--quiet", run_args.quiet, "no progress line or timer table");
+  run->add_option("--checkpoint-every", run_args.checkpoint_every, "write OUT/checkpoint.bin every N steps")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--restart", run_args.restart, "continue from this checkpoint (of the same resolved scene)");
+  run->add_option("--walltime", run_args.walltime,
+                  "stop with a checkpoint before this many wall-clock seconds (exit 5)")
+      ->check(CLI::PositiveNumber);
+  run->footer(
+      "Exit codes: 0 done; 2 bad input (scene, particles inside a solid, refused checkpoint); 3 output not\n"
+      "writable; 4 unstable; 5 stopped before --walltime; 130 SIGINT, 143 SIGTERM (128 + signal). On 5 and on\n"
+      "a signal the step in progress is finished, OUT/checkpoint.bin and the outputs so far are written;\n"
+      "continue with --restart OUT/checkpoint.bin.");
 
   try {
     app.parse(argc, argv);
@@ -231,7 +240,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);
       return cmd_geometry(cloud_path, walls, discs, out_path, argv_text);
     }
-    if (*run) return cmd_run(scene_path, sets, run_out, quiet);
+    if (*run) return cmd_run(run_args);
   } catch (const std::exception& e) {
     std::cerr << "fvpm: internal error: " << e.what() << "\n";
     return 1;

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "fvpm/checkpoint.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/run_info.hpp"
@@ -146,6 +148,73 @@ void print_timers(const PhaseTimers& t, double wall) {
   std::fprintf(stderr, "%-16s %8.3f\n", "total (wall)", wall);
 }
 
+// The run's state at its first step: the scene's initial particles, or a checkpoint's state.
+RunState start_state(const Scene& scene, const Solids& solids, const RunOptions& opt) {
+  if (!opt.restart.empty()) return read_checkpoint(opt.restart, scene.scene_hash());
+  RunState rs;
+  rs.s = make_initial_state(scene, solids);
+  return rs;
+}
+
+// Why the run should stop before the step at hand, if it should.
+std::optional<StopKind> stop_request(const RunOptions& opt, long step, double elapsed, double longest_step) {
+  if (opt.stop_signal && *opt.stop_signal) return StopKind::signal;
+  // Room for this step and for writing the outputs and checkpoint: two of the longest steps.
+  if (opt.walltime > 0 && elapsed + 2.0 * longest_step >= opt.walltime) return StopKind::walltime;
+  if (step == opt.stop_at_step) return StopKind::at_step;
+  return std::nullopt;
+}
+
+bool checkpoint_due(const RunOptions& opt, long step, long first_step) {
+  return opt.checkpoint_every > 0 && step > first_step && step % opt.checkpoint_every == 0;
+}
+
+std::string stop_text(StopKind k, int signal) {
+  switch (k) {
+    case StopKind::t_end: return "t_end";
+    case StopKind::max_steps: return "max_steps";
+    case StopKind::walltime: return "walltime";
+    case StopKind::at_step: return "stop_at_step";
+    case StopKind::signal: break;
+  }
+  const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : nullptr;
+  return name ? fmt::format("signal {}", name) : fmt::format("signal {}", signal);
+}
+
+nlohmann::json summary_json(const Scene& scene, const RunInfo& info, const RunResult& res, int particles,
+                            bool solids, const std::filesystem::path& restart) {
+  nlohmann::json j;
+  j["run_info"] = to_json(info);
+  j["scene"] = {{"name", scene.run.name}, {"hash", fmt::format("{:016x}", scene.scene_hash())}};
+  j["particles"] = particles;
+  j["steps"] = res.steps;
+  j["stop_reason"] = res.stop_reason;
+  if (!restart.empty()) j["restart"] = {{"from", restart.string()}, {"step", res.first_step}};
+  if (!res.checkpoint.empty()) j["checkpoint"] = res.checkpoint.filename().string();
+  j["wall_seconds"] = res.wall_seconds;
+  j["particle_steps_per_second"] = res.particle_steps_per_second;
+  const Diagnostics& d = res.final;
+  const double t = res.t_final;
+  j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
+                {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
+                {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
+                {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
+                {"V_drift", d.V_drift}};
+  if (scene.drop.on_wall >= 0 && d.contact.ok) {
+    const ContactAngle& c = d.contact;
+    j["final"]["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
+                                   {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
+                                   {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
+                                   {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
+                                   {"cap_height", c.height}, {"contact_points", c.contact_points}};
+  }
+  if (solids) j["final"]["min_wall_distance"] = d.min_wall_distance;
+  const PhaseTimers& tm = res.timers;
+  j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
+                 {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
+  return j;
+}
+
 }  // namespace
 
 PhysicsConfig physics_config(const Scene& scene) {
@@ -165,16 +234,18 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   if (scene.run.threads > 0) omp_set_num_threads(scene.run.threads);
   const auto t_start = Clock::now();
   const bool write = !opt.out_dir.empty();
-  if (write) ensure_output_dir(opt.out_dir);
 
   const PhysicsConfig cfg = physics_config(scene);
   const Physics physics(cfg, scene_solids(scene));
-  ParticleState s = make_initial_state(scene, physics.solids());
+  // Before anything is written: a refused restart file leaves no output behind.
+  RunState rs = start_state(scene, physics.solids(), opt);
+  if (write) ensure_output_dir(opt.out_dir);
   Integrator integrator(scene.run.rk_stages);
   StageWork w;
   RunResult res;
   res.threads = omp_get_max_threads();
   res.E_surface = surface_energy_scale(scene);
+  res.first_step = rs.step;
   RunInfo info = run_info();
   info.threads = res.threads;
   const auto provenance = provenance_lines(info, scene);
@@ -183,32 +254,45 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   dopt.solids = &physics.solids();
   dopt.contact_wall = scene.drop.on_wall;
   dopt.exclusion = 2.0 * lattice_spacing(scene);  // method.md 9.3: leave out ~2 dx next to the wall
-  std::vector<std::pair<double, std::string>> snapshots;
-  int next_snapshot = 0;
+  // Captures are in memory only: a restarted run keeps those from its restart time on.
   std::size_t next_capture = 0;
+  while (next_capture < opt.capture_times.size() && opt.capture_times[next_capture] < rs.t) ++next_capture;
   Progress progress(opt.quiet || !scene.output.progress, scene.run.t_end);
+  ParticleState& s = rs.s;
+  double& t = rs.t;
+  long& step = rs.step;
+  const double wall_before = rs.wall_seconds;  // earlier sessions of a restarted run
 
-  auto write_snapshot = [&](const std::string& name, double t) {
+  auto write_snapshot = [&](const std::string& name, double time) {
     const auto t0 = Clock::now();
     write_file_atomic(opt.out_dir / name, snapshot_vtp(s, w));
-    snapshots.emplace_back(t, name);
+    rs.snapshots.emplace_back(time, name);
     res.timers.output += seconds_since(t0);
+  };
+  auto write_history = [&]() {
+    write_file_atomic(opt.out_dir / "history.csv", history_table(rs.history, provenance, contact).str());
   };
   auto write_outputs = [&]() {
     const auto t0 = Clock::now();
-    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
+    write_history();
     write_file_atomic(opt.out_dir / "final.csv", final_table(s, w, provenance).str());
-    write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(snapshots));
+    write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(rs.snapshots));
+    res.timers.output += seconds_since(t0);
+  };
+  auto checkpoint = [&]() {
+    const auto t0 = Clock::now();
+    rs.wall_seconds = wall_before + seconds_since(t_start);
+    res.checkpoint = opt.out_dir / "checkpoint.bin";
+    write_checkpoint(res.checkpoint, rs, scene.scene_hash());
     res.timers.output += seconds_since(t0);
   };
 
-  double t = 0.0;
-  long step = 0;
   const double t_end = scene.run.t_end;
-  double dt_first = 0.0;
+  double longest_step = 0.0;  // [s] wall time, for stopping before the wall-time limit
   if (write) write_file_atomic(opt.out_dir / "scene.toml", scene.to_toml());
   try {
     for (;;) {
+      const auto step_start = Clock::now();
       // A centre reaching a wall stops the run with the same one-line diagnosis as an instability.
       auto crossed = [&](const SolidCrossingError& e) {
         return InstabilityError(fmt::format(
@@ -216,6 +300,10 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
             "(signed distance {:.3g} m), particles may not cross walls",
             step, t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
       };
+      // Checkpoints are taken here, before stage 1, where the state is exactly the RunState.
+      const bool finished = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
+      const auto stop = finished ? std::nullopt : stop_request(opt, step, seconds_since(t_start), longest_step);
+      if (write && !finished && (stop || checkpoint_due(opt, step, res.first_step))) checkpoint();
       try {
         integrator.begin_step(s, physics, w, res.timers);
       } catch (const SolidCrossingError& e) {
@@ -225,39 +313,39 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       DtLimiter lim;
       double dt = physics.stable_dt(s, w, lim);
       if (step == 0) {
-        dt_first = dt;
+        rs.dt_first = dt;
         const Diagnostics d0 = diagnose(s, w, cfg, dopt);
-        res.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
+        rs.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
       }
-      if (!(dt > 1e-6 * dt_first))
+      if (!(dt > 1e-6 * rs.dt_first))
         throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: time step collapsed to {:.3g} s ({} limit)",
                                            step, t, dt, to_string(lim)));
-      const bool last = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
+      const bool last = finished || stop;
       if (!last && t + dt > t_end) { dt = t_end - t; lim = DtLimiter::end_time; }
       if (step % scene.output.history_every == 0 || last) {
         HistoryRow h;
         h.t = t;
-        h.t_star = res.tau > 0 ? t / res.tau : 0.0;
+        h.t_star = rs.tau > 0 ? t / rs.tau : 0.0;
         h.dt = dt;
         h.limiter = lim;
         h.d = diagnose(s, w, cfg, dopt);
         h.KE_star = h.d.KE / res.E_surface;
         h.u_star = cfg.mu > 0 ? h.d.max_speed / (cfg.sigma / cfg.mu) : 0.0;
-        h.wall = seconds_since(t_start);
-        res.history.push_back(h);
-        progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, step * s.size());
+        h.wall = wall_before + seconds_since(t_start);
+        rs.history.push_back(h);
+        progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, (step - res.first_step) * s.size());
       }
       while (next_capture < opt.capture_times.size() && t >= opt.capture_times[next_capture] * (1.0 - 1e-12)) {
         res.captures.push_back({t, s.x, s.y, w.geo.free_surface});
         ++next_capture;
       }
       if (write && scene.output.snapshots > 0 &&
-          t >= t_end * next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
-        write_snapshot(fmt::format("snap_{:05d}.vtp", next_snapshot), t);
-        ++next_snapshot;
+          t >= t_end * rs.next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
+        write_snapshot(fmt::format("snap_{:05d}.vtp", rs.next_snapshot), t);
+        ++rs.next_snapshot;
       }
       if (last) {
-        res.stop_reason = step >= scene.run.max_steps ? "max_steps" : "t_end";
+        res.stop = stop ? *stop : step >= scene.run.max_steps ? StopKind::max_steps : StopKind::t_end;
         break;
       }
       try {
@@ -267,54 +355,36 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       }
       t += dt;
       ++step;
+      longest_step = std::max(longest_step, seconds_since(step_start));
     }
   } catch (const InstabilityError&) {
     if (write) {
       progress.done();
       write_snapshot("unstable.vtp", t);
-      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact).str());
+      write_history();
     }
     throw;
   }
   progress.done();
+  if (res.stop == StopKind::signal) res.stop_signal = static_cast<int>(*opt.stop_signal);
+  res.stop_reason = stop_text(res.stop, res.stop_signal);
   res.steps = step;
   res.t_final = t;
-  res.final = res.history.back().d;
-  res.KE_star = res.history.back().KE_star;
-  res.u_star = res.history.back().u_star;
+  res.tau = rs.tau;
+  res.final = rs.history.back().d;
+  res.KE_star = rs.history.back().KE_star;
+  res.u_star = rs.history.back().u_star;
+  res.neighbour_builds = w.neighbour_builds;
   res.wall_seconds = seconds_since(t_start);
-  res.particle_steps_per_second = res.wall_seconds > 0 ? double(step) * s.size() / res.wall_seconds : 0.0;
+  res.particle_steps_per_second =
+      res.wall_seconds > 0 ? double(step - res.first_step) * s.size() / res.wall_seconds : 0.0;
   if (write) {
     write_outputs();
-    nlohmann::json j;
-    j["run_info"] = to_json(info);
-    j["scene"] = {{"name", scene.run.name}, {"hash", fmt::format("{:016x}", scene.scene_hash())}};
-    j["particles"] = s.size();
-    j["steps"] = step;
-    j["stop_reason"] = res.stop_reason;
-    j["wall_seconds"] = res.wall_seconds;
-    j["particle_steps_per_second"] = res.particle_steps_per_second;
-    const Diagnostics& d = res.final;
-    j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
-                  {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
-                  {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
-                  {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
-                  {"V_drift", d.V_drift}};
-    if (contact && d.contact.ok) {
-      const ContactAngle& c = d.contact;
-      j["final"]["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
-                                     {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
-                                     {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
-                                     {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
-                                     {"cap_height", c.height}, {"contact_points", c.contact_points}};
-    }
-    if (!physics.solids().empty()) j["final"]["min_wall_distance"] = d.min_wall_distance;
-    const PhaseTimers& tm = res.timers;
-    j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
-                   {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
+    const nlohmann::json j = summary_json(scene, info, res, s.size(), !physics.solids().empty(), opt.restart);
     write_file_atomic(opt.out_dir / "summary.json", j.dump(2) + "\n");
   }
   if (!opt.quiet) print_timers(res.timers, res.wall_seconds);
+  res.history = std::move(rs.history);
   res.state = s;
   res.geometry = w.geo;
   res.prim = w.prim;

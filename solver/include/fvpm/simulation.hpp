@@ -1,6 +1,7 @@
 #pragma once
 // One run of a scene: set-up, time loop, diagnostics, outputs. Used by `fvpm run` and, in
 // process, by the verification cases.
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -15,7 +16,19 @@ struct RunOptions {
   std::filesystem::path out_dir;  // empty: keep results in memory only
   bool quiet = false;             // no progress line, no timer table
   std::vector<double> capture_times;  // [s] keep the particle positions at these times in memory
+  // Checkpoints (checkpoint.hpp) go to out_dir/checkpoint.bin, every checkpoint_every steps and
+  // whenever the run stops early (walltime, stop_at_step, stop_signal).
+  long checkpoint_every = 0;      // [steps] 0: only when stopping early
+  std::filesystem::path restart;  // continue from this checkpoint (it must be of this scene)
+  double walltime = 0;            // [s] > 0: stop with a checkpoint before this much wall time
+  long stop_at_step = -1;         // >= 0: stop with a checkpoint at the start of this step
+  // Non-zero (a signal number, set by the caller's signal handler): finish the step in progress,
+  // checkpoint, write the outputs so far and stop. The library installs no handler itself.
+  const volatile std::sig_atomic_t* stop_signal = nullptr;
 };
+
+// How a run ended: t_end and max_steps complete it; the others stop it early, after a checkpoint.
+enum class StopKind { t_end, max_steps, walltime, signal, at_step };
 
 // Particle positions and free-surface flags at one time, for figures.
 struct Capture {
@@ -43,13 +56,19 @@ struct RunResult {
   double wall_seconds = 0, particle_steps_per_second = 0;
   int threads = 1;
   PhaseTimers timers;
-  std::string stop_reason;
+  StopKind stop = StopKind::t_end;
+  int stop_signal = 0;               // the signal, for StopKind::signal
+  std::string stop_reason;           // "t_end", "max_steps", "walltime", "stop_at_step", "signal SIGINT", ...
+  long first_step = 0;               // > 0 after a restart
+  long neighbour_builds = 0;         // in this session
+  std::filesystem::path checkpoint;  // last checkpoint written; empty: none
 };
 
 // Physics settings of a scene.
 PhysicsConfig physics_config(const Scene& scene);
 
-// Runs the scene. Throws InstabilityError (after writing a last snapshot when out_dir is set).
+// Runs the scene. Throws InstabilityError (after writing a last snapshot when out_dir is set),
+// CheckpointError for a restart file that is refused (before anything is written).
 RunResult run_simulation(const Scene& scene, const RunOptions& options = {});
 
 }  // namespace fvpm

@@ -1,0 +1,69 @@
+#pragma once
+// Checkpoint/restart: the run loop's state between two steps, in a versioned binary file, so a
+// run stopped at step N (wall-time limit, signal, --checkpoint-every) and restarted computes the
+// remaining steps bit for bit as if it had never stopped.
+//
+// File layout (all numbers little-endian; doubles as their IEEE-754 bits):
+//   magic    8 bytes  "FVPMCKPT"
+//   version  u32      checkpoint_format_version
+//   size     u64      length of the whole file in bytes, checksum included (finds truncation)
+//   blocks   ...      each: tag (4 ASCII bytes), payload length (u64), payload
+//   checksum u64      FNV-1a 64 of every byte before it
+// Blocks of version 1 (payload fields in order; integers as i64, bools as u8, vectors and strings
+// as a u64 count then the items):
+//   "RUN "  scene hash (u64), step, t, dt_first, tau, wall_seconds, next_snapshot
+//   "PART"  the ParticleState vectors x, y, m, px, py, R, V_evolved
+//   "HIST"  the history rows so far (HistoryRow with its Diagnostics, field by field)
+//   "SNAP"  the snapshots written so far: (t, file name) pairs, for run.pvd
+// Every block must appear exactly once; a reader refuses unknown and missing blocks by name, so a
+// block added later (say rigid bodies) is refused clearly by an older fvpm. Adding a block is one
+// line in the block table of checkpoint.cpp plus its field list and a RunState member. Bump the
+// version when the meaning or layout of an existing block changes.
+//
+// Not stored, because it is recomputed exactly: the neighbour list (its Verlet skin does not change
+// the numbers, so rebuilding it on restart is bit-identical), the stage geometry and primitives
+// (recomputed from the state at the start of every step), the solids (from the scene).
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "fvpm/simulation.hpp"
+
+namespace fvpm {
+
+constexpr std::uint32_t checkpoint_format_version = 1;
+
+// A checkpoint that cannot be used: one line naming the file and what is wrong with it.
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Everything the run loop carries from one step to the next, at the top of step `step` (before
+// its first stage). A run starts from a default RunState with the scene's initial particles.
+struct RunState {
+  long step = 0;
+  double t = 0;              // [s]
+  double dt_first = 0;       // dt of step 0: the time-step collapse test is relative to it [s]
+  double tau = 0;            // Rayleigh period measured at step 0 (t* in the history) [s]
+  double wall_seconds = 0;   // wall time of earlier sessions, so history wall_time continues [s]
+  int next_snapshot = 0;     // index of the next .vtp snapshot
+  ParticleState s;
+  std::vector<HistoryRow> history;
+  std::vector<std::pair<double, std::string>> snapshots;  // (t, file name) written so far
+};
+
+// The file's bytes, and back. decode checks magic, version, size, checksum, the blocks and the
+// scene hash; it throws CheckpointError naming `source`.
+std::string encode_checkpoint(const RunState& state, std::uint64_t scene_hash);
+RunState decode_checkpoint(std::string_view bytes, std::uint64_t scene_hash, const std::string& source);
+
+// Atomic (temporary name, then rename): a crash leaves the previous checkpoint intact.
+void write_checkpoint(const std::filesystem::path& path, const RunState& state, std::uint64_t scene_hash);
+// Throws CheckpointError when the file cannot be read or is refused by decode_checkpoint.
+RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash);
+
+}  // namespace fvpm

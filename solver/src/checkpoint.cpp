@@ -1,0 +1,285 @@
+// Checkpoint files (layout in checkpoint.hpp): one field list per block, used both to write and
+// to read, so the two directions cannot drift apart.
+#include "fvpm/checkpoint.hpp"
+
+#include <bit>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+#include <limits>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "fvpm/output.hpp"
+
+namespace fvpm {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "checkpoint fields are copied as little-endian bytes");
+static_assert(sizeof(ParticleState) == 7 * sizeof(std::vector<double>),
+              "a new ParticleState member must be added to the PART block (and the format version bumped)");
+
+constexpr std::string_view magic{"FVPMCKPT", 8};
+constexpr std::size_t size_at = 12, header_bytes = 20, checksum_bytes = 8;
+
+// Appends fields to the file image. Integers of any C++ type are stored as i64.
+struct Writer {
+  std::string bytes;
+  template <class T>
+  void raw(const T& v) {
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void operator()(const T& v) {
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::uint64_t>) raw(v);
+    else if constexpr (std::is_same_v<T, bool>) raw(static_cast<std::uint8_t>(v));
+    else if constexpr (std::is_integral_v<T> || std::is_enum_v<T>) raw(static_cast<std::int64_t>(v));
+    else static_assert(sizeof(T) == 0, "no checkpoint encoding for this type");
+  }
+  void operator()(const Vec2& v) { raw(v.x()), raw(v.y()); }
+  void operator()(const std::string& s) { raw(std::uint64_t{s.size()}), bytes += s; }
+  void operator()(const std::vector<double>& v) {
+    raw(std::uint64_t{v.size()});
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  }
+  template <class T, class Fields>
+  void sequence(const std::vector<T>& v, Fields fields) {
+    raw(std::uint64_t{v.size()});
+    for (const T& item : v) fields(*this, item);
+  }
+};
+
+// Reads fields back from one block's payload; every read is bounds-checked, so a damaged length
+// is an error message and never a huge allocation or a read past the end.
+struct Reader {
+  std::string_view rest;
+  std::string where;  // "FILE: block 'PART'"
+
+  [[noreturn]] void fail(const std::string& why) const { throw CheckpointError(fmt::format("{}: {}", where, why)); }
+  std::string_view take(std::size_t n) {
+    if (rest.size() < n) fail(fmt::format("ends early ({} bytes left, {} needed)", rest.size(), n));
+    const std::string_view out = rest.substr(0, n);
+    rest.remove_prefix(n);
+    return out;
+  }
+  template <class T>
+  void raw(T& v) {
+    std::memcpy(&v, take(sizeof v).data(), sizeof v);
+  }
+  // A count of items of at least item_bytes each, checked against the bytes left.
+  std::uint64_t count(std::size_t item_bytes) {
+    std::uint64_t n = 0;
+    raw(n);
+    if (n > rest.size() / item_bytes) fail(fmt::format("count {} does not fit in the {} bytes left", n, rest.size()));
+    return n;
+  }
+  template <class T>
+  void operator()(T& v) {
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::uint64_t>) raw(v);
+    else if constexpr (std::is_same_v<T, bool>) v = boolean();
+    else if constexpr (std::is_enum_v<T>) v = static_cast<T>(integer(0, std::numeric_limits<int>::max()));
+    else if constexpr (std::is_integral_v<T>)
+      v = static_cast<T>(integer(std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
+    else static_assert(sizeof(T) == 0, "no checkpoint encoding for this type");
+  }
+  bool boolean() {
+    std::uint8_t b = 0;
+    raw(b);
+    if (b > 1) fail(fmt::format("bool stored as {}", b));
+    return b == 1;
+  }
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) {
+    std::int64_t i = 0;
+    raw(i);
+    if (i < lo || i > hi) fail(fmt::format("integer {} out of range [{}, {}]", i, lo, hi));
+    return i;
+  }
+  void operator()(Vec2& v) { raw(v.x()), raw(v.y()); }
+  void operator()(std::string& s) { s = take(count(1)); }
+  void operator()(std::vector<double>& v) {
+    v.resize(count(sizeof(double)));
+    std::memcpy(v.data(), take(v.size() * sizeof(double)).data(), v.size() * sizeof(double));
+  }
+  template <class T, class Fields>
+  void sequence(std::vector<T>& v, Fields fields) {
+    v.resize(count(1));
+    for (T& item : v) fields(*this, item);
+  }
+};
+
+// A file's contents: the run state and the hash of the scene it belongs to (const when writing).
+template <class State, class Hash>
+struct Contents {
+  Hash& scene_hash;
+  State& run;
+};
+using Out = Contents<const RunState, const std::uint64_t>;
+using In = Contents<RunState, std::uint64_t>;
+
+// Field lists: io is a Writer or a Reader, the record const or not.
+constexpr auto contact_fields = [](auto& io, auto& c) {
+  io(c.ok), io(c.theta), io(c.theta_hb), io(c.theta_area), io(c.theta_d), io(c.R_c), io(c.y_c), io(c.t_c);
+  io(c.fit_rms), io(c.fit_points), io(c.height), io(c.base), io(c.base_lo), io(c.base_hi), io(c.base_mid);
+  io(c.contact_points);
+};
+constexpr auto diagnostics_fields = [](auto& io, auto& d) {
+  io(d.mass), io(d.KE), io(d.max_speed), io(d.Mach_max), io(d.area), io(d.R_drop), io(d.p_mean), io(d.p_AN);
+  io(d.eps_p), io(d.p_spread), io(d.n_free_surface), io(d.centroid), io(d.momentum), io(d.angular_momentum);
+  io(d.K_star), io(d.D_moment), io(d.V_drift), contact_fields(io, d.contact), io(d.min_wall_distance);
+};
+constexpr auto history_row_fields = [](auto& io, auto& h) {
+  io(h.t), io(h.t_star), io(h.dt), io(h.KE_star), io(h.u_star), io(h.wall), io(h.limiter);
+  diagnostics_fields(io, h.d);
+};
+
+constexpr auto run_block = [](auto& io, auto& c) {
+  io(c.scene_hash), io(c.run.step), io(c.run.t), io(c.run.dt_first), io(c.run.tau), io(c.run.wall_seconds);
+  io(c.run.next_snapshot);
+};
+constexpr auto particle_block = [](auto& io, auto& c) {
+  auto& s = c.run.s;
+  io(s.x), io(s.y), io(s.m), io(s.px), io(s.py), io(s.R), io(s.V_evolved);
+};
+constexpr auto history_block = [](auto& io, auto& c) { io.sequence(c.run.history, history_row_fields); };
+constexpr auto snapshot_block = [](auto& io, auto& c) {
+  io.sequence(c.run.snapshots, [](auto& io2, auto& snap) { io2(snap.first), io2(snap.second); });
+};
+
+struct Block {
+  std::string_view tag;  // 4 ASCII characters
+  void (*write)(Writer&, const Out&);
+  void (*read)(Reader&, In&);
+};
+
+template <class Fields>
+constexpr Block block(std::string_view tag, Fields) {
+  return {tag, [](Writer& w, const Out& c) { Fields{}(w, c); }, [](Reader& r, In& c) { Fields{}(r, c); }};
+}
+
+// The file's blocks, in writing order. A new block is one line here (plus its field list); the
+// version stays, since an older reader refuses the unknown tag by name.
+constexpr Block blocks[] = {
+    block("RUN ", run_block),
+    block("PART", particle_block),
+    block("HIST", history_block),
+    block("SNAP", snapshot_block),
+};
+
+template <class T>
+T load(std::string_view bytes, std::size_t at) {
+  T v;
+  std::memcpy(&v, bytes.data() + at, sizeof v);
+  return v;
+}
+
+void store_u64(std::string& bytes, std::size_t at, std::uint64_t v) { std::memcpy(bytes.data() + at, &v, sizeof v); }
+
+// Magic, version, size and checksum, in that order, so each damage gets its own message.
+void check_envelope(std::string_view b, const Reader& file) {
+  if (b.size() < magic.size() || b.substr(0, magic.size()) != magic)
+    file.fail("not an fvpm checkpoint (no FVPMCKPT magic at the start)");
+  if (b.size() < header_bytes + checksum_bytes) file.fail(fmt::format("truncated checkpoint ({} bytes)", b.size()));
+  const auto version = load<std::uint32_t>(b, magic.size());
+  if (version != checkpoint_format_version)
+    file.fail(fmt::format("checkpoint format version {}; this fvpm reads version {}", version,
+                          checkpoint_format_version));
+  const auto size = load<std::uint64_t>(b, size_at);
+  if (b.size() < size) file.fail(fmt::format("truncated checkpoint: {} of {} bytes", b.size(), size));
+  if (b.size() > size || size < header_bytes + checksum_bytes)
+    file.fail(fmt::format("damaged checkpoint: {} bytes, header says {}", b.size(), size));
+  if (load<std::uint64_t>(b, size - checksum_bytes) != fnv1a64(b.substr(0, size - checksum_bytes)))
+    file.fail("checkpoint checksum mismatch: the file is damaged");
+}
+
+std::string known_tags() {
+  std::string out;
+  for (const Block& b : blocks) out += fmt::format("{}'{}'", out.empty() ? "" : ", ", b.tag);
+  return out;
+}
+
+const Block& find_block(std::string_view tag, const Reader& file) {
+  for (const Block& b : blocks)
+    if (b.tag == tag) return b;
+  file.fail(fmt::format("unknown checkpoint block '{}' (written by a newer fvpm?); this one reads {}", tag,
+                        known_tags()));
+}
+
+void read_blocks(Reader& file, In& contents) {
+  bool seen[std::size(blocks)] = {};
+  while (!file.rest.empty()) {
+    const std::string_view tag = file.take(4);
+    const Block& b = find_block(tag, file);
+    bool& was_seen = seen[&b - blocks];
+    if (was_seen) file.fail(fmt::format("checkpoint block '{}' appears twice", tag));
+    was_seen = true;
+    Reader payload{{}, fmt::format("{}: checkpoint block '{}'", file.where, tag)};
+    payload.rest = file.take(file.count(1));
+    b.read(payload, contents);
+    if (!payload.rest.empty()) payload.fail(fmt::format("{} bytes left unread", payload.rest.size()));
+  }
+  for (const Block& b : blocks)
+    if (!seen[&b - blocks]) file.fail(fmt::format("checkpoint has no block '{}'", b.tag));
+}
+
+void check_particles(const ParticleState& s, const Reader& file) {
+  const std::size_t n = s.x.size();
+  for (const auto* v : {&s.y, &s.m, &s.px, &s.py, &s.R, &s.V_evolved})
+    if (v->size() != n) file.fail(fmt::format("particle vectors of {} and {} entries", n, v->size()));
+  if (n == 0) file.fail("checkpoint holds no particles");
+}
+
+}  // namespace
+
+std::string encode_checkpoint(const RunState& state, std::uint64_t scene_hash) {
+  Writer w;
+  w.bytes = magic;
+  w.raw(checkpoint_format_version);
+  w.raw(std::uint64_t{0});  // file size: known at the end
+  const Out contents{scene_hash, state};
+  for (const Block& b : blocks) {
+    w.bytes += b.tag;
+    const std::size_t length_at = w.bytes.size();
+    w.raw(std::uint64_t{0});
+    b.write(w, contents);
+    store_u64(w.bytes, length_at, w.bytes.size() - length_at - sizeof(std::uint64_t));
+  }
+  store_u64(w.bytes, size_at, w.bytes.size() + checksum_bytes);
+  w.raw(fnv1a64(w.bytes));
+  return std::move(w.bytes);
+}
+
+RunState decode_checkpoint(std::string_view bytes, std::uint64_t scene_hash, const std::string& source) {
+  Reader file{bytes, source};
+  check_envelope(bytes, file);
+  file.rest = bytes.substr(header_bytes, bytes.size() - header_bytes - checksum_bytes);
+  RunState state;
+  std::uint64_t file_hash = 0;
+  In contents{file_hash, state};
+  read_blocks(file, contents);
+  if (file_hash != scene_hash)
+    file.fail(fmt::format("checkpoint of scene {}, not of this scene {} (a restart needs the same resolved scene; "
+                          "see `fvpm check`)",
+                          hash_hex(file_hash), hash_hex(scene_hash)));
+  check_particles(state.s, file);
+  return state;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const RunState& state, std::uint64_t scene_hash) {
+  write_file_atomic(path, encode_checkpoint(state, scene_hash));
+}
+
+RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(errno)));
+  std::string bytes;
+  char buf[1 << 16];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
+  const int err = std::ferror(f) ? errno : 0;
+  std::fclose(f);
+  if (err) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(err)));
+  return decode_checkpoint(bytes, scene_hash, path.string());
+}
+
+}  // namespace fvpm

@@ -1,0 +1,188 @@
+// Checkpoint/restart: a run stopped and restarted is bit-identical to one that never stopped, and
+// damaged or foreign checkpoint files are refused with a one-line message.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "fvpm/checkpoint.hpp"
+#include "fvpm/output.hpp"
+#include "fvpm/setup.hpp"
+#include "test_files.hpp"
+
+using namespace fvpm;
+using fvpm::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr long N = 30;  // steps before and after the restart
+
+Scene case_scene(const std::string& file, std::vector<std::string> sets) {
+  // History rows every 7 steps: the restart step N is not a row step, nor is 2N.
+  for (const char* s : {"run.max_steps=60", "output.history_every=7", "output.progress=false"}) sets.push_back(s);
+  return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/" + file, sets);
+}
+
+RunResult run(const Scene& scene, const fs::path& out, long stop_at_step = -1, const fs::path& restart = {}) {
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.quiet = true;
+  opt.stop_at_step = stop_at_step;
+  opt.restart = restart;
+  return run_simulation(scene, opt);
+}
+
+void require_same_state(const ParticleState& a, const ParticleState& b) {
+  REQUIRE(a.x == b.x);
+  REQUIRE(a.y == b.y);
+  REQUIRE(a.m == b.m);
+  REQUIRE(a.px == b.px);
+  REQUIRE(a.py == b.py);
+  REQUIRE(a.R == b.R);
+  REQUIRE(a.V_evolved == b.V_evolved);
+}
+
+// Everything of a history row except its wall-clock time.
+void require_same_history(const std::vector<HistoryRow>& a, const std::vector<HistoryRow>& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO("history row " << k);
+    REQUIRE(a[k].t == b[k].t);
+    REQUIRE(a[k].dt == b[k].dt);
+    REQUIRE(a[k].t_star == b[k].t_star);
+    REQUIRE(a[k].KE_star == b[k].KE_star);
+    REQUIRE(a[k].d.eps_p == b[k].d.eps_p);
+    REQUIRE(a[k].d.centroid == b[k].d.centroid);
+    REQUIRE(a[k].d.contact.theta == b[k].d.contact.theta);
+  }
+}
+
+void require_restart_identical(const std::string& name, const Scene& scene) {
+  const TempDir dir("fvpm_test_checkpoint_" + name);
+  const RunResult whole = run(scene, dir.path / "whole");
+  const RunResult first = run(scene, dir.path / "first", N);
+  REQUIRE(first.stop == StopKind::at_step);
+  REQUIRE(first.steps == N);
+  const RunResult second = run(scene, dir.path / "second", -1, dir.path / "first" / "checkpoint.bin");
+  REQUIRE(whole.steps == 2 * N);
+  REQUIRE(second.first_step == N);
+  REQUIRE(second.steps == 2 * N);
+  REQUIRE(second.t_final == whole.t_final);
+  // The Verlet list is reused over several steps, so the restart (which builds it afresh at step
+  // N) builds it from other positions than the continuous run: the numbers must not notice.
+  CHECK(whole.neighbour_builds < whole.steps);
+  require_same_state(whole.state, second.state);
+  require_same_history(whole.history, second.history);
+  CHECK(test::slurp(dir.path / "whole" / "final.csv") == test::slurp(dir.path / "second" / "final.csv"));
+}
+
+// A small RunState with every block non-empty.
+RunState sample_state() {
+  Scene scene;
+  scene.drop.L_over_dx = 4;
+  RunState rs;
+  rs.s = make_drop_lattice(scene);
+  initialise_at_rest(rs.s, Solids{}, 1.0);
+  rs.step = 12;
+  rs.t = 0.125;
+  rs.history.resize(2);
+  rs.history[1].d.contact.ok = true;
+  rs.history[1].limiter = DtLimiter::capillary;
+  rs.snapshots = {{0.0, "snap_00000.vtp"}, {0.1, "snap_00001.vtp"}};
+  return rs;
+}
+
+// The blocks of a checkpoint image (layout in checkpoint.hpp), to build altered files from.
+std::vector<std::string> split_blocks(const std::string& bytes) {
+  std::vector<std::string> out;
+  for (std::size_t at = 20; at < bytes.size() - 8;) {
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + at + 4, sizeof length);
+    out.push_back(bytes.substr(at, 12 + length));
+    at += 12 + length;
+  }
+  return out;
+}
+
+// Header of `original` + blocks, with the size and checksum made right again.
+std::string seal(const std::string& original, const std::vector<std::string>& blocks) {
+  std::string b = original.substr(0, 20);
+  for (const auto& block : blocks) b += block;
+  const std::uint64_t size = b.size() + 8;
+  std::memcpy(b.data() + 12, &size, sizeof size);
+  const std::uint64_t sum = fnv1a64(b);
+  return b.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+}
+
+// decode must refuse `bytes` with a one-line message naming the source and containing `what`.
+void require_refused(const std::string& bytes, const std::string& what, std::uint64_t hash = 7) {
+  try {
+    decode_checkpoint(bytes, hash, "ck.bin");
+    FAIL("accepted a checkpoint that should be refused for: " << what);
+  } catch (const CheckpointError& e) {
+    const std::string msg = e.what();
+    INFO(msg);
+    CHECK(msg.rfind("ck.bin: ", 0) == 0);
+    CHECK(msg.find(what) != std::string::npos);
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (free drop)", "[checkpoint]") {
+  require_restart_identical("drop", case_scene("laplace.toml", {"drop.L_over_dx=10"}));
+}
+
+TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (drop on a wall)", "[checkpoint]") {
+  require_restart_identical("wall", case_scene("contact_angle.toml", {"drop.L_over_dx=10"}));
+}
+
+TEST_CASE("checkpoint: encode and decode are inverse", "[checkpoint]") {
+  const RunState rs = sample_state();
+  const std::string bytes = encode_checkpoint(rs, 7);
+  const RunState back = decode_checkpoint(bytes, 7, "ck.bin");
+  require_same_state(rs.s, back.s);
+  CHECK(back.step == rs.step);
+  CHECK(back.t == rs.t);
+  CHECK(back.snapshots == rs.snapshots);
+  CHECK(back.history[1].limiter == DtLimiter::capillary);
+  CHECK(encode_checkpoint(back, 7) == bytes);
+  CHECK(seal(bytes, split_blocks(bytes)) == bytes);  // the test's own view of the layout holds
+}
+
+TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[checkpoint]") {
+  const std::string good = encode_checkpoint(sample_state(), 7);
+  require_refused(good.substr(0, good.size() / 2), "truncated checkpoint");
+  require_refused(good.substr(0, 10), "truncated checkpoint");
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x01;
+  require_refused(flipped, "checksum mismatch");
+  require_refused("# a scene, not a checkpoint\n", "not an fvpm checkpoint");
+  std::string newer = good;
+  newer[8] = 2;
+  require_refused(newer, "format version 2");
+  require_refused(good + "x", "damaged checkpoint");
+  require_refused(good, "not of this scene", 8);
+
+  std::vector<std::string> blocks = split_blocks(good);
+  const std::string rigid("RIGD\0\0\0\0\0\0\0\0", 12);  // a block a later fvpm might add
+  require_refused(seal(good, {blocks[0], blocks[1], blocks[2], blocks[3], rigid}), "unknown checkpoint block 'RIGD'");
+  require_refused(seal(good, {blocks[0], blocks[1], blocks[2]}), "no block 'SNAP'");
+  require_refused(seal(good, {blocks[0], blocks[1], blocks[1], blocks[2], blocks[3]}), "'PART' appears twice");
+}
+
+TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]") {
+  const TempDir dir("fvpm_test_checkpoint_read");
+  const fs::path path = dir.path / "checkpoint.bin";
+  write_checkpoint(path, sample_state(), 7);
+  CHECK(read_checkpoint(path, 7).step == 12);
+  CHECK_FALSE(fs::exists(dir.path / "checkpoint.bin.tmp"));
+  const std::string bytes = test::slurp(path);
+  write_file_atomic(path, bytes.substr(0, bytes.size() - 1));
+  REQUIRE_THROWS_WITH(read_checkpoint(path, 7), Catch::Contains(path.string() + ": truncated checkpoint"));
+  REQUIRE_THROWS_WITH(read_checkpoint(dir.path / "none.bin", 7), Catch::Contains("none.bin: cannot read checkpoint"));
+}
