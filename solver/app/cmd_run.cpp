@@ -34,10 +34,10 @@ void install_stop_handlers() {
   }
 }
 
-int stopped_early(const fvpm::RunResult& r, bool quiet) {
-  if (!quiet)
-    std::cerr << "stopped (" << r.stop_reason << ") at step " << r.steps << ", t = " << r.t_final
-              << " s; continue with --restart " << r.checkpoint.string() << "\n";
+// One line even with --quiet: like an error, the caller must learn that the run is not complete.
+int stopped_early(const fvpm::RunResult& r) {
+  std::cerr << "stopped (" << r.stop_reason << ") at step " << r.steps << ", t = " << r.t_final
+            << " s; continue with --restart " << r.checkpoint.string() << "\n";
   return r.stop == fvpm::StopKind::signal ? exit_signal_base + r.stop_signal : exit_walltime;
 }
 
@@ -62,7 +62,7 @@ int cmd_run(const RunArgs& args) {
     opt.stop_signal = &stop_signal;
     install_stop_handlers();
     const fvpm::RunResult r = fvpm::run_simulation(scene, opt);
-    if (r.stop == fvpm::StopKind::signal || r.stop == fvpm::StopKind::walltime) return stopped_early(r, args.quiet);
+    if (r.stop == fvpm::StopKind::signal || r.stop == fvpm::StopKind::walltime) return stopped_early(r);
     if (!args.quiet)
       std::cerr << "done: " << r.steps << " steps, " << r.state.size() << " particles, KE* = " << r.KE_star
                 << ", eps_p = " << r.final.eps_p << ", " << r.particle_steps_per_second << " particle-steps/s\n";

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "cmd_run.hpp"
+#include "fvpm/checkpoint.hpp"
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/neighbours.hpp"
@@ -70,6 +71,22 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
     std::cout << s.to_toml() << fmt::format("# scene_hash: {}\n", fvpm::hash_hex(s.scene_hash()));
     return exit_ok;
   } catch (const fvpm::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return exit_bad_input;
+  }
+}
+
+// Validates a checkpoint file and says what it holds (the scene hash to compare with `fvpm check`).
+int cmd_checkpoint(const std::string& path) {
+  try {
+    const fvpm::Checkpoint c = fvpm::load_checkpoint(path);
+    const fvpm::RunState& r = c.run;
+    std::cout << fmt::format("{}: format {}, scene_hash {}, step {}, t {:.17g} s, {} particles, {} history rows, "
+                             "{} snapshots\n",
+                             path, fvpm::checkpoint_format_version, fvpm::hash_hex(c.scene_hash), r.step, r.t,
+                             r.s.size(), r.history.size(), r.snapshots.size());
+    return exit_ok;
+  } catch (const fvpm::CheckpointError& e) {
     std::cerr << e.what() << "\n";
     return exit_bad_input;
   }
@@ -189,6 +206,11 @@ int main(int argc, char** argv) {
 
   auto* keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
 
+  std::string checkpoint_path;
+  auto* checkpoint = app.add_subcommand("checkpoint", "validate a checkpoint file and print what it holds");
+  checkpoint->add_option("file", checkpoint_path, "checkpoint file (fvpm run --checkpoint-every, --walltime)")
+      ->required();
+
   std::string cloud_path, out_path;
   std::vector<std::string> walls, discs;
   auto* geometry = app.add_subcommand("geometry", "exact FVPM geometry of a particle cloud (CSV x,y,R)");
@@ -235,6 +257,7 @@ int main(int argc, char** argv) {
     if (*info) return cmd_info();
     if (*check) return cmd_check(scene_path, sets);
     if (*keys) return cmd_keys();
+    if (*checkpoint) return cmd_checkpoint(checkpoint_path);
     if (*geometry) {
       std::string argv_text;
       for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);

@@ -250,27 +250,22 @@ std::string encode_checkpoint(const RunState& state, std::uint64_t scene_hash) {
   return std::move(w.bytes);
 }
 
-RunState decode_checkpoint(std::string_view bytes, std::uint64_t scene_hash, const std::string& source) {
+Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source) {
   Reader file{bytes, source};
   check_envelope(bytes, file);
   file.rest = bytes.substr(header_bytes, bytes.size() - header_bytes - checksum_bytes);
-  RunState state;
-  std::uint64_t file_hash = 0;
-  In contents{file_hash, state};
+  Checkpoint c;
+  In contents{c.scene_hash, c.run};
   read_blocks(file, contents);
-  if (file_hash != scene_hash)
-    file.fail(fmt::format("checkpoint of scene {}, not of this scene {} (a restart needs the same resolved scene; "
-                          "see `fvpm check`)",
-                          hash_hex(file_hash), hash_hex(scene_hash)));
-  check_particles(state.s, file);
-  return state;
+  check_particles(c.run.s, file);
+  return c;
 }
 
 void write_checkpoint(const std::filesystem::path& path, const RunState& state, std::uint64_t scene_hash) {
   write_file_atomic(path, encode_checkpoint(state, scene_hash));
 }
 
-RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash) {
+Checkpoint load_checkpoint(const std::filesystem::path& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(errno)));
   std::string bytes;
@@ -279,7 +274,16 @@ RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_
   const int err = std::ferror(f) ? errno : 0;
   std::fclose(f);
   if (err) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(err)));
-  return decode_checkpoint(bytes, scene_hash, path.string());
+  return decode_checkpoint(bytes, path.string());
+}
+
+RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash) {
+  Checkpoint c = load_checkpoint(path);
+  if (c.scene_hash != scene_hash)
+    throw CheckpointError(fmt::format("{}: checkpoint of scene {}, not of this scene {} (a restart needs the same "
+                                      "resolved scene; see `fvpm check`)",
+                                      path.string(), hash_hex(c.scene_hash), hash_hex(scene_hash)));
+  return std::move(c.run);
 }
 
 }  // namespace fvpm

@@ -118,9 +118,9 @@ std::string seal(const std::string& original, const std::vector<std::string>& bl
 }
 
 // decode must refuse `bytes` with a one-line message naming the source and containing `what`.
-void require_refused(const std::string& bytes, const std::string& what, std::uint64_t hash = 7) {
+void require_refused(const std::string& bytes, const std::string& what) {
   try {
-    decode_checkpoint(bytes, hash, "ck.bin");
+    decode_checkpoint(bytes, "ck.bin");
     FAIL("accepted a checkpoint that should be refused for: " << what);
   } catch (const CheckpointError& e) {
     const std::string msg = e.what();
@@ -144,7 +144,9 @@ TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (drop
 TEST_CASE("checkpoint: encode and decode are inverse", "[checkpoint]") {
   const RunState rs = sample_state();
   const std::string bytes = encode_checkpoint(rs, 7);
-  const RunState back = decode_checkpoint(bytes, 7, "ck.bin");
+  const Checkpoint c = decode_checkpoint(bytes, "ck.bin");
+  CHECK(c.scene_hash == 7);
+  const RunState& back = c.run;
   require_same_state(rs.s, back.s);
   CHECK(back.step == rs.step);
   CHECK(back.t == rs.t);
@@ -166,7 +168,6 @@ TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[c
   newer[8] = 2;
   require_refused(newer, "format version 2");
   require_refused(good + "x", "damaged checkpoint");
-  require_refused(good, "not of this scene", 8);
 
   std::vector<std::string> blocks = split_blocks(good);
   const std::string rigid("RIGD\0\0\0\0\0\0\0\0", 12);  // a block a later fvpm might add
@@ -184,5 +185,8 @@ TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]
   const std::string bytes = test::slurp(path);
   write_file_atomic(path, bytes.substr(0, bytes.size() - 1));
   REQUIRE_THROWS_WITH(read_checkpoint(path, 7), Catch::Contains(path.string() + ": truncated checkpoint"));
+  write_checkpoint(path, sample_state(), 8);
+  REQUIRE_THROWS_WITH(read_checkpoint(path, 7),
+                      Catch::Contains(path.string() + ": checkpoint of scene 0000000000000008, not of this scene"));
   REQUIRE_THROWS_WITH(read_checkpoint(dir.path / "none.bin", 7), Catch::Contains("none.bin: cannot read checkpoint"));
 }

@@ -56,14 +56,22 @@ struct RunState {
   std::vector<std::pair<double, std::string>> snapshots;  // (t, file name) written so far
 };
 
-// The file's bytes, and back. decode checks magic, version, size, checksum, the blocks and the
-// scene hash; it throws CheckpointError naming `source`.
+// A checkpoint file's contents.
+struct Checkpoint {
+  std::uint64_t scene_hash = 0;  // Scene::scene_hash() of the run that wrote it
+  RunState run;
+};
+
+// The file's bytes, and back. decode checks magic, version, size, checksum and the blocks; it
+// throws CheckpointError naming `source`.
 std::string encode_checkpoint(const RunState& state, std::uint64_t scene_hash);
-RunState decode_checkpoint(std::string_view bytes, std::uint64_t scene_hash, const std::string& source);
+Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source);
 
 // Atomic (temporary name, then rename): a crash leaves the previous checkpoint intact.
 void write_checkpoint(const std::filesystem::path& path, const RunState& state, std::uint64_t scene_hash);
-// Throws CheckpointError when the file cannot be read or is refused by decode_checkpoint.
+// Reads and decodes; throws CheckpointError when the file cannot be read or is refused.
+Checkpoint load_checkpoint(const std::filesystem::path& path);
+// load_checkpoint, and refuses a checkpoint of another scene than `scene_hash`.
 RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash);
 
 }  // namespace fvpm
