@@ -43,7 +43,8 @@ void ensure_output_dir(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("output folder '{}': cannot create: {}", dir.string(), ec.message()));
   // Permission bits do not tell the whole story (read-only mounts, root, ACLs): try a file.
-  const fs::path probe = dir / ".fvpm_write_probe";
+  // Named as a temporary (*.tmp): a run killed right here leaves nothing that looks like a result.
+  const fs::path probe = dir / ".fvpm_write_probe.tmp";
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f)
     throw std::runtime_error(fmt::format("output folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Command-line contract of `fvpm`: bad input gives a one-line error naming file, key and value,
-# and a distinct non-zero exit code; nothing is written for a refused run.
+# and a distinct non-zero exit code; nothing is written for a refused run. Checkpoint/restart,
+# stopping on SIGINT/SIGTERM and --walltime, and SIGKILL at random moments never leaving a
+# half-written file under its final name.
 # Usage: cli_tests.sh FVPM_BINARY SOURCE_DIR
 set -u
 fvpm=$1; src=$2; here=$src/verification/cli
@@ -16,6 +18,10 @@ expect() {  # expect NAME EXIT_CODE REGEX -- command...
   else
     fail=$((fail + 1)); echo "FAIL $name: exit $rc (want $code), stderr:"; sed 's/^/  /' "$tmp/err"
   fi
+}
+check() {  # check NAME -- command...: passes when the command succeeds
+  local name=$1; shift 2
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $name"; fi
 }
 scene=$src/verification/cases/laplace.toml
 expect unknown_key 2 "unknown_key.toml:3: .*'fluid.viscosity'" -- "$fvpm" check "$here/bad_scenes/unknown_key.toml"
@@ -36,5 +42,88 @@ for f in scene.toml history.csv final.csv summary.json run.pvd; do
   [ -s "$tmp/ok/$f" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL good run lacks $f"; }
 done
 ls "$tmp/ok" | grep -q '\.tmp$' && { fail=$((fail + 1)); echo "FAIL temporary files left"; } || pass=$((pass + 1))
+# --- checkpoint and restart ---
+small=(--set drop.L_over_dx=8 --set run.max_steps=40 --quiet)
+ck=$tmp/ck
+expect checkpoint_run 0 "" -- "$fvpm" run "$scene" "${small[@]}" --checkpoint-every 15 --out "$ck"
+expect checkpoint_valid 0 "" -- "$fvpm" checkpoint "$ck/checkpoint.bin"
+grep -q "step 30," "$tmp/out" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL checkpoint not at step 30"; }
+head -c 1000 "$ck/checkpoint.bin" >"$tmp/trunc.bin"
+cp "$ck/checkpoint.bin" "$tmp/flip.bin"
+printf '\x55' | dd of="$tmp/flip.bin" bs=1 seek=600 conv=notrunc 2>/dev/null
+expect restart_truncated 2 "trunc.bin: truncated checkpoint: 1000 of" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/trunc.bin" --out "$tmp/r2"
+expect restart_flipped 2 "flip.bin: checkpoint checksum mismatch" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/flip.bin" --out "$tmp/r2"
+expect restart_other_scene 2 "checkpoint.bin: checkpoint of scene [0-9a-f]{16}, not of this scene" -- \
+  "$fvpm" run "$scene" "${small[@]}" --set fluid.mu=0.02 --restart "$ck/checkpoint.bin" --out "$tmp/r2"
+expect restart_not_checkpoint 2 "laplace.toml: not an fvpm checkpoint" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$scene" --out "$tmp/r2"
+expect restart_missing 2 "none.bin: cannot read checkpoint" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/none.bin" --out "$tmp/r2"
+check refused_restart_writes_nothing -- [ ! -e "$tmp/r2" ]
+cp "$ck/final.csv" "$tmp/final_whole.csv"
+expect restart_ok 0 "" -- "$fvpm" run "$scene" "${small[@]}" --restart "$ck/checkpoint.bin" --out "$ck"
+check restart_same_final -- cmp -s "$ck/final.csv" "$tmp/final_whole.csv"
+expect walltime 5 "stopped \(walltime\) at step [0-9]+.*--restart .*checkpoint.bin" -- \
+  "$fvpm" run "$scene" --set drop.L_over_dx=16 --walltime 0.3 --out "$tmp/wt" --quiet
+expect walltime_checkpoint 0 "" -- "$fvpm" checkpoint "$tmp/wt/checkpoint.bin"
+check walltime_summary -- grep -q '"stop_reason": "walltime"' "$tmp/wt/summary.json"
+
+# --- SIGINT, SIGTERM: finish the step, checkpoint, write the outputs so far, exit 128 + signal ---
+# set -m: the run gets its own process group, so the shell does not make it ignore SIGINT.
+sigrun=(run "$scene" --set drop.L_over_dx=16 --set run.t_end=0.2 --checkpoint-every 10 --quiet)
+for sig in INT TERM; do
+  d=$tmp/sig$sig
+  set -m; "$fvpm" "${sigrun[@]}" --out "$d" 2>"$tmp/err" & pid=$!; set +m
+  for _ in $(seq 250); do [ -e "$d/checkpoint.bin" ] && break; sleep 0.02; done  # the loop is running
+  kill -$sig $pid; wait $pid; rc=$?
+  want=$([ $sig = INT ] && echo 130 || echo 143)
+  check "sig$sig exit $rc (want $want)" -- [ $rc -eq $want ]
+  check "sig$sig summary" -- grep -q "\"stop_reason\": \"signal SIG$sig\"" "$d/summary.json"
+  for f in history.csv final.csv; do check "sig$sig $f" -- [ -s "$d/$f" ]; done
+  expect "sig${sig}_restart" 0 "" -- "$fvpm" "${sigrun[@]}" --restart "$d/checkpoint.bin" --out "$d"
+  check "sig$sig restart summary" -- grep -q '"stop_reason": "t_end"' "$d/summary.json"
+done
+
+# --- SIGKILL at random moments of a run that writes all the time ---
+ends_in_newline() { [ -s "$1" ] && [ -z "$(tail -c 1 "$1")" ]; }
+csv_whole() {  # csv_whole FILE [ROWS]: every row as wide as the header, ends in a newline
+  ends_in_newline "$1" && awk -F, -v rows="${2:-}" '/^#/ {next} !n {n = NF; next} NF != n {exit 1}
+    {r++} END {exit (rows != "" && r != rows)}' "$1"
+}
+whole() {  # whole FILE: a final-name output file is complete; temporaries (*.tmp) may be anything
+  case ${1##*/} in
+    *.tmp) ;;
+    scene.toml) "$fvpm" check "$1" >/dev/null 2>&1 ;;
+    checkpoint.bin) "$fvpm" checkpoint "$1" >/dev/null 2>&1 ;;
+    summary.json) ends_in_newline "$1" && [ "$(tail -n 1 "$1")" = "}" ] ;;
+    history.csv) csv_whole "$1" ;;
+    final.csv) csv_whole "$1" 100 ;;
+    run.pvd | snap_*.vtp) ends_in_newline "$1" && [ "$(tail -n 1 "$1")" = "</VTKFile>" ] ;;
+    *) false ;;
+  esac
+}
+all_whole() {  # all_whole DIR: names the first incomplete or unexpected file
+  local f
+  for f in "$1"/* "$1"/.[!.]*; do
+    [ -e "$f" ] || continue
+    case $f in *.tmp) temporaries=$((temporaries + 1)) ;; esac
+    whole "$f" || { echo "FAIL after SIGKILL: $f is not whole"; return 1; }
+  done
+}
+# Every step writes a checkpoint holding every history row so far: much of the time is output.
+killrun=(run "$scene" --set drop.L_over_dx=10 --set run.t_end=0.3 --set output.snapshots=200
+         --set output.history_every=1 --checkpoint-every 1 --quiet)
+killed=0; temporaries=0
+for k in $(seq 20); do
+  d=$tmp/kill$k
+  "$fvpm" "${killrun[@]}" --out "$d" 2>/dev/null & pid=$!
+  sleep "$(printf '0.%03d' $((RANDOM % 250)))"
+  kill -KILL $pid 2>/dev/null
+  wait $pid 2>/dev/null; [ $? -eq 137 ] && killed=$((killed + 1))
+  check "kill $k" -- all_whole "$d"
+done
+echo "kill test: $killed of 20 runs killed before their end, $temporaries temporaries left"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
