@@ -118,7 +118,8 @@ struct Contents {
 using Out = Contents<const RunState, const std::uint64_t>;
 using In = Contents<RunState, std::uint64_t>;
 
-// Field lists: io is a Writer or a Reader, the record const or not.
+// Field lists: io is a Writer or a Reader, the record const or not. Every member of the record:
+// a member added to HistoryRow, Diagnostics or ContactAngle must be added here too.
 constexpr auto contact_fields = [](auto& io, auto& c) {
   io(c.ok), io(c.theta), io(c.theta_hb), io(c.theta_area), io(c.theta_d), io(c.R_c), io(c.y_c), io(c.t_c);
   io(c.fit_rms), io(c.fit_points), io(c.height), io(c.base), io(c.base_lo), io(c.base_hi), io(c.base_mid);
@@ -155,6 +156,7 @@ struct Block {
 
 template <class Fields>
 constexpr Block block(std::string_view tag, Fields) {
+  if (tag.size() != 4) throw std::logic_error("checkpoint block tags are 4 characters");  // compile-time error
   return {tag, [](Writer& w, const Out& c) { Fields{}(w, c); }, [](Reader& r, In& c) { Fields{}(r, c); }};
 }
 

@@ -49,7 +49,7 @@ struct RunState {
   double t = 0;              // [s]
   double dt_first = 0;       // dt of step 0: the time-step collapse test is relative to it [s]
   double tau = 0;            // Rayleigh period measured at step 0 (t* in the history) [s]
-  double wall_seconds = 0;   // wall time of earlier sessions, so history wall_time continues [s]
+  double wall_seconds = 0;   // wall time up to this state, earlier sessions included [s]
   int next_snapshot = 0;     // index of the next .vtp snapshot
   ParticleState s;
   std::vector<HistoryRow> history;
