@@ -15,8 +15,8 @@ const char* to_string(Outcome o) {
   return "?";
 }
 
-BodyWatch::BodyWatch(const Vec2& g, double datum, double radius, double sink_depth)
-    : g_hat_(g.normalized()), datum_(datum), radius_(radius), sink_depth_(sink_depth) {}
+BodyWatch::BodyWatch(const Vec2& g, double datum, double radius, double sink_depth, double max_depth)
+    : g_hat_(g.normalized()), datum_(datum), radius_(radius), sink_depth_(sink_depth), max_depth_(max_depth) {}
 
 Outcome BodyWatch::observe(const BodySample& s) {
   if (outcome_ != Outcome::open) return outcome_;

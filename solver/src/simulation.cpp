@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
 #include "fvpm/body_watch.hpp"
+#include "fvpm/checkpoint.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/run_info.hpp"
@@ -169,6 +171,85 @@ void print_timers(const PhaseTimers& t, double wall) {
   std::fprintf(stderr, "%-16s %8.3f\n", "total (wall)", wall);
 }
 
+// The run's state at its first step: the scene's initial particles (at hydrostatic equilibrium
+// under gravity), or a checkpoint's state. The hydrostatic datum always comes from the scene's
+// initial particles, so a restarted run uses the same one as the run it continues.
+RunState start_state(const Scene& scene, const Solids& solids, const RunOptions& opt, PhysicsConfig& cfg) {
+  RunState rs;
+  rs.s = make_initial_state(scene, solids);
+  rs.s.body = initial_body_state(solids);
+  if (cfg.gravity()) {
+    NeighbourList nbr;
+    Geometry geo;
+    build_neighbours(rs.s.x, rs.s.y, rs.s.R, nbr);
+    compute_geometry(rs.s.x, rs.s.y, rs.s.R, solids, nbr, geo);
+    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, rs.s.x, rs.s.y, rs.s.R, geo.arcs));
+    if (scene.initial.from.empty()) apply_hydrostatic_density(rs.s, geo, cfg.hydro);  // a lattice starts at rest
+  }
+  if (!opt.restart.empty()) return read_checkpoint(opt.restart, scene.scene_hash());
+  return rs;
+}
+
+// Why the run should stop before the step at hand, if it should.
+std::optional<StopKind> stop_request(const RunOptions& opt, long step, double elapsed, double longest_step) {
+  if (opt.stop_signal && *opt.stop_signal) return StopKind::signal;
+  // Room for this step and for writing the outputs and checkpoint: two of the longest steps.
+  if (opt.walltime > 0 && elapsed + 2.0 * longest_step >= opt.walltime) return StopKind::walltime;
+  if (step == opt.stop_at_step) return StopKind::at_step;
+  return std::nullopt;
+}
+
+bool checkpoint_due(const RunOptions& opt, long step, long first_step) {
+  return opt.checkpoint_every > 0 && step > first_step && step % opt.checkpoint_every == 0;
+}
+
+std::string stop_text(StopKind k, int signal) {
+  switch (k) {
+    case StopKind::t_end: return "t_end";
+    case StopKind::max_steps: return "max_steps";
+    case StopKind::walltime: return "walltime";
+    case StopKind::at_step: return "stop_at_step";
+    case StopKind::body_decided: return "body outcome";
+    case StopKind::signal: break;
+  }
+  const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : nullptr;
+  return name ? fmt::format("signal {}", name) : fmt::format("signal {}", signal);
+}
+
+nlohmann::json summary_json(const Scene& scene, const RunInfo& info, const RunResult& res, int particles,
+                            bool solids, const std::filesystem::path& restart) {
+  nlohmann::json j;
+  j["run_info"] = to_json(info);
+  j["scene"] = {{"name", scene.run.name}, {"hash", fmt::format("{:016x}", scene.scene_hash())}};
+  j["particles"] = particles;
+  j["steps"] = res.steps;
+  j["stop_reason"] = res.stop_reason;
+  if (!restart.empty()) j["restart"] = {{"from", restart.string()}, {"step", res.first_step}};
+  if (!res.checkpoint.empty()) j["checkpoint"] = res.checkpoint.filename().string();
+  j["wall_seconds"] = res.wall_seconds;
+  j["particle_steps_per_second"] = res.particle_steps_per_second;
+  const Diagnostics& d = res.final;
+  const double t = res.t_final;
+  j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
+                {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
+                {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
+                {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
+                {"V_drift", d.V_drift}};
+  if (scene.drop.on_wall >= 0 && d.contact.ok) {
+    const ContactAngle& c = d.contact;
+    j["final"]["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
+                                   {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
+                                   {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
+                                   {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
+                                   {"cap_height", c.height}, {"contact_points", c.contact_points}};
+  }
+  if (solids) j["final"]["min_wall_distance"] = d.min_wall_distance;
+  const PhaseTimers& tm = res.timers;
+  j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
+                 {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
+  return j;
+}
+
 }  // namespace
 
 PhysicsConfig physics_config(const Scene& scene) {
@@ -188,26 +269,19 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   if (scene.run.threads > 0) omp_set_num_threads(scene.run.threads);
   const auto t_start = Clock::now();
   const bool write = !opt.out_dir.empty();
-  if (write) ensure_output_dir(opt.out_dir);
 
   PhysicsConfig cfg = physics_config(scene);
   const Solids solids = scene_solids(scene);
-  ParticleState s = make_initial_state(scene, solids);
-  s.body = initial_body_state(solids);
-  if (cfg.gravity()) {
-    NeighbourList nbr;
-    Geometry geo;
-    build_neighbours(s.x, s.y, s.R, nbr);
-    compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
-    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, s.x, s.y, s.R, geo.arcs));
-    if (scene.initial.from.empty()) apply_hydrostatic_density(s, geo, cfg.hydro);  // a lattice starts at rest
-  }
+  // Before anything is written: a refused restart file leaves no output behind.
+  RunState rs = start_state(scene, solids, opt, cfg);
   const Physics physics(cfg, solids);
+  if (write) ensure_output_dir(opt.out_dir);
   Integrator integrator(scene.run.rk_stages);
   StageWork w;
   RunResult res;
   res.threads = omp_get_max_threads();
   res.E_surface = surface_energy_scale(scene);
+  res.first_step = rs.step;
   RunInfo info = run_info();
   info.threads = res.threads;
   const auto provenance = provenance_lines(info, scene);
@@ -215,40 +289,55 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   const bool has_body = !solids.discs.empty();
   const int body_solid = static_cast<int>(solids.walls.size());  // solid id of the first disc
   const bool watch_body = has_body && solids.discs[0].dynamic() && cfg.gravity() && scene.body.sink_depth > 0;
-  BodyWatch watch(watch_body ? cfg.g : Vec2(0, -1), cfg.hydro.datum(), scene.body.radius, scene.body.sink_depth);
-  auto body_sample = [&](double t_now) {
-    return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]), solid_contacts(w.geo, body_solid)};
-  };
+  BodyWatch watch(watch_body ? cfg.g : Vec2(0, -1), cfg.hydro.datum(), scene.body.radius, scene.body.sink_depth,
+                  rs.body_max_depth);
   DiagnoseOptions dopt;
   dopt.solids = &w.solids;  // this stage's solids: a dynamic body moves
   dopt.contact_wall = scene.drop.on_wall;
   dopt.exclusion = 2.0 * lattice_spacing(scene);  // method.md 9.3: leave out ~2 dx next to the wall
-  std::vector<std::pair<double, std::string>> snapshots;
-  int next_snapshot = 0;
+  // Captures are in memory only: a restarted run keeps those from its restart time on.
   std::size_t next_capture = 0;
+  while (next_capture < opt.capture_times.size() && opt.capture_times[next_capture] < rs.t) ++next_capture;
   Progress progress(opt.quiet || !scene.output.progress, scene.run.t_end);
+  ParticleState& s = rs.s;
+  double& t = rs.t;
+  long& step = rs.step;
+  auto body_sample = [&](double t_now) {
+    return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]), solid_contacts(w.geo, body_solid)};
+  };
+  const double wall_before = rs.wall_seconds;  // earlier sessions of a restarted run
 
-  auto write_snapshot = [&](const std::string& name, double t) {
+  auto write_snapshot = [&](const std::string& name, double time) {
     const auto t0 = Clock::now();
     write_file_atomic(opt.out_dir / name, snapshot_vtp(s, w));
-    snapshots.emplace_back(t, name);
+    rs.snapshots.emplace_back(time, name);
     res.timers.output += seconds_since(t0);
+  };
+  auto write_history = [&]() {
+    write_file_atomic(opt.out_dir / "history.csv", history_table(rs.history, provenance, contact, has_body).str());
   };
   auto write_outputs = [&]() {
     const auto t0 = Clock::now();
-    write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact, has_body).str());
+    write_history();
     write_file_atomic(opt.out_dir / "final.csv", final_table(s, w, provenance).str());
-    write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(snapshots));
+    write_file_atomic(opt.out_dir / "run.pvd", pvd_collection(rs.snapshots));
+    res.timers.output += seconds_since(t0);
+  };
+  auto checkpoint = [&]() {
+    const auto t0 = Clock::now();
+    rs.wall_seconds = wall_before + seconds_since(t_start);
+    rs.body_max_depth = watch.max_depth();
+    res.checkpoint = opt.out_dir / "checkpoint.bin";
+    write_checkpoint(res.checkpoint, rs, scene.scene_hash());
     res.timers.output += seconds_since(t0);
   };
 
-  double t = 0.0;
-  long step = 0;
   const double t_end = scene.run.t_end;
-  double dt_first = 0.0;
+  double longest_step = 0.0;  // [s] wall time, for stopping before the wall-time limit
   if (write) write_file_atomic(opt.out_dir / "scene.toml", scene.to_toml());
   try {
     for (;;) {
+      const auto step_start = Clock::now();
       // A centre reaching a wall stops the run with the same one-line diagnosis as an instability.
       auto crossed = [&](const SolidCrossingError& e) {
         return InstabilityError(fmt::format(
@@ -256,6 +345,10 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
             "(signed distance {:.3g} m), particles may not cross walls",
             step, t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
       };
+      // Checkpoints are taken here, before stage 1, where the state is exactly the RunState.
+      const bool finished = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
+      const auto stop = finished ? std::nullopt : stop_request(opt, step, seconds_since(t_start), longest_step);
+      if (write && !finished && (stop || checkpoint_due(opt, step, res.first_step))) checkpoint();
       try {
         integrator.begin_step(s, physics, w, res.timers);
       } catch (const SolidCrossingError& e) {
@@ -265,48 +358,48 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       DtLimiter lim;
       double dt = physics.stable_dt(s, w, lim);
       if (step == 0) {
-        dt_first = dt;
+        rs.dt_first = dt;
         const Diagnostics d0 = diagnose(s, w, cfg, dopt);
-        res.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
+        rs.tau = 2.0 * std::numbers::pi * std::sqrt(cfg.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg.sigma));
       }
-      if (!(dt > 1e-6 * dt_first))
+      if (!(dt > 1e-6 * rs.dt_first))
         throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: time step collapsed to {:.3g} s ({} limit)",
                                            step, t, dt, to_string(lim)));
       const bool decided = watch_body && watch.observe(body_sample(t)) != Outcome::open;
-      const bool last = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps || decided;
+      const bool last = finished || stop || decided;
       if (!last && t + dt > t_end) { dt = t_end - t; lim = DtLimiter::end_time; }
       if (step % scene.output.history_every == 0 || last) {
         HistoryRow h;
         h.t = t;
-        h.t_star = res.tau > 0 ? t / res.tau : 0.0;
+        h.t_star = rs.tau > 0 ? t / rs.tau : 0.0;
         h.dt = dt;
         h.limiter = lim;
         h.d = diagnose(s, w, cfg, dopt);
         h.KE_star = h.d.KE / res.E_surface;
         h.u_star = cfg.mu > 0 ? h.d.max_speed / (cfg.sigma / cfg.mu) : 0.0;
-        h.wall = seconds_since(t_start);
+        h.wall = wall_before + seconds_since(t_start);
         if (has_body) {
           h.body_centre = Vec2(s.body[0], s.body[1]);
           h.body_velocity = Vec2(s.body[2], s.body[3]);
           h.body_force = w.body_force.empty() ? Vec2(0, 0) : w.body_force[0];
           h.body_contacts = solid_contacts(w.geo, body_solid);
         }
-        res.history.push_back(h);
-        progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, step * s.size());
+        rs.history.push_back(h);
+        progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, (step - res.first_step) * s.size());
       }
       while (next_capture < opt.capture_times.size() && t >= opt.capture_times[next_capture] * (1.0 - 1e-12)) {
         res.captures.push_back({t, s.x, s.y, w.geo.free_surface, s.body});
         ++next_capture;
       }
       if (write && scene.output.snapshots > 0 &&
-          t >= t_end * next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
-        write_snapshot(fmt::format("snap_{:05d}.vtp", next_snapshot), t);
-        ++next_snapshot;
+          t >= t_end * rs.next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
+        write_snapshot(fmt::format("snap_{:05d}.vtp", rs.next_snapshot), t);
+        ++rs.next_snapshot;
       }
       if (last) {
         if (watch_body && !decided) watch.finish(body_sample(t));
-        res.stop_reason = decided ? std::string("body ") + to_string(watch.outcome())
-                                  : step >= scene.run.max_steps ? "max_steps" : "t_end";
+        res.stop = stop ? *stop : decided ? StopKind::body_decided
+                 : step >= scene.run.max_steps ? StopKind::max_steps : StopKind::t_end;
         break;
       }
       try {
@@ -316,54 +409,38 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       }
       t += dt;
       ++step;
+      longest_step = std::max(longest_step, seconds_since(step_start));
     }
   } catch (const InstabilityError&) {
     if (write) {
       progress.done();
       write_snapshot("unstable.vtp", t);
-      write_file_atomic(opt.out_dir / "history.csv", history_table(res.history, provenance, contact, has_body).str());
+      write_history();
     }
     throw;
   }
   progress.done();
+  if (res.stop == StopKind::signal) res.stop_signal = static_cast<int>(*opt.stop_signal);
+  res.stop_reason = stop_text(res.stop, res.stop_signal);
+  if (res.stop == StopKind::body_decided) res.stop_reason = std::string("body ") + to_string(watch.outcome());
   res.steps = step;
   res.t_final = t;
-  res.final = res.history.back().d;
-  res.KE_star = res.history.back().KE_star;
-  res.u_star = res.history.back().u_star;
+  res.tau = rs.tau;
+  res.final = rs.history.back().d;
+  res.KE_star = rs.history.back().KE_star;
+  res.u_star = rs.history.back().u_star;
+  res.neighbour_builds = w.neighbour_builds;
   res.wall_seconds = seconds_since(t_start);
-  res.particle_steps_per_second = res.wall_seconds > 0 ? double(step) * s.size() / res.wall_seconds : 0.0;
-  if (watch_body) {
+  res.particle_steps_per_second =
+      res.wall_seconds > 0 ? double(step - res.first_step) * s.size() / res.wall_seconds : 0.0;
+  if (watch_body)
     res.impact = ImpactResult{true, to_string(watch.outcome()), watch.t_decided(), watch.max_depth(),
                               cfg.hydro.datum(), watch.evidence()};
-  }
   if (write) {
     write_outputs();
-    nlohmann::json j;
-    j["run_info"] = to_json(info);
-    j["scene"] = {{"name", scene.run.name}, {"hash", fmt::format("{:016x}", scene.scene_hash())}};
-    j["particles"] = s.size();
-    j["steps"] = step;
-    j["stop_reason"] = res.stop_reason;
-    j["wall_seconds"] = res.wall_seconds;
-    j["particle_steps_per_second"] = res.particle_steps_per_second;
-    const Diagnostics& d = res.final;
-    j["final"] = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
-                  {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
-                  {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
-                  {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
-                  {"V_drift", d.V_drift}};
-    if (contact && d.contact.ok) {
-      const ContactAngle& c = d.contact;
-      j["final"]["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
-                                     {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
-                                     {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
-                                     {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
-                                     {"cap_height", c.height}, {"contact_points", c.contact_points}};
-    }
-    if (!physics.solids().empty()) j["final"]["min_wall_distance"] = d.min_wall_distance;
+    nlohmann::json j = summary_json(scene, info, res, s.size(), !physics.solids().empty(), opt.restart);
     if (has_body) {
-      const HistoryRow& hb = res.history.back();
+      const HistoryRow& hb = rs.history.back();
       j["body"] = {{"centre", {hb.body_centre.x(), hb.body_centre.y()}},
                    {"velocity", {hb.body_velocity.x(), hb.body_velocity.y()}},
                    {"force", {hb.body_force.x(), hb.body_force.y()}}, {"contacts", hb.body_contacts}};
@@ -372,12 +449,10 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
     if (res.impact.watched)
       j["impact"] = {{"outcome", res.impact.outcome}, {"t_decided", res.impact.t_decided},
                      {"max_depth", res.impact.max_depth}, {"evidence", res.impact.evidence}};
-    const PhaseTimers& tm = res.timers;
-    j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
-                   {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
     write_file_atomic(opt.out_dir / "summary.json", j.dump(2) + "\n");
   }
   if (!opt.quiet) print_timers(res.timers, res.wall_seconds);
+  res.history = std::move(rs.history);
   res.state = s;
   res.geometry = w.geo;
   res.prim = w.prim;

@@ -31,7 +31,8 @@ struct BodySample {
 class BodyWatch {
  public:
   // g: gravity; datum: g_hat . x at the undisturbed surface; radius, sink_depth [m].
-  BodyWatch(const Vec2& g, double datum, double radius, double sink_depth);
+  // max_depth: deepest centre depth seen before (a restarted run continues the watch).
+  BodyWatch(const Vec2& g, double datum, double radius, double sink_depth, double max_depth = -1e300);
   // Feeds one sample; returns the outcome once decided (it does not change afterwards).
   Outcome observe(const BodySample& s);
   // End of the run: a body still held by its menisci floats.
