@@ -94,7 +94,8 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
       {"gravity.g_y", FVPM_FIELD(Scene, gravity.g_y), any(), "m/s^2", "gravity, y"},
       {"output.history_every", FVPM_FIELD(Scene, output.history_every), ge(1), "steps", "history.csv row every N steps"},
-      {"output.snapshots", FVPM_FIELD(Scene, output.snapshots), closed(0, 1000000), "", "number of .vtp snapshots, evenly spaced in time"},
+      {"output.snapshots", FVPM_FIELD(Scene, output.snapshots), closed(0, 1000000), "", "number of snapshots, evenly spaced in time"},
+      {"output.snapshot_format", FVPM_FIELD(Scene, output.snapshot_format), one_of({"vtp", "csv"}), "", "snapshot files: vtp (ParaView, listed in run.pvd) | csv (x, y, u, v, p, free_surface; body in a # line)"},
       {"output.progress", FVPM_FIELD(Scene, output.progress), any(), "", "print progress to stderr"},
   };
   return table;

@@ -307,6 +307,17 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   };
   const double wall_before = rs.wall_seconds;  // earlier sessions of a restarted run
 
+  // CSV snapshots are for plotting; they are not listed in run.pvd (ParaView reads the .vtp).
+  auto write_csv_snapshot = [&](const std::string& name, double time) {
+    const auto t0 = Clock::now();
+    std::vector<std::string> notes = provenance;
+    notes.push_back(fmt::format("t = {:.17g} s", time));
+    for (std::size_t k = 0; k < solids.discs.size(); ++k)
+      notes.push_back(fmt::format("body {} centre {:.17g} {:.17g} radius {:.17g}", k, s.body[4 * k], s.body[4 * k + 1],
+                                  solids.discs[k].radius));
+    write_file_atomic(opt.out_dir / name, final_table(s, w, notes).str());
+    res.timers.output += seconds_since(t0);
+  };
   auto write_snapshot = [&](const std::string& name, double time) {
     const auto t0 = Clock::now();
     write_file_atomic(opt.out_dir / name, snapshot_vtp(s, w));
@@ -393,7 +404,8 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       }
       if (write && scene.output.snapshots > 0 &&
           t >= t_end * rs.next_snapshot / scene.output.snapshots * (1.0 - 1e-12)) {
-        write_snapshot(fmt::format("snap_{:05d}.vtp", rs.next_snapshot), t);
+        if (scene.output.snapshot_format == "csv") write_csv_snapshot(fmt::format("snap_{:05d}.csv", rs.next_snapshot), t);
+        else write_snapshot(fmt::format("snap_{:05d}.vtp", rs.next_snapshot), t);
         ++rs.next_snapshot;
       }
       if (last) {

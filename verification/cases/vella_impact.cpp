@@ -43,6 +43,7 @@ struct Impact {
   int two_r_over_dx = 8;
   double width = 4.0, depth = 2.5;  // bath [l_c]
   double t_end = 4.0;
+  int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
   bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
 };
 
@@ -73,6 +74,8 @@ Scene impact_scene(const Impact& c) {
   s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
   s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
   s.run.t_end = c.t_end;
+  s.output.snapshots = c.snapshots;
+  s.output.snapshot_format = "csv";
   if (!c.body) {
     s.body = Scene::Body{};
     s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
@@ -138,34 +141,46 @@ void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) {
 
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
 
-// Critical F by bisection, two runs per round (the bracket's thirds): [lo, hi] with lo floating,
-// hi sinking, until (hi - lo) < 2% of F.
+// Critical F by bisection: the bracket's ends are run first (lo must float, hi sink; an end that
+// does not is moved outward by 1.5x), then two runs per round at the bracket's thirds, until the
+// bracket is narrower than 2% of its mid-point. Each round's two runs are separate processes.
 struct Bisection {
-  double lo, hi;
+  double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
+  double Fc() const { return 0.5 * (lo + hi); }
 };
-Bisection bisect(CaseContext& ctx, Impact base, double lo, double hi, const std::string& tag) {
-  Bisection b{lo, hi, {}};
-  for (int round = 0; b.hi - b.lo > 0.02 * 0.5 * (b.lo + b.hi) && round < 8; ++round) {
-    ImpactRun r1, r2;
-    r1.in = r2.in = base;
-    r1.in.F = b.lo + (b.hi - b.lo) / 3.0;
-    r2.in.F = b.lo + 2.0 * (b.hi - b.lo) / 3.0;
-    r1.tag = fmt::format("{}_F{:.4f}", tag, r1.in.F);
-    r2.tag = fmt::format("{}_F{:.4f}", tag, r2.in.F);
+ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
+  ImpactRun r;
+  r.in = base;
+  r.in.F = F;
+  r.tag = fmt::format("{}_F{:.4f}", tag, F);
+  return r;
+}
+Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag) {
+  Bisection b{base.W, lo, hi, {}};
+  for (int expand = 0; expand < 4; ++expand) {
+    ImpactRun r1 = make_run(base, b.lo, tag), r2 = make_run(base, b.hi, tag);
     run_all(ctx, {&r1, &r2});
+    b.runs.push_back(r1);
+    b.runs.push_back(r2);
+    if (!r1.error.empty() || !r2.error.empty()) return Bisection{base.W, NAN, NAN, b.runs};
+    const bool lo_ok = r1.outcome == "floats", hi_ok = r2.outcome == "sinks";
+    if (lo_ok && hi_ok) break;
+    if (!lo_ok) b.lo /= 1.5;
+    if (!hi_ok) b.hi *= 1.5;
+    if (expand == 3) return Bisection{base.W, NAN, NAN, b.runs};
+  }
+  for (int round = 0; b.hi - b.lo > 0.02 * b.Fc() && round < 8; ++round) {
+    ImpactRun r1 = make_run(base, b.lo + (b.hi - b.lo) / 3.0, tag), r2 = make_run(base, b.lo + 2.0 * (b.hi - b.lo) / 3.0, tag);
+    run_all(ctx, {&r1, &r2});
+    b.runs.push_back(r1);
+    b.runs.push_back(r2);
     const bool s1 = r1.outcome == "sinks", s2 = r2.outcome == "sinks";
-    if (!r1.error.empty() || !r2.error.empty() || r1.outcome == "open" || r2.outcome == "open") {
-      b.runs.push_back(r1);
-      b.runs.push_back(r2);
-      b.lo = b.hi = NAN;
-      return b;
-    }
+    if (!r1.error.empty() || !r2.error.empty() || r1.outcome == "open" || r2.outcome == "open" || (s1 && !s2))
+      return Bisection{base.W, NAN, NAN, b.runs};  // no clean boundary: reported, gates fail
     if (s1) b.hi = r1.in.F;
     else if (s2) { b.lo = r1.in.F; b.hi = r2.in.F; }
     else b.lo = r2.in.F;
-    b.runs.push_back(r1);
-    b.runs.push_back(r2);
   }
   return b;
 }
@@ -188,6 +203,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   slow.in = fast.in = base;
   slow.in.F = 2.0;
   fast.in.F = 10.0;
+  slow.in.snapshots = fast.in.snapshots = 80;  // every 0.05 sqrt(l_c/g) until the outcome
   slow.tag = fmt::format("margin_F{}", slow.in.F);
   fast.tag = fmt::format("margin_F{}", fast.in.F);
   // The bath alone for 10 sqrt(l_c/g): quick tier at dx = 0.1 l_c, full tier at the runs' dx.
@@ -211,17 +227,16 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   run_all(ctx, runs);
 
   const double theta = base.theta_deg * pi / 180.0;
-  const double Fc_model = critical_froude_fixed_angle(base.W, base.R, theta);
-  const double Fc_point = critical_froude_point_load(base.W);
-  Bisection bis{NAN, NAN, {}};
-  if (!quick) {
-    // Start from the margin pair's outcomes; the model value is not assumed.
-    double lo = slow.outcome == "floats" ? slow.in.F : NAN, hi = fast.outcome == "sinks" ? fast.in.F : NAN;
-    if (paper_float.outcome == "floats") lo = std::max(lo, paper_float.in.F);
-    if (paper_sink.outcome == "sinks") hi = std::min(hi, paper_sink.in.F);
-    if (paper_sink.outcome == "floats") lo = std::max(lo, paper_sink.in.F);
-    if (std::isfinite(lo) && std::isfinite(hi)) bis = bisect(ctx, base, lo, hi, "bisect_W0.36");
-  }
+  // Full tier: F_c by bisection at three weights, starting from the quasi-static bracket
+  // [0.8, 3] x F_c(model) (FVPM adds hydrodynamic resistance the model lacks: reference/README.md).
+  std::vector<Bisection> boundary;
+  if (!quick)
+    for (double W : {0.2, 0.36, 0.6}) {
+      Impact b = base;
+      b.W = W;
+      const double Fm = critical_froude_fixed_angle(W, base.R, theta);
+      boundary.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W)));
+    }
 
   // ---- data for reports/vella_impact.gp ----
   std::vector<ImpactRun*> all{&slow, &fast};
@@ -229,14 +244,14 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     all.push_back(&paper_float);
     all.push_back(&paper_sink);
   }
-  for (auto& r : bis.runs) all.push_back(&r);
+  for (auto& b : boundary)
+    for (auto& r : b.runs) all.push_back(&r);
   Rows regime;
   for (const ImpactRun* r : all)
     regime.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
                       r->t_decided, r->wall_seconds, double(r->particles), double(r->steps)});
   const std::vector<std::string> params{
-      fmt::format("R = r/l_c = {}, theta = {} deg on the cylinder, Re = {} (U_ref = {} sqrt(g l_c)), 2r/dx = {}, "
-                  "bath {} x {} l_c",
+      fmt::format("R = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c",
                   base.R, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth)};
   write_table(ctx.data_dir() / "runs.dat",
               {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, regime, params);
@@ -245,12 +260,18 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
                      W < 1.3 ? point_load_small_W(W) : NAN});
   write_table(ctx.data_dir() / "model.dat", {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W"}, model, params);
-  write_table(ctx.data_dir() / "boundary.dat", {"W", "Fc", "lo", "hi"},
-              {{base.W, 0.5 * (bis.lo + bis.hi), bis.lo, bis.hi}}, params);
+  Rows bound;
+  for (const Bisection& b : boundary)
+    bound.push_back({b.W, b.Fc(), b.lo, b.hi, critical_froude_fixed_angle(b.W, base.R, theta),
+                     critical_froude_point_load(b.W)});
+  if (bound.empty()) bound.push_back({NAN, NAN, NAN, NAN, NAN, NAN});
+  write_table(ctx.data_dir() / "boundary.dat", {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load"}, bound, params);
   write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
-  std::printf("  vella_impact: model F_c(W = %g, R = %g, theta = %g) = %.4f (point load %.4f); bisected [%g, %g]\n",
-              base.W, base.R, base.theta_deg, Fc_model, Fc_point, bis.lo, bis.hi);
+  for (const Bisection& b : boundary)
+    std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f\n",
+                b.W, b.lo, b.hi, base.R, base.theta_deg, critical_froude_fixed_angle(b.W, base.R, theta),
+                critical_froude_point_load(b.W));
 
   double bath_max = bath.error.empty() ? 0.0 : NAN;
   for (const auto& row : bath.speeds) bath_max = std::max(bath_max, row[1]);
@@ -265,6 +286,12 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (!quick) {
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
-    ctx.gate("Fc_vs_model_W0.36", std::abs(0.5 * (bis.lo + bis.hi) / Fc_model - 1.0));
+    int decreasing_violations = 0;
+    for (std::size_t k = 0; k < boundary.size(); ++k) {
+      const Bisection& b = boundary[k];
+      ctx.gate(fmt::format("Fc_vs_model_W{}", b.W), std::abs(b.Fc() / critical_froude_fixed_angle(b.W, base.R, theta) - 1.0));
+      if (k > 0 && !(b.Fc() < boundary[k - 1].Fc())) ++decreasing_violations;
+    }
+    ctx.gate("boundary_decreasing_in_W", decreasing_violations);
   }
 }

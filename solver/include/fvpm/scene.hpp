@@ -106,7 +106,8 @@ struct Scene {
 
   struct Output {
     int history_every = 10;  // [steps]
-    int snapshots = 0;       // number of .vtp snapshots, evenly spaced in time
+    int snapshots = 0;       // number of snapshots, evenly spaced in time
+    std::string snapshot_format = "vtp";  // vtp (ParaView, listed in run.pvd) | csv (for plotting)
     bool progress = true;
     bool operator==(const Output&) const = default;
   } output;

@@ -1,0 +1,121 @@
+# reports/vella_impact.gp - figures of the vella_impact case: a horizontal cylinder released onto a
+# liquid bath floats or sinks (Moghimi & Quinlan 2018, section IV.D, Figs. 16-17; Vella & Metcalfe
+# 2007). Data: verification/cases/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
+# sqrt(l_c/g) = 1 s. Gate values drawn here mirror reference/vella_impact.toml.
+
+FS_RED = '#d00000'
+INNER_C = '#6a9fcf'
+BODY_C = '#404040'
+psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
+params = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs.dat')."'")
+paper_float = 3.075
+paper_sink = 3.342
+
+# ---------------------------------------------------------------- 1. regime diagram (Fig. 16)
+fig = 'regime'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set title "Floating and sinking: impact Froude number against weight\n".params noenhanced
+  set xlabel 'W = π r^2 ρ_s g / σ [-]'
+  set ylabel 'F = U / (g l_c)^{1/2} [-]'
+  set xrange [0:1.2]
+  set yrange [0:12]
+  set key top right font ',9' spacing 0.95
+  plot dat('model.dat') using 1:2 with lines lt 1 title 'quasi-static model, same R and θ (method.md 10.4)', \
+       dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (method.md 10.3)', \
+       dat('runs.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 6 ps psz(1.6) lc rgb '#0072B2' title 'FVPM run: floats', \
+       dat('runs.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.6) lc rgb '#D55E00' title 'FVPM run: sinks', \
+       dat('runs.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
+       dat('boundary.dat') using 1:2:3:4 with yerrorbars pt 7 ps psz(1.2) lc rgb '#009E73' lw 2 title 'FVPM boundary (bisected bracket)', \
+       '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
+       '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)'
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 2. depth and velocity vs time
+sink_depth = real(system("awk '/sink_depth/ { print $3; exit }' '".data_dir."/runs/margin_F2/scene.toml'"))
+fig = 'trajectories'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 2,1 title "Cylinder centre after impact at W = 0.36: F = 2 (floats) and F = 10 (sinks)\n".params noenhanced
+  set lmargin 12
+  set xlabel 't (g/l_c)^{1/2} [-]'
+  set ylabel 'centre depth / l_c [-]'
+  set ytics 0.5
+  set mytics 5
+  set yrange [-0.5:2.5]
+  set key top left horizontal
+  set label 1 sprintf('sinks: top %.3g below the surface', sink_depth) at graph 0.98, first sink_depth + 0.2 right offset 0,0.6 font ',10' tc rgb '#555555'
+  plot dat('trajectories.dat') index 'slow_float_run' using 1:2 with lines lt 1 title 'F = 2', \
+       dat('trajectories.dat') index 'fast_sink_run' using 1:2 with lines lt 2 title 'F = 10', \
+       (sink_depth + 0.2) with lines ls GATE notitle
+  set ylabel 'velocity along g / (g l_c)^{1/2} [-]'
+  unset label 1
+  set ytics 2
+  set mytics 2
+  set autoscale y
+  set key top right
+  plot dat('trajectories.dat') index 'slow_float_run' using 1:3 with lines lt 1 title 'F = 2', \
+       dat('trajectories.dat') index 'fast_sink_run' using 1:3 with lines lt 2 title 'F = 10', \
+       0 with lines ls REF notitle
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 3. snapshots (Fig. 17)
+# Three CSV snapshots of each run: the first, the middle and the last before the outcome.
+snaps(run) = system("ls '".data_dir."/runs/".run."/' | grep '^snap_.*\\.csv$' | sort | tr '\\n' ' '")
+snap_t(f) = real(system("awk '/^# t = / { print $4; exit }' '".f."'"))
+body_x(f) = real(system("awk '/^# body 0 centre/ { print $5; exit }' '".f."'"))
+body_y(f) = real(system("awk '/^# body 0 centre/ { print $6; exit }' '".f."'"))
+body_r(f) = real(system("awk '/^# body 0 centre/ { print $8; exit }' '".f."'"))
+fig = 'snapshots'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 2,3 title "Snapshots at W = 0.36 (top: F = 2, floats; bottom: F = 10, sinks); red: free-surface particles" font ',11'
+  set datafile separator ','
+  set size ratio -1
+  set xrange [-1.0:1.0]
+  set yrange [0.6:2.8]
+  unset key
+  set xtics 1
+  set ytics 0.5
+  set xlabel 'x / l_c [-]' offset 0,0.5
+  set ylabel 'y / l_c [-]' offset 1,0
+  do for [run in "margin_F2 margin_F10"] {
+    list = snaps(run)
+    n = words(list)
+    do for [k in "1 2 3"] {
+      idx = (k eq "1" ? 1 : k eq "2" ? (n + 1) / 2 : n)
+      f = data_dir.'/runs/'.run.'/'.word(list, idx)
+      set title sprintf('t = %.2f', snap_t(f)) font ',10'
+      set object 1 circle at body_x(f), body_y(f) size body_r(f) fc rgb BODY_C fs solid 0.8 noborder front
+      plot f every ::1 using 1:($10 == 0 ? $2 : 1/0) with points pt 7 ps psz(0.25) lc rgb INNER_C, \
+           f every ::1 using 1:($10 > 0 ? $2 : 1/0) with points pt 7 ps psz(0.35) lc rgb FS_RED
+      unset object 1
+    }
+  }
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 4. the quiescent bath
+bath_note = system("awk '/^# bath/ { sub(/^# /, \"\"); print; exit }' '".dat('bath_at_rest.dat')."'")
+fig = 'bath_at_rest'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set title "Quiescent bath under gravity (well-balanced about the Tait hydrostatic state)\n".bath_note noenhanced
+  set xlabel 't (g/l_c)^{1/2} [-]'
+  set ylabel 'max particle speed / (g l_c)^{1/2} [-]'
+  set logscale y
+  set format y '10^{%L}'
+  set yrange [1e-16:1e-2]
+  set key top right
+  plot dat('bath_at_rest.dat') using 1:($2 > 0 ? $2 : 1e-16) with lines lt 1 title 'FVPM', \
+       1e-4 with lines ls GATE title 'gate: 10^{-4}'
+  load 'end_fig.gp'
+}
