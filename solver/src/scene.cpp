@@ -542,6 +542,19 @@ void validate_scene(const Scene& scene) {
       fail(source, fmt::format("{}.{}.normal", wall_section, k),
            fmt::format("({}, {})", shortest(w.normal_x), shortest(w.normal_y)), "must be non-zero", "");
   }
+  // A body must lie wholly in the fluid side of every wall (the geometry cannot represent solids
+  // that touch).
+  if (s.body.radius > 0)
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+      const auto& w = s.walls[k];
+      const double nn = std::hypot(w.normal_x, w.normal_y);
+      const double d = ((s.body.centre_x - w.point_x) * w.normal_x + (s.body.centre_y - w.point_y) * w.normal_y) / nn;
+      if (!(d > s.body.radius))
+        fail(source, "body.centre", fmt::format("({}, {})", shortest(s.body.centre_x), shortest(s.body.centre_y)),
+             fmt::format("the body (radius {}) reaches {}.{} (centre {} m from it): solids must not touch",
+                         shortest(s.body.radius), wall_section, k, shortest(d)),
+             "");
+    }
   // A drop on a wall needs that wall.
   if (s.drop.on_wall >= static_cast<int>(s.walls.size()))
     fail(source, "drop.on_wall", std::to_string(s.drop.on_wall),

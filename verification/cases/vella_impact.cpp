@@ -74,6 +74,7 @@ Scene impact_scene(const Impact& c) {
   s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
   s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
   s.run.t_end = c.t_end;
+  s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
   s.output.snapshots = c.snapshots;
   s.output.snapshot_format = "csv";
   if (!c.body) {

@@ -30,6 +30,7 @@ expect wrong_type 2 "wrong_type.toml:2: key 'drop.L_over_dx'" -- "$fvpm" check "
 expect syntax 2 "syntax.toml:1" -- "$fvpm" check "$here/bad_scenes/syntax.toml"
 expect theta_range 2 "theta_e.*180" -- "$fvpm" check "$here/bad_scenes/theta_out_of_range.toml"
 expect non_ascii 2 "non_ascii.toml:2:1: byte 0xcc" -- "$fvpm" check "$here/bad_scenes/non_ascii.toml"
+expect body_in_wall 2 "body_in_wall.toml: key 'body.centre' = .0, 0.1.: the body .radius 0.2. reaches wall.0" -- "$fvpm" check "$here/bad_scenes/body_in_wall.toml"
 expect missing_scene 2 "nonexistent.toml" -- "$fvpm" check "$tmp/nonexistent.toml"
 expect bad_set 2 "--set: key 'fluid.mu' = -2" -- "$fvpm" run "$scene" --set fluid.mu=-2 --out "$tmp/r1"
 # /proc refuses new files even to root, so this folder is unwritable on every machine.
