@@ -161,34 +161,64 @@ void Physics::wall_transport(const ParticleState& s, StageWork& w) const {
   }
 }
 
-// Interparticle AUSM+-up fluxes (method.md 2.3, 5). The flux is solved in the frame of the mean
-// transport velocity of the pair; the rest of the moving-interface term,
-// Delta = (gamma_ij x_j - gamma_ji x_i) - beta_ij (x_i + x_j)/2 = (gamma_ij + gamma_ji)(x_j - x_i)/2,
-// is carried by the upwind state (method.md 5.4). Both pieces are antisymmetric in (i, j).
-// tx, ty: transport velocities x_dot (the fluid velocity u, or u corrected near walls).
-void Physics::add_inviscid(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
-                           const std::vector<double>& ty, Rates& r) const {
+// AUSM+-up flux of every pair once (the slot of i for j > i), in the frame of the mean transport
+// velocity of the pair. Computing it from both sides would give exact negatives (flux.hpp), so
+// the result is bit-identical to the two-sided loop at half the flux evaluations.
+void Physics::pair_fluxes(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
+                          const std::vector<double>& ty) const {
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
   const std::vector<double>& pf = cfg_.gravity() ? w.p_flux : P.p;
+  w.pair_flux.resize(w.nbr.index.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
     const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
+    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
+      const int j = w.nbr.index[q];
+      if (j < i) continue;
+      StageWork::PairFlux& out = w.pair_flux[q];
+      out = {};
+      const double A = G.beta[q].norm();
+      if (!(A > min_face_over_R * std::max(s.R[i], s.R[j]))) continue;
+      const Vec2 nij = G.beta[q] / A;
+      const FaceState Rj{P.rho[j], Vec2(P.u[j], P.v[j]), pf[j], P.c[j]};
+      const InterfaceFlux f =
+          ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + Vec2(tx[j], ty[j])).dot(nij), cfg_.ausm);
+      out = {A * f.mass, A * f.momentum.x(), A * f.momentum.y()};
+    }
+  }
+}
+
+// Interparticle AUSM+-up fluxes (method.md 2.3, 5) from pair_fluxes. The rest of the
+// moving-interface term, Delta = (gamma_ij x_j - gamma_ji x_i) - beta_ij (x_i + x_j)/2 =
+// (gamma_ij + gamma_ji)(x_j - x_i)/2, is carried by the upwind state (method.md 5.4). Both pieces
+// are antisymmetric in (i, j). tx, ty: transport velocities x_dot (u, or u corrected near walls).
+void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
+                           const std::vector<double>& ty, Rates& r) const {
+  pair_fluxes(s, w, tx, ty);
+  const auto& P = w.prim;
+  const auto& G = w.geo;
+  const int n = s.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xi_dot(tx[i], ty[i]);
     double dm = 0, dpx = 0, dpy = 0, dV = 0;
     for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
       const int j = w.nbr.index[q];
-      const Vec2 uj(P.u[j], P.v[j]), xj_dot(tx[j], ty[j]);
-      const double A = G.beta[q].norm();
-      if (A > min_face_over_R * std::max(s.R[i], s.R[j])) {  // the same test from both sides
-        const Vec2 nij = G.beta[q] / A;
-        const FaceState Rj{P.rho[j], uj, pf[j], P.c[j]};
-        const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + xj_dot).dot(nij), cfg_.ausm);
-        dm -= A * f.mass;
-        dpx -= A * f.momentum.x();
-        dpy -= A * f.momentum.y();
+      if (j > i) {
+        const StageWork::PairFlux& f = w.pair_flux[q];
+        dm -= f.m;
+        dpx -= f.px;
+        dpy -= f.py;
+      } else {
+        const StageWork::PairFlux& f = w.pair_flux[w.nbr.rev[q]];
+        dm -= -f.m;
+        dpx -= -f.px;
+        dpy -= -f.py;
       }
+      const Vec2 xj_dot(tx[j], ty[j]);
       dV += G.gamma_ij[q].dot(xj_dot - xi_dot);  // corrected eq. (11), Galilean form (method.md 2.4)
       const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(xj_dot - xi_dot);
       const int up = delta > 0.0 ? j : i;  // i gains volume from j: it takes j's material

@@ -58,6 +58,10 @@ struct StageWork {
   std::vector<double> xdot, ydot;  // transport velocity (solids only; = u elsewhere)
   std::vector<double> fst_x, fst_y;  // surface-tension forces
   std::vector<double> p_flux;        // p - p_h: the pressure the fluxes see (gravity only)
+  // A |beta_ij| times the AUSM+-up flux (mass, momentum x, y) of each pair, computed once, in the
+  // slot of the lower index; the other particle reads it negated (the flux is exactly antisymmetric).
+  struct PairFlux { double m = 0, px = 0, py = 0; };
+  std::vector<PairFlux> pair_flux;
   std::vector<Vec2> face_force;      // force on the particle through each solid face [N/m]
   std::vector<Vec2> body_force;      // fluid force on each disc [N/m] (dynamic discs only)
   SurfaceTensionWork st;             // vertex list scratch; contact points of the last stage
@@ -88,7 +92,8 @@ class Physics {
   double stable_dt(const ParticleState& s, const StageWork& w, DtLimiter& limiter) const;
 
  private:
-  void add_inviscid(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+  void pair_fluxes(const ParticleState& s, StageWork& w, const std::vector<double>& tx, const std::vector<double>& ty) const;
+  void add_inviscid(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                     const std::vector<double>& ty, Rates& r) const;
   void wall_transport(const ParticleState& s, StageWork& w) const;
   void add_viscous(const ParticleState& s, StageWork& w, Rates& r) const;
