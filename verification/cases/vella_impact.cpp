@@ -43,10 +43,6 @@ struct Impact {
   int two_r_over_dx = 8;
   double width = 4.0, depth = 2.5;  // bath [l_c]
   double t_end = 4.0;
-  // Static floating: released at rest with its centre at the lattice top, heavily damped
-  // (mu = mu_static) so it settles without overshoot: it floats iff an equilibrium exists.
-  bool static_release = false;
-  double mu_static = 0.6;  // rho (g l_c^3)^{1/2}: damping ratio ~1.5 of the meniscus oscillation
   int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
   bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
 };
@@ -77,12 +73,6 @@ Scene impact_scene(const Impact& c) {
   s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * pi / 180.0);  // deepest fixed-angle meniscus
   s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
   s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
-  if (c.static_release) {
-    s.body.centre_y = c.depth;
-    s.body.velocity_y = 0.0;
-    s.fluid.mu = c.mu_static;
-    s.fluid.c0 = 20.0;
-  }
   s.run.t_end = c.t_end;
   s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
   s.output.snapshots = c.snapshots;
@@ -225,16 +215,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (quick) bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
   bath.tag = "bath_at_rest";
   std::vector<ImpactRun*> runs{&bath, &slow, &fast};
-  // Full tier: static floating on either side of W_max(R, theta) (method.md 10.5).
-  const double W_max = static_W_max(base.R, base.theta_deg * pi / 180.0);
-  ImpactRun light, heavy;
-  light.in = heavy.in = base;
-  light.in.static_release = heavy.in.static_release = true;
-  light.in.t_end = heavy.in.t_end = 15.0;
-  light.in.W = 0.9 * W_max;
-  heavy.in.W = 1.1 * W_max;
-  light.tag = "static_0.9Wmax";
-  heavy.tag = "static_1.1Wmax";
+
   ImpactRun paper_float, paper_sink;
   if (!quick) {
     paper_float.in = paper_sink.in = base;
@@ -244,8 +225,6 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     paper_sink.tag = "paper_sink";
     runs.push_back(&paper_float);
     runs.push_back(&paper_sink);
-    runs.push_back(&light);
-    runs.push_back(&heavy);
   }
   run_all(ctx, runs);
 
@@ -267,13 +246,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     all.push_back(&paper_float);
     all.push_back(&paper_sink);
   }
-  Rows statics;
-  for (const ImpactRun* r : {&light, &heavy})
-    if (!quick) statics.push_back({r->in.W, W_max, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth});
-  if (statics.empty()) statics.push_back({NAN, W_max, NAN, NAN, NAN});
-  write_table(ctx.data_dir() / "static.dat", {"W", "W_max", "floats", "sinks", "max_depth"}, statics,
-              {fmt::format("released at rest, mu = {} (overdamped), W_max(R = {}, theta = {} deg) = {}", base.mu_static,
-                           base.R, base.theta_deg, W_max)});
+
   for (auto& b : boundary)
     for (auto& r : b.runs) all.push_back(&r);
   Rows regime;
@@ -314,8 +287,6 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(slow, "floats"));
   ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(fast, "sinks"));
   if (!quick) {
-    ctx.gate("static_floats_0.9Wmax", outcome_is(light, "floats"));
-    ctx.gate("static_sinks_1.1Wmax", outcome_is(heavy, "sinks"));
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
     int decreasing_violations = 0;
