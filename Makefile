@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify report bench fuzz clean
+.PHONY: all deps configure build test verify regime report bench fuzz clean
 
 all: build
 
@@ -24,6 +24,13 @@ test: build
 verify: build
 	@status=0; $(BUILD)/fvpm_verify --tier full --out $(BUILD)/verification || status=$$?; \
 	 bash reports/make-report $(BUILD)/verification $(BUILD)/reports || status=1; \
+	 exit $$status
+
+# The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0 (about an
+# hour on 2 cores), gates into build/regime/results.json, figures into build/regime-report/.
+regime: build
+	@status=0; $(BUILD)/fvpm_verify --tier regime --case vella_impact --out $(BUILD)/regime || status=$$?; \
+	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
 	 exit $$status
 
 report:

@@ -207,14 +207,27 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   slow.in.snapshots = fast.in.snapshots = 80;  // every 0.05 sqrt(l_c/g) until the outcome
   slow.tag = fmt::format("margin_F{}", slow.in.F);
   fast.tag = fmt::format("margin_F{}", fast.in.F);
-  // The bath alone for 10 sqrt(l_c/g): quick tier at dx = 0.1 l_c, full tier at the runs' dx.
+  // The bath alone for 10 sqrt(l_c/g) at dx = 0.1 l_c (the split balances a lattice bath exactly
+  // at any resolution; a finer bath costs 16 min for the same round-off result).
   ImpactRun bath;
   bath.in = base;
   bath.in.body = false;
   bath.in.t_end = 10.0;
-  if (quick) bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
+  bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
   bath.tag = "bath_at_rest";
   std::vector<ImpactRun*> runs{&bath, &slow, &fast};
+  // Full tier: two more weights, each a pair on either side of the quasi-static F_c by a wide
+  // margin (0.8x and 3x: the FVPM boundary lies above the model, reference/README.md).
+  const double theta = base.theta_deg * pi / 180.0;
+  std::vector<ImpactRun> brackets;
+  if (!quick)
+    for (double W : {0.2, 0.6})
+      for (double f : {0.8, 3.0}) {
+        Impact b = base;
+        b.W = W;
+        brackets.push_back(make_run(b, f * critical_froude_fixed_angle(W, base.R, theta), fmt::format("pair_W{}", W)));
+      }
+  for (auto& r : brackets) runs.push_back(&r);
 
   ImpactRun paper_float, paper_sink;
   if (!quick) {
@@ -228,12 +241,11 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   }
   run_all(ctx, runs);
 
-  const double theta = base.theta_deg * pi / 180.0;
-  // Full tier: F_c by bisection at three weights, starting from the quasi-static bracket
+  // Regime tier (`make regime`): F_c by bisection at four weights, starting from the bracket
   // [0.8, 3] x F_c(model) (FVPM adds hydrodynamic resistance the model lacks: reference/README.md).
   std::vector<Bisection> boundary;
-  if (!quick)
-    for (double W : {0.2, 0.36, 0.6}) {
+  if (ctx.regime())
+    for (double W : {0.2, 0.36, 0.6, 1.0}) {
       Impact b = base;
       b.W = W;
       const double Fm = critical_froude_fixed_angle(W, base.R, theta);
@@ -246,7 +258,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     all.push_back(&paper_float);
     all.push_back(&paper_sink);
   }
-
+  for (auto& r : brackets) all.push_back(&r);
   for (auto& b : boundary)
     for (auto& r : b.runs) all.push_back(&r);
   Rows regime;
@@ -289,6 +301,13 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (!quick) {
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
+    for (const ImpactRun& r : brackets) {
+      const bool below = r.in.F < critical_froude_fixed_angle(r.in.W, base.R, theta);
+      ctx.gate(fmt::format("{}_W{}_{}Fmodel", below ? "floats" : "sinks", r.in.W, below ? "0.8" : "3"),
+               outcome_is(r, below ? "floats" : "sinks"));
+    }
+  }
+  if (ctx.regime()) {
     int decreasing_violations = 0;
     for (std::size_t k = 0; k < boundary.size(); ++k) {
       const Bisection& b = boundary[k];

@@ -15,7 +15,9 @@
 
 namespace fvpm::verify {
 
-enum class Tier { quick, full };
+// quick: minutes, in `make test`; full: paper resolutions, `make verify`; regime: full plus the
+// long sweeps that map a whole parameter space (`make regime`: the vella_impact regime diagram).
+enum class Tier { quick, full, regime };
 
 struct GateResult {
   std::string case_name, gate, op, why, source;
@@ -30,6 +32,7 @@ class CaseContext {
   const std::string& name() const { return name_; }
   Tier tier() const { return tier_; }
   bool quick() const { return tier_ == Tier::quick; }
+  bool regime() const { return tier_ == Tier::regime; }
   // Folder for this case's data files: <out>/<case>/ (created).
   const std::filesystem::path& data_dir() const { return data_dir_; }
   // Evaluate gate `gate_name` (looked up in the reference file) on `value`; returns pass.

@@ -66,8 +66,9 @@ int main(int argc, char** argv) {
   std::string reference_dir = FVPM_SOURCE_DIR "/reference";
   std::vector<std::string> selected;
   bool list = false;
-  app.add_option("--tier", tier_name, "quick (minutes, ctest) or full (paper resolutions)")
-      ->check(CLI::IsMember({"quick", "full"}));
+  app.add_option("--tier", tier_name,
+                 "quick (minutes, ctest), full (paper resolutions) or regime (full plus the regime-diagram sweeps)")
+      ->check(CLI::IsMember({"quick", "full", "regime"}));
   app.add_option("--out", out_dir, "output folder: <out>/<case>/ data and <out>/results.json");
   app.add_option("--case", selected, "run only these cases (repeatable); default all");
   app.add_option("--reference", reference_dir, "folder of <case>.toml reference files");
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
       return 2;
     }
 
-  const Tier tier = tier_name == "full" ? Tier::full : Tier::quick;
+  const Tier tier = tier_name == "regime" ? Tier::regime : tier_name == "full" ? Tier::full : Tier::quick;
   const fs::path out = out_dir;
   fs::create_directories(out);
 
