@@ -2,10 +2,12 @@
 // Right-hand side of the semi-discrete FVPM system (method.md 2.3) for one Runge-Kutta stage:
 // neighbours -> exact geometry -> primitives -> the terms the scene enabled. A term that is not
 // enabled is never called and allocates nothing.
-// Solids (walls, fixed discs) add, only when present: the wall pressure and no-slip shear
+// Solids (walls, discs) add, only when present: the wall pressure and no-slip shear
 // (walls.hpp, method.md 4.1), the foot point in the velocity gradient, the wall term of the
 // volume equation, adhesion at contact points (surface_tension.hpp, eq. 17), the wall-approach
-// transport correction (walls.hpp) and a check that no centre has reached a solid.
+// transport correction (walls.hpp) and a check that no centre has reached a solid. Discs move
+// with ParticleState::body; one with mass gets the reaction of all of these (body_rates).
+// Gravity runs about the hydrostatic state (hydrostatic.hpp, add_gravity).
 #include <string>
 #include <vector>
 

@@ -82,7 +82,7 @@ Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot
 // sigma_SV - sigma_SL = sigma cos theta_e (eq. 16) pulls toward the vapour. With |F_c| = sigma:
 // sigma (cos theta_d - cos theta_e) n_t, i.e. theta_d < theta_e (over-spread) pulls the contact
 // line back into the liquid, theta_d > theta_e pushes it out, zero at theta_d = theta_e.
-// The solid receives F_c - F_i (it is held fixed here). theta_e in degrees.
+// The solid receives F_c - F_i (a dynamic disc feels it: Physics::body_rates). theta_e in degrees.
 Vec2 adhesion_force(const Vec2& F_c, const Vec2& n_t, double sigma, double theta_e_deg);
 
 }  // namespace fvpm
