@@ -143,8 +143,10 @@ void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) {
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
 
 // Critical F by bisection: the bracket's ends are run first (lo must float, hi sink; an end that
-// does not is moved outward by 1.5x), then two runs per round at the bracket's thirds, until the
-// bracket is narrower than 2% of its mid-point. Each round's two runs are separate processes.
+// does not is moved outward by 1.5x, hi at most to F_max), then two runs per round at the
+// bracket's thirds, until the bracket is narrower than 2% of its mid-point. Each round's two runs
+// are separate processes. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
+constexpr double F_max = 12.0;
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -158,7 +160,7 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
   return r;
 }
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag) {
-  Bisection b{base.W, lo, hi, {}};
+  Bisection b{base.W, lo, std::min(hi, F_max), {}};
   for (int expand = 0; expand < 4; ++expand) {
     ImpactRun r1 = make_run(base, b.lo, tag), r2 = make_run(base, b.hi, tag);
     run_all(ctx, {&r1, &r2});
@@ -167,8 +169,9 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
     if (!r1.error.empty() || !r2.error.empty()) return Bisection{base.W, NAN, NAN, b.runs};
     const bool lo_ok = r1.outcome == "floats", hi_ok = r2.outcome == "sinks";
     if (lo_ok && hi_ok) break;
+    if (!hi_ok && b.hi >= F_max) return Bisection{base.W, NAN, NAN, b.runs};  // floats at F_max: no boundary found
     if (!lo_ok) b.lo /= 1.5;
-    if (!hi_ok) b.hi *= 1.5;
+    if (!hi_ok) b.hi = std::min(1.5 * b.hi, F_max);
     if (expand == 3) return Bisection{base.W, NAN, NAN, b.runs};
   }
   for (int round = 0; b.hi - b.lo > 0.02 * b.Fc() && round < 8; ++round) {
