@@ -26,8 +26,8 @@ verify: build
 	 bash reports/make-report $(BUILD)/verification $(BUILD)/reports || status=1; \
 	 exit $$status
 
-# The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0 (about an
-# hour on 2 cores), gates into build/regime/results.json, figures into build/regime-report/.
+# The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0 (71 min
+# on 2 cores), gates into build/regime/results.json, figures into build/regime-report/.
 regime: build
 	@status=0; $(BUILD)/fvpm_verify --tier regime --case vella_impact --out $(BUILD)/regime || status=$$?; \
 	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
