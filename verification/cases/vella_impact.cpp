@@ -14,6 +14,7 @@
 #include <mutex>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -45,6 +46,10 @@ struct Impact {
   double t_end = 4.0;
   int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
   bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
+  // > 0: the body is pushed down at this constant speed [sqrt(g l_c)] from first touch instead of
+  // falling (prescribed motion, no classifier): the quasi-static force-depth curve whose maximum is
+  // the largest weight that can float (method.md 10.5).
+  double push_speed = 0;
 };
 
 struct ImpactRun {
@@ -56,6 +61,13 @@ struct ImpactRun {
   Rows trajectory;  // t, depth of the centre below the surface, velocity along g, force, contacts
   Rows speeds;      // bath alone: t, max particle speed
 };
+
+// Viscosity of the push runs: damps the meniscus ringing that the start of the push excites
+// (capillary number mu U / sigma = 0.005 at U = 0.1: the dynamic contact angle stays within a
+// fraction of a degree of theta, reference/README.md "static floating").
+constexpr double push_mu = 0.05;
+constexpr double push_speed = 0.1;  // [sqrt(g l_c)]
+constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
 
 Scene impact_scene(const Impact& c) {
   Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
@@ -77,6 +89,13 @@ Scene impact_scene(const Impact& c) {
   s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
   s.output.snapshots = c.snapshots;
   s.output.snapshot_format = "csv";
+  if (c.push_speed > 0) {
+    s.body.density = 0.0;  // prescribed motion
+    s.body.velocity_y = -c.push_speed;
+    s.body.sink_depth = 0.0;
+    s.fluid.mu = push_mu;
+    s.fluid.c0 = 12.0;  // flow speeds stay below 1 sqrt(g l_c): Mach <= 1/12
+  }
   if (!c.body) {
     s.body = Scene::Body{};
     s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
@@ -113,10 +132,14 @@ void run_impact(CaseContext& ctx, ImpactRun& run) {
       run.outcome = "at rest";
       return report(run);
     }
-    run.outcome = j.at("impact").at("outcome").get<std::string>();
-    run.evidence = j.at("impact").at("evidence").get<std::string>();
-    run.t_decided = j.at("impact").at("t_decided").get<double>();
-    run.max_depth = j.at("impact").at("max_depth").get<double>();
+    if (run.in.push_speed > 0) {
+      run.outcome = "pushed";  // prescribed motion, no classifier: the force is the result
+    } else {
+      run.outcome = j.at("impact").at("outcome").get<std::string>();
+      run.evidence = j.at("impact").at("evidence").get<std::string>();
+      run.t_decided = j.at("impact").at("t_decided").get<double>();
+      run.max_depth = j.at("impact").at("max_depth").get<double>();
+    }
     const double datum = -j.at("hydrostatic_datum").get<double>();  // surface height (g along -y)
     const auto h = load_csv_columns(dir / "history.csv", {"t", "body_y", "body_v", "body_Fy", "body_contacts"});
     for (std::size_t k = 0; k < h[0].size(); ++k)
@@ -147,6 +170,7 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 // bracket's thirds, until the bracket is narrower than 2% of its mid-point. Each round's two runs
 // are separate processes. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
+constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -187,6 +211,35 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
     else b.lo = r2.in.F;
   }
   return b;
+}
+
+// Static floating (method.md 10.5) measured quasi-statically: the body is pushed down slowly and
+// the largest vertical force the liquid exerts on it is the largest weight it can carry. The
+// force is averaged over `window` [sqrt(l_c/g)] (centred, full windows only) to remove the
+// acoustic ringing of the weakly compressible liquid: rows {t, centre depth, mean force}.
+Rows window_mean_force(const Rows& trajectory, double window) {
+  Rows out;
+  if (trajectory.empty()) return out;
+  std::size_t a = 0, b = 0;
+  double sum = 0;
+  for (const auto& row : trajectory) {
+    const double t = row[0];
+    while (b < trajectory.size() && trajectory[b][0] <= t + 0.5 * window) sum += trajectory[b++][3];
+    while (trajectory[a][0] < t - 0.5 * window) sum -= trajectory[a++][3];
+    if (t - 0.5 * window >= trajectory.front()[0] && t + 0.5 * window <= trajectory.back()[0])
+      out.push_back({t, row[1], sum / double(b - a)});
+  }
+  return out;
+}
+
+// The fixed-angle model's vertical force against centre depth (infinite bath), for the report.
+Rows static_force_curve(double R, double theta) {
+  Rows rows;
+  for (int k = 0; k <= 200; ++k) {
+    const double beta = (pi - theta) + theta * k / 200.0;
+    rows.push_back({beta, fixed_angle_centre_depth(beta, R, theta), fixed_angle_force(beta, R, theta)});
+  }
+  return rows;
 }
 
 Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{NAN, NAN, NAN, NAN, NAN}} : r.trajectory; }
@@ -242,6 +295,17 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     runs.push_back(&paper_float);
     runs.push_back(&paper_sink);
   }
+  // Full tier: the static floating limit, from a body pushed down at 0.1 sqrt(g l_c) in the same
+  // bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
+  // reference/README.md "static floating").
+  ImpactRun push;
+  if (!quick) {
+    push.in = base;
+    push.in.push_speed = push_speed;
+    push.in.t_end = push_t_end;
+    push.tag = "static_push";
+    runs.push_back(&push);
+  }
   run_all(ctx, runs);
 
   // Regime tier (`make regime`): F_c by bisection at four weights, starting from the bracket
@@ -254,6 +318,19 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       const double Fm = critical_froude_fixed_angle(W, base.R, theta);
       boundary.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W)));
     }
+  // Bath-size sensitivity (issue 6): the W = 0.6 bracket ends again in a 1.5x wider, 1.4x deeper
+  // bath. The same outcomes put the enlarged bath's F_c inside the bracket (< 2% of F_c).
+  std::vector<ImpactRun> enlarged;
+  for (const Bisection& b : boundary)
+    if (b.W == bath_check_W && std::isfinite(b.lo))
+      for (double F : {b.lo, b.hi}) {
+        Impact big = base;
+        big.W = b.W;
+        big.width = 1.5 * base.width;
+        big.depth = 1.4 * base.depth;
+        enlarged.push_back(make_run(big, F, fmt::format("bath_x1.5_W{}", b.W)));
+      }
+  if (!enlarged.empty()) run_all(ctx, {&enlarged[0], &enlarged[1]});
 
   // ---- data for reports/vella_impact.gp ----
   std::vector<ImpactRun*> all{&slow, &fast};
@@ -264,6 +341,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   for (auto& r : brackets) all.push_back(&r);
   for (auto& b : boundary)
     for (auto& r : b.runs) all.push_back(&r);
+  for (auto& r : enlarged) all.push_back(&r);
   Rows regime;
   for (const ImpactRun* r : all)
     regime.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
@@ -297,6 +375,29 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
               {fmt::format("bath {} x {} l_c, dx = {} l_c, c0 = 20 sqrt(g l_c)", base.width, base.depth,
                            2.0 * base.R / bath.in.two_r_over_dx)});
 
+  double static_F_max = NAN;
+  if (!quick) {
+    Rows mean = window_mean_force(push.trajectory, 1.0);
+    double at_depth = NAN;
+    for (const auto& row : mean)
+      if (!(row[2] <= static_F_max)) static_F_max = row[2], at_depth = row[1];
+    const double F_max = static_F_max;
+    if (mean.empty()) mean.push_back({NAN, NAN, NAN});
+    write_blocks(ctx.data_dir() / "static_push.dat", {"t", "depth", "velocity", "force_y", "contacts"},
+                 {trajectory_block(push)},
+                 {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
+                              "centre depth {:.4f}; model W_max {:.4f}",
+                              push_speed, push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
+                              static_W_max(base.R, theta))},
+                 {"pushed_run"});
+    write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
+                {"force averaged over 1 sqrt(l_c/g), centred"});
+    write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y"}, static_force_curve(base.R, theta),
+                {fmt::format("fixed-angle model, R = {}, theta = {} deg, infinite bath", base.R, base.theta_deg)});
+    std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f\n",
+                F_max, at_depth, static_W_max(base.R, theta));
+  }
+
   // ---- gates ----
   ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
   ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(slow, "floats"));
@@ -304,6 +405,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (!quick) {
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
+    ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
     for (const ImpactRun& r : brackets) {
       const bool below = r.in.F < critical_froude_fixed_angle(r.in.W, base.R, theta);
       ctx.gate(fmt::format("{}_W{}_{}Fmodel", below ? "floats" : "sinks", r.in.W, below ? "0.8" : "3"),
@@ -318,5 +420,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       if (k > 0 && !(b.Fc() < boundary[k - 1].Fc())) ++decreasing_violations;
     }
     ctx.gate("boundary_decreasing_in_W", decreasing_violations);
+    ctx.gate("bath_enlarged_same_bracket_W0.6",
+             enlarged.size() == 2 ? outcome_is(enlarged[0], "floats") * outcome_is(enlarged[1], "sinks") : 0.0);
   }
 }
