@@ -93,11 +93,11 @@ do for [ext in FIG_FORMATS] {
   set ylabel 'KE* [-]'
   set logscale y
   set format y '10^{%L}'
-  set yrange [1e-14:1]
+  set yrange [1e-20:1]
   set key at graph 0.98, graph 0.4 right top font ',10'
   plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:2 with lines lt k \
          title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
-       1e-12 with lines ls GATE title 'issue 5 target 10^{-12} (not gated, reference/README.md)'
+       1e-12 with lines ls GATE title 'gate: 10^{-12} (long runs at L/Δx = 12)'
   load 'end_fig.gp'
 }
 

@@ -28,6 +28,10 @@ namespace {
 // L/dx = 20; reference/README.md).
 constexpr double Oh = 0.1;
 
+// The long runs of the KE* floor gate: resolution and end time t* (reference/README.md).
+constexpr int settle_L_over_dx = 12;
+constexpr double settle_t = 75.0;
+
 struct AngleRun {
   double theta_e = 0;
   int L_over_dx = 0;
@@ -152,7 +156,14 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
     for (double th : {80.0, 110.0}) coarse.push_back({th, 25, 4.0, {}, 1, {}});
     for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0}) sweep.push_back({th, 20, 5.0, {}, 1, {}});
   }
+  // KE* floor (issue 5: below 1e-12): the paper's two angles run long at a coarse resolution.
+  // Once the contact line has settled KE* decays exponentially but slowly (measured ~exp(-0.18 t*)
+  // at L/dx = 20: the free-surface particles drifting toward equal spacing), hence t* = settle_t.
+  std::vector<AngleRun> settle;
+  if (!quick)
+    for (double th : {80.0, 110.0}) settle.push_back({th, settle_L_over_dx, settle_t, {}, 1, {}});
   std::vector<AngleRun*> small;
+  for (auto& a : settle) small.push_back(&a);
   for (auto& a : coarse) small.push_back(&a);
   for (auto& a : sweep) small.push_back(&a);
   run_all(ctx, small, true);
@@ -164,6 +175,7 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   std::vector<const AngleRun*> mains;
   for (const auto& a : fine) mains.push_back(&a);
   for (const auto& a : coarse) mains.push_back(&a);
+  for (const auto& a : settle) mains.push_back(&a);
   std::vector<Rows> shapes, circles, hist;
   std::vector<std::string> names;
   Rows summary;
@@ -207,6 +219,7 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   // ---- gates ----
   for (const AngleRun& a : fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
   for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
+  for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
   // theta_e = 30, 45 and 150 deg are run and plotted but not gated: the issue's 3 deg bound fails
   // there (30, 45: the spreading stalls near 55-60 deg and the drop then dewets; 150: still
   // oscillating at t* = 5, off by 3.25 deg); reference/README.md, contact_angle, "open problems".
