@@ -15,6 +15,7 @@
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
+#include "harness/drop_data.hpp"
 #include "harness/table.hpp"
 #include "harness/workers.hpp"
 
@@ -36,12 +37,6 @@ struct AngleRun {
   double tau = 1;     // t* unit: tau_nominal [s]
   std::string error;  // non-empty: the run stopped (instability, wall crossing)
 };
-
-// Nominal Rayleigh period of a free drop of area L^2, the t* unit of the paper.
-double tau_nominal(const Scene& s) {
-  const double R = s.drop.L / std::sqrt(std::numbers::pi);
-  return 2.0 * std::numbers::pi * std::sqrt(s.fluid.rho0 * R * R * R / (6.0 * s.fluid.sigma));
-}
 
 std::string tag(int L_over_dx, double theta_e) { return fmt::format("Ldx{}_theta{}", L_over_dx, theta_e); }
 

@@ -1,7 +1,6 @@
 // Square drop relaxing to a circle (paper section IV.A, Figs. 4-9): Laplace pressure p = sigma/R,
 // its first-order convergence, and the kinetic-energy floor. Gates: reference/laplace.toml.
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -23,12 +22,6 @@ struct DropRun {
   double Oh;
   RunResult r;
 };
-
-// Nominal Rayleigh period of the final drop (R = L / sqrt(pi)), to state end times in t*.
-double tau_nominal(const Scene& s) {
-  const double R = s.drop.L / std::sqrt(std::numbers::pi);
-  return 2.0 * std::numbers::pi * std::sqrt(s.fluid.rho0 * R * R * R / (6.0 * s.fluid.sigma));
-}
 
 std::string tag(int L_over_dx, double Oh) { return fmt::format("Ldx{}_Oh{}", L_over_dx, Oh); }
 

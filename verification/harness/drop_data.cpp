@@ -1,6 +1,7 @@
 #include "harness/drop_data.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace fvpm::verify {
 
@@ -12,6 +13,11 @@ Rows pressure_error_rows(const RunResult& r) {
                     double(r.geometry.free_surface[i])});
   }
   return rows;
+}
+
+double tau_nominal(const Scene& s) {
+  const double R = s.drop.L / std::sqrt(std::numbers::pi);
+  return 2.0 * std::numbers::pi * std::sqrt(s.fluid.rho0 * R * R * R / (6.0 * s.fluid.sigma));
 }
 
 }  // namespace fvpm::verify
