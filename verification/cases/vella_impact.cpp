@@ -22,6 +22,7 @@
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/scene.hpp"
 #include "harness/case.hpp"
+#include "harness/impact_scene.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 #include "harness/workers.hpp"
@@ -33,20 +34,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// One impact configuration (dimensionless groups of method.md 10.1).
-struct Impact {
-  double W = 0.36, F = 3.0;
-  double R = 0.2;              // r / l_c
-  double theta_deg = 100.0;    // contact angle on the cylinder
-  double Re = 220.0;           // rho U_ref 2r / mu, U_ref = F_ref sqrt(g l_c)
-  double F_ref = 3.2;          // the paper's boundary at W = 0.36
-  int two_r_over_dx = 8;
-  double width = 4.0, depth = 2.5;  // bath [l_c]
-  double t_end = 4.0;
-  int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
-  bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
-};
-
 struct ImpactRun {
   Impact in;
   std::string tag, outcome = "error", evidence, error;
@@ -56,34 +43,6 @@ struct ImpactRun {
   Rows trajectory;  // t, depth of the centre below the surface, velocity along g, force, contacts
   Rows speeds;      // bath alone: t, max particle speed
 };
-
-Scene impact_scene(const Impact& c) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
-  const double r = c.R, dx = 2.0 * r / c.two_r_over_dx;
-  s.drop.L = c.width;
-  s.drop.L_over_dx = static_cast<int>(std::lround(c.width / dx));
-  s.drop.height = c.depth;
-  s.walls.at(1).point_x = -0.5 * c.width;
-  s.walls.at(2).point_x = 0.5 * c.width;
-  s.body.radius = r;
-  s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
-  s.body.velocity_y = -c.F;
-  s.body.density = c.W / (pi * r * r);
-  s.body.theta_e = c.theta_deg;
-  s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * pi / 180.0);  // deepest fixed-angle meniscus
-  s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
-  s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
-  s.run.t_end = c.t_end;
-  s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
-  s.output.snapshots = c.snapshots;
-  s.output.snapshot_format = "csv";
-  if (!c.body) {
-    s.body = Scene::Body{};
-    s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
-  }
-  validate_scene(s);
-  return s;
-}
 
 std::mutex print_mutex;
 void report(const ImpactRun& run);

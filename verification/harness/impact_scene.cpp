@@ -1,0 +1,37 @@
+#include "harness/impact_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fvpm::verify {
+
+Scene impact_scene(const Impact& c) {
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  const double r = c.R, dx = 2.0 * r / c.two_r_over_dx;
+  s.drop.L = c.width;
+  s.drop.L_over_dx = static_cast<int>(std::lround(c.width / dx));
+  s.drop.height = c.depth;
+  s.walls.at(1).point_x = -0.5 * c.width;
+  s.walls.at(2).point_x = 0.5 * c.width;
+  s.body.radius = r;
+  s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
+  s.body.velocity_y = -c.F;
+  s.body.density = c.W / (std::numbers::pi * r * r);
+  s.body.theta_e = c.theta_deg;
+  s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * std::numbers::pi / 180.0);  // deepest fixed-angle meniscus
+  s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
+  s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
+  s.run.t_end = c.t_end;
+  s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
+  s.output.snapshots = c.snapshots;
+  s.output.snapshot_format = "csv";
+  if (!c.body) {
+    s.body = Scene::Body{};
+    s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
+  }
+  validate_scene(s);
+  return s;
+}
+
+}  // namespace fvpm::verify

@@ -1,0 +1,27 @@
+#pragma once
+// The cylinder-impact scene of the vella_impact case (verification/cases/vella_impact.toml, paper
+// section IV.D) for one configuration; shared by the vella_impact and stability cases so that both
+// run the same set-up. Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1.
+#include "fvpm/scene.hpp"
+
+namespace fvpm::verify {
+
+// One impact configuration (dimensionless groups of method.md 10.1).
+struct Impact {
+  double W = 0.36, F = 3.0;
+  double R = 0.2;              // r / l_c
+  double theta_deg = 100.0;    // contact angle on the cylinder
+  double Re = 220.0;           // rho U_ref 2r / mu, U_ref = F_ref sqrt(g l_c)
+  double F_ref = 3.2;          // the paper's boundary at W = 0.36
+  int two_r_over_dx = 8;
+  double width = 4.0, depth = 2.5;  // bath [l_c]
+  double t_end = 4.0;
+  int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
+  bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
+};
+
+// The scene of one configuration: bath size and resolution, body density (from W), impact speed
+// (from F), viscosity (from Re), sound speed 12 max(F, 3) and end time; validated.
+Scene impact_scene(const Impact& c);
+
+}  // namespace fvpm::verify
