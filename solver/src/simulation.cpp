@@ -399,7 +399,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, (step - res.first_step) * s.size());
       }
       while (next_capture < opt.capture_times.size() && t >= opt.capture_times[next_capture] * (1.0 - 1e-12)) {
-        res.captures.push_back({t, s.x, s.y, w.geo.free_surface, s.body});
+        res.captures.push_back({t, s.x, s.y, w.geo.free_surface, s.body, w.prim.u, w.prim.v, w.prim.rho, s.m});
         ++next_capture;
       }
       if (write && scene.output.snapshots > 0 &&

@@ -31,12 +31,14 @@ struct RunOptions {
 // decided, body_watch.hpp) complete it; the others stop it early, after a checkpoint.
 enum class StopKind { t_end, max_steps, walltime, signal, at_step, body_decided };
 
-// Particle positions and free-surface flags at one time, for figures.
+// Particle positions and free-surface flags at one time, for figures; velocity, density and mass
+// too, so a case can form energies at that time (the history rows hold only sums).
 struct Capture {
   double t = 0;
   std::vector<double> x, y;
   std::vector<std::uint8_t> free_surface;
   std::vector<double> body;  // ParticleState::body at that time
+  std::vector<double> u, v, rho, m;
 };
 
 struct HistoryRow {
