@@ -1,0 +1,336 @@
+// Hard numerical cases (issue 8): the solver keeps working where it is pushed.
+//   energy    inviscid square drop run long: mechanical energy never rises, KE floor kept
+//   nonuniform  jittered lattice (30% of dx) and a two-size drop relax like the plain lattice
+//   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
+//   cfl       where the free drop and the drop on a wall go unstable as the CFL number grows
+//   hires     square drop at L/dx = 100 (regime tier only: ~10 min on one core)
+// Every run is one thread, in process, one at a time. Gates: reference/stability.toml; where each
+// number comes from: reference/README.md "stability".
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "fvpm/output.hpp"
+#include "fvpm/setup.hpp"
+#include "fvpm/simulation.hpp"
+#include "harness/case.hpp"
+#include "harness/cfl_scan.hpp"
+#include "harness/drop_data.hpp"
+#include "harness/drop_energy.hpp"
+#include "harness/impact_scene.hpp"
+#include "harness/table.hpp"
+
+using namespace fvpm;
+using namespace fvpm::verify;
+
+namespace {
+
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+// One in-process run; an instability is a result here (error), not an exception.
+struct Run {
+  std::string tag, error;
+  RunResult r;
+  bool ok() const { return error.empty(); }
+};
+
+Run run(CaseContext& ctx, const Scene& s, const std::string& tag, const std::vector<double>& captures = {}) {
+  Run out{tag, "", {}};
+  RunOptions opt;
+  opt.out_dir = ctx.data_dir() / "runs" / tag;
+  opt.quiet = true;
+  opt.capture_times = captures;
+  try {
+    out.r = run_simulation(s, opt);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  if (out.ok())
+    std::printf("  stability: %s: %d particles, %ld steps, t* = %.3g, eps_p = %.4e, KE* = %.3e, %.1f s\n", tag.c_str(),
+                out.r.state.size(), out.r.steps, out.r.t_final / tau_nominal(s), out.r.final.eps_p, out.r.KE_star,
+                out.r.wall_seconds);
+  else
+    std::printf("  stability: %s: STOPPED: %s\n", tag.c_str(), out.error.c_str());
+  std::fflush(stdout);
+  return out;
+}
+
+// The laplace square drop: L/dx, Oh = mu / sqrt(rho sigma L), end time in nominal t*.
+Scene drop_scene(const char* file, int L_over_dx, double Oh, double t_end_star) {
+  Scene s = load_scene(file);
+  s.drop.L_over_dx = L_over_dx;
+  s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);
+  s.run.t_end = t_end_star * tau_nominal(s);
+  s.run.threads = 1;
+  validate_scene(s);
+  return s;
+}
+constexpr const char* laplace_toml = FVPM_SOURCE_DIR "/verification/cases/laplace.toml";
+constexpr const char* wall_toml = FVPM_SOURCE_DIR "/verification/cases/contact_angle.toml";
+
+// Largest relative mass change over a run's history rows (NaN if the run stopped).
+double mass_drift(const Run& run) {
+  if (!run.ok()) return NaN;
+  double d = 0;
+  const double M0 = run.r.history.front().d.mass;
+  for (const HistoryRow& h : run.r.history) d = std::max(d, std::abs(h.d.mass - M0) / M0);
+  return d;
+}
+
+// ---------------------------------------------------------------- energy
+// rise: max over t > 0 of (E(t) - E(0)) / E_s(0) (issue 8); rebound: max over t of E(t) minus
+// the lowest earlier E, over E_s(0): a late gain that the initial dissipation would hide from rise.
+struct EnergyResult {
+  double rise = NaN, rebound = NaN, KE_late = NaN, eps_p = NaN, completed = 0;
+};
+
+EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star, Run& out) {
+  const double tau = tau_nominal(s), t_end_star = s.run.t_end / tau;
+  std::vector<double> captures;
+  for (double t = 0; t <= t_end_star * (1 + 1e-12); t += 0.1) captures.push_back(t * tau);
+  out = run(ctx, s, fmt::format("energy_Ldx{}", s.drop.L_over_dx), captures);
+  EnergyResult e;
+  Rows rows;
+  const TaitEOS eos{s.fluid.rho0, s.fluid.c0, s.fluid.gamma};
+  const std::vector<double>& R = out.r.state.R;
+  DropEnergy e0;
+  double lowest = 0;
+  for (const Capture& c : out.r.captures) {
+    const DropEnergy d = drop_energy(c, R, s.fluid.sigma, eos);
+    if (rows.empty()) e0 = d, lowest = d.total(), e.rebound = 0;
+    const double rise = (d.total() - e0.total()) / e0.surface;
+    if (!rows.empty()) e.rise = std::isnan(e.rise) ? rise : std::max(e.rise, rise);
+    lowest = std::min(lowest, d.total());
+    e.rebound = std::max(e.rebound, (d.total() - lowest) / e0.surface);
+    rows.push_back({c.t / tau, d.kinetic, d.surface, d.elastic, d.total(), rise});
+  }
+  write_table(ctx.data_dir() / "energy.dat", {"t_star", "kinetic", "surface", "elastic", "total", "rise_over_Es0"},
+              rows.empty() ? Rows{{NaN, NaN, NaN, NaN, NaN, NaN}} : rows,
+              {fmt::format("inviscid square drop, L/dx = {}, CFL {}, t* in nominal tau = {:.6g} s; energies [J/m]",
+                           s.drop.L_over_dx, s.run.cfl, tau)});
+  Rows ke;
+  for (const HistoryRow& h : out.r.history) {
+    ke.push_back({h.t / tau, h.KE_star, h.d.eps_p});
+    if (h.t / tau >= t_floor_star) e.KE_late = std::isnan(e.KE_late) ? h.KE_star : std::max(e.KE_late, h.KE_star);
+  }
+  write_table(ctx.data_dir() / "energy_ke.dat", {"t_star", "KE_star", "eps_p"}, ke.empty() ? Rows{{NaN, NaN, NaN}} : ke);
+  if (out.ok()) {
+    e.completed = out.r.stop == StopKind::t_end ? 1.0 : 0.0;
+    e.eps_p = std::abs(out.r.final.eps_p);
+  } else {
+    e.rise = e.rebound = e.KE_late = NaN;
+  }
+  return e;
+}
+
+// ---------------------------------------------------------------- non-uniform particles
+// A lattice drop with radii alternating R_small, R_large in a checkerboard (the lattice is laid
+// column by column, index = a n + b), at rest at rho0 (m = rho0 V_i of the exact geometry),
+// written as an [initial] cloud file (x, y, u, v, m, R).
+std::string two_size_cloud(CaseContext& ctx, const Scene& s, double R_small_dx, double R_large_dx) {
+  ParticleState p = make_drop_lattice(s);
+  const int n = s.drop.L_over_dx;
+  const double dx = lattice_spacing(s);
+  for (int i = 0; i < p.size(); ++i) p.R[i] = ((i / n + i % n) % 2 ? R_large_dx : R_small_dx) * dx;
+  initialise_at_rest(p, Solids{}, s.fluid.rho0);
+  CsvTable t({"x", "y", "u", "v", "m", "R"});
+  t.comment(fmt::format("two-size square drop: L/dx = {}, R/dx = {} and {} in a checkerboard", n, R_small_dx, R_large_dx));
+  for (int i = 0; i < p.size(); ++i) t.row({p.x[i], p.y[i], 0.0, 0.0, p.m[i], p.R[i]});
+  const auto path = ctx.data_dir() / "two_size_cloud.csv";
+  write_file_atomic(path, t.str());
+  return path.string();
+}
+
+// KE* at the end over its largest value: how far the drop has come to rest (NaN if stopped).
+double rest_ratio(const Run& run) {
+  if (!run.ok()) return NaN;
+  double peak = 0;
+  for (const HistoryRow& h : run.r.history) peak = std::max(peak, h.KE_star);
+  return run.r.KE_star / peak;
+}
+
+std::vector<Run> nonuniform_study(CaseContext& ctx, int L_over_dx, double t_end_star) {
+  // R/dx = 1.2 for all three: the jittered lattice needs >= 1/sqrt2 + sqrt2 0.3 = 1.13 to stay
+  // covered (scene.cpp), and the reference differs from it only in the arrangement.
+  const double Oh = ctx.reference_value("nonuniform_Oh"), jitter = ctx.reference_value("jitter");
+  Scene lattice = drop_scene(laplace_toml, L_over_dx, Oh, t_end_star);
+  lattice.kernel.R_over_dx = 1.2;
+  Scene jittered = lattice;
+  jittered.drop.jitter = jitter;
+  jittered.drop.seed = 1;
+  Scene two_size = lattice;
+  two_size.initial.from = two_size_cloud(ctx, lattice, 1.0, 1.4);  // mean R/dx 1.2
+  for (Scene* s : {&lattice, &jittered, &two_size}) validate_scene(*s);
+  std::vector<Run> runs{run(ctx, lattice, "lattice"), run(ctx, jittered, "jittered"), run(ctx, two_size, "two_size")};
+  std::vector<Rows> hist;
+  Rows finals;
+  std::vector<Rows> shapes;
+  const double tau = tau_nominal(lattice);
+  for (const Run& r : runs) {
+    Rows h, p;
+    for (const HistoryRow& row : r.r.history) h.push_back({row.t / tau, row.KE_star, row.d.eps_p, row.d.p_spread});
+    for (int i = 0; i < r.r.state.size(); ++i)
+      p.push_back({r.r.state.x[i], r.r.state.y[i], r.r.state.R[i], double(r.r.geometry.free_surface[i])});
+    hist.push_back(h.empty() ? Rows{{NaN, NaN, NaN, NaN}} : h);
+    shapes.push_back(p.empty() ? Rows{{NaN, NaN, NaN, NaN}} : p);
+    finals.push_back({double(finals.size()), r.ok() ? r.r.final.eps_p : NaN, r.ok() ? r.r.final.p_spread : NaN,
+                      r.ok() ? r.r.KE_star : NaN, rest_ratio(r)});
+  }
+  const std::vector<std::string> names{"lattice", "jittered", "two_size"};
+  const std::vector<std::string> params{fmt::format("L/dx = {}, Oh = {}, R/dx = 1.2 (two sizes: 1.0 and 1.4), jitter {} dx, t* = {}",
+                                                    L_over_dx, Oh, jitter, t_end_star)};
+  write_blocks(ctx.data_dir() / "nonuniform_history.dat", {"t_star", "KE_star", "eps_p", "p_spread"}, hist, params, names);
+  write_blocks(ctx.data_dir() / "nonuniform_final.dat", {"x", "y", "R", "free_surface"}, shapes, params, names);
+  write_table(ctx.data_dir() / "nonuniform.dat", {"run", "eps_p", "p_spread", "KE_star", "rest_ratio"}, finals, params);
+  return runs;
+}
+
+double eps_ratio(const Run& run, const Run& ref) {
+  if (!run.ok() || !ref.ok()) return NaN;
+  return std::abs(run.r.final.eps_p) / std::abs(ref.r.final.eps_p);
+}
+
+// ---------------------------------------------------------------- impact
+struct ImpactCheck {
+  double sinks = 0, lost = NaN, min_distance = NaN, mass = NaN;
+};
+
+// Particles of the final state that are finite, on the fluid side of every wall and outside the
+// body (at its final centre), against the particles the lattice started with.
+double particles_lost(const Scene& s, const RunResult& r) {
+  const int n0 = make_drop_lattice(s).size();
+  int inside = 0;
+  for (int i = 0; i < r.state.size(); ++i) {
+    const double x = r.state.x[i], y = r.state.y[i];
+    bool ok = std::isfinite(x) && std::isfinite(y) && std::hypot(x - r.state.body[0], y - r.state.body[1]) > s.body.radius;
+    for (const Scene::WallSpec& w : s.walls)
+      ok = ok && (x - w.point_x) * w.normal_x + (y - w.point_y) * w.normal_y > 0.0;
+    inside += ok;
+  }
+  return double(n0 - inside);
+}
+
+ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& tag) {
+  const Scene s = impact_scene(in);
+  const Run out = run(ctx, s, tag);
+  ImpactCheck c;
+  Rows rows;
+  const double dx = lattice_spacing(s);
+  for (const HistoryRow& h : out.r.history)
+    rows.push_back({h.t, -h.body_centre.y(), -h.body_velocity.y(), h.d.min_wall_distance / dx,
+                    std::abs(h.d.mass / out.r.history.front().d.mass - 1.0)});
+  write_table(ctx.data_dir() / (tag + ".dat"), {"t", "minus_body_y", "minus_body_v", "min_solid_distance_over_dx", "mass_drift"},
+              rows.empty() ? Rows{{NaN, NaN, NaN, NaN, NaN}} : rows,
+              {fmt::format("W = {}, F = {}, 2r/dx = {}, bath {} x {} l_c, c0 = {}: outcome {}", in.W, in.F, in.two_r_over_dx,
+                           in.width, in.depth, s.fluid.c0, out.ok() ? out.r.impact.outcome : "stopped")});
+  if (!out.ok()) return c;
+  c.sinks = out.r.impact.outcome == "sinks" ? 1.0 : 0.0;
+  c.lost = particles_lost(s, out.r);
+  c.min_distance = std::numeric_limits<double>::infinity();
+  for (const HistoryRow& h : out.r.history) c.min_distance = std::min(c.min_distance, h.d.min_wall_distance / dx);
+  c.mass = mass_drift(out);
+  return c;
+}
+
+// ---------------------------------------------------------------- CFL
+void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans) {
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  for (const CflScan& sc : scans) {
+    Rows rows;
+    for (const CflProbe& p : sc.probes)
+      rows.push_back({p.cfl, p.cfl / sc.cfl_default, p.stable ? 1.0 : 0.0, double(p.steps), p.wall_seconds});
+    std::sort(rows.begin(), rows.end());
+    blocks.push_back(rows);
+    names.push_back(sc.name);
+  }
+  write_blocks(ctx.data_dir() / "cfl_scan.dat", {"cfl", "cfl_over_default", "stable", "steps", "wall_s"}, blocks,
+               {"stable = 1: reached t_end; 0: stopped by the instability check (fvpm run exit 4)"}, names);
+  Rows margins;
+  for (const CflScan& sc : scans)
+    margins.push_back({sc.cfl_default, sc.stable_max(), std::isinf(sc.unstable_min()) ? NaN : sc.unstable_min()});
+  write_table(ctx.data_dir() / "cfl_margin.dat", {"cfl_default", "stable_max", "unstable_min"}, margins,
+              {"unstable_min NaN: no probe up to the largest allowed CFL (1) went unstable"});
+}
+
+}  // namespace
+
+FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, violent impact, CFL limit, L/dx = 100") {
+  const bool quick = ctx.quick();
+  const std::string q = quick ? "quick_" : "";
+
+  // Energy: inviscid drop, L/dx = 8 to t* = 20 (quick) or L/dx = 10 to t* = 200 (full).
+  Run energy_run;
+  const EnergyResult en = energy_study(ctx, drop_scene(laplace_toml, quick ? 8 : 10, 0.0, quick ? 20.0 : 200.0),
+                                       ctx.reference_value("t_floor_star"), energy_run);
+
+  // Non-uniform particles at Oh = 0.0166: L/dx = 10 (quick) or 20, to t* = 5.
+  const std::vector<Run> nu = nonuniform_study(ctx, quick ? 10 : 20, 5.0);
+
+  // CFL limit: the free inviscid drop and the drop on a wall (theta_e = 80, Oh = 0.05), L/dx = 10
+  // (quick) or 16, to t* = 2 (the unstable runs stop within t* ~ 0.4).
+  const double margin = ctx.reference_value("cfl_margin");
+  const int n_cfl = quick ? 10 : 16;
+  const double t_cfl = 2.0;
+  std::vector<CflScan> scans{scan_cfl("free_drop", drop_scene(laplace_toml, n_cfl, 0.0, t_cfl), margin, 1.0, 4),
+                             scan_cfl("drop_on_wall", drop_scene(wall_toml, n_cfl, 0.05, t_cfl), margin, 1.0, 4)};
+  write_cfl(ctx, scans);
+
+  // Impact (full tier): W = 0.36, F = 10 in the 3 x 2.2 l_c bath at 2r/dx = 6 (vella_impact's
+  // quick set-up, 1,485 particles); regime tier: also the vella_impact.toml bath at 2r/dx = 8.
+  ImpactCheck imp, imp_big;
+  if (!quick) {
+    Impact in;
+    in.F = 10.0;
+    in.two_r_over_dx = 6;
+    in.width = 3.0;
+    in.depth = 2.2;
+    imp = impact_study(ctx, in, "impact_F10");
+    if (ctx.regime()) imp_big = impact_study(ctx, Impact{.F = 10.0}, "impact_F10_2r8");
+  }
+
+  // High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 1.5.
+  Run hires;
+  if (ctx.regime()) {
+    const Scene s = drop_scene(laplace_toml, 100, 0.0166, ctx.reference_value("hires_t_star"));
+    hires = run(ctx, s, "hires_Ldx100");
+    Rows rows;
+    for (const HistoryRow& h : hires.r.history) rows.push_back({h.t / tau_nominal(s), h.KE_star, h.d.eps_p, h.d.p_spread});
+    write_table(ctx.data_dir() / "hires.dat", {"t_star", "KE_star", "eps_p", "p_spread"},
+                rows.empty() ? Rows{{NaN, NaN, NaN, NaN}} : rows, {"square drop, L/dx = 100, Oh = 0.0166"});
+  }
+
+  // ---- gates ----
+  ctx.gate(q + "energy_completed", en.completed);
+  ctx.gate(q + "energy_rise", en.rise);
+  ctx.gate(q + "energy_rebound", en.rebound);
+  ctx.gate(q + "KE_star_late", en.KE_late);
+  ctx.gate(q + "eps_p_long_run", en.eps_p);
+  ctx.gate(q + "jitter_eps_p_ratio", eps_ratio(nu[1], nu[0]));
+  ctx.gate(q + "two_size_eps_p_ratio", eps_ratio(nu[2], nu[0]));
+  ctx.gate(q + "jitter_relaxed", rest_ratio(nu[1]));
+  ctx.gate(q + "two_size_relaxed", rest_ratio(nu[2]));
+  double mass = mass_drift(energy_run);
+  for (const Run& r : nu) mass = std::max(mass, mass_drift(r));
+  ctx.gate(q + "mass", mass);
+  for (const CflScan& sc : scans) ctx.gate(q + "cfl_margin_" + sc.name, sc.stable_max() / sc.cfl_default);
+  if (!quick) {
+    ctx.gate("impact_sinks", imp.sinks);
+    ctx.gate("impact_particles_lost", imp.lost);
+    ctx.gate("impact_min_solid_distance", imp.min_distance);
+    ctx.gate("impact_mass", imp.mass);
+  }
+  if (ctx.regime()) {
+    ctx.gate("impact_2r8_sinks", imp_big.sinks);
+    ctx.gate("impact_2r8_particles_lost", imp_big.lost);
+    ctx.gate("impact_2r8_min_solid_distance", imp_big.min_distance);
+    ctx.gate("impact_2r8_mass", imp_big.mass);
+    ctx.gate("hires_eps_p", hires.ok() ? std::abs(hires.r.final.eps_p) : NaN);
+    ctx.gate("hires_mass", mass_drift(hires));
+  }
+}
