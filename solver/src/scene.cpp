@@ -559,6 +559,13 @@ void validate_scene(const Scene& scene) {
   if (s.drop.on_wall >= static_cast<int>(s.walls.size()))
     fail(source, "drop.on_wall", std::to_string(s.drop.on_wall),
          fmt::format("must name a [[wall]] (index 0..{}) or be -1", static_cast<int>(s.walls.size()) - 1), "");
+  // A bath lower than half a lattice spacing has no row of particles: the fluid would be empty.
+  if (s.drop.shape == "rectangle" && s.drop.height > 0 &&
+      std::lround(s.drop.height / (s.drop.L / s.drop.L_over_dx)) < 1)  // as lattice_rows()
+    fail(source, "drop.height", shortest(s.drop.height),
+         fmt::format("the bath has no lattice row (height < dx/2 = {} m): the fluid is empty",
+                     shortest(0.5 * s.drop.L / s.drop.L_over_dx)),
+         "");
   // Every point must lie inside some support circle, or the fluid has holes that the geometry
   // reports as free surface. A square lattice needs R > dx/sqrt2; displacing every particle by up
   // to jitter*dx per coordinate moves the worst point away by up to sqrt2*jitter*dx more.

@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace fvpm {
 
 double lattice_spacing(const Scene& scene) { return scene.drop.L / scene.drop.L_over_dx; }
@@ -114,10 +116,36 @@ void apply_ellipse_map(ParticleState& s, double e, double cx, double cy) {
   }
 }
 
+namespace {
+
+std::string solid_name(const Solids& solids, int b) {
+  return b < static_cast<int>(solids.walls.size()) ? fmt::format("wall.{}", b) : std::string("the body");
+}
+
+// A start the geometry cannot represent is an input error, named by the key that produced it (the
+// caller adds the file): no particles at all, or a centre inside a wall or the body. Checked
+// before the first geometry sweep, which would only say "inside solid b".
+void check_initial_state(const Scene& scene, const ParticleState& s, const Solids& solids) {
+  if (s.size() == 0)  // a lattice only: a cloud file without particles is refused by its reader
+    throw std::invalid_argument(fmt::format("key 'body.radius' = {}: the body covers every lattice point of the drop: "
+                                            "the fluid is empty", scene.body.radius));
+  const std::string key = scene.initial.from.empty()
+                              ? fmt::format("key 'drop.centre' = ({}, {})", scene.drop.centre_x, scene.drop.centre_y)
+                              : fmt::format("key 'initial.from' = '{}'", scene.initial.from);
+  for (int b = 0; b < solids.count(); ++b)
+    for (int i = 0; i < s.size(); ++i)
+      if (!(fluid_distance(solids, b, Vec2(s.x[i], s.y[i])) > 0.0))
+        throw std::invalid_argument(fmt::format("{}: particle {} at ({}, {}) starts inside {}", key, i, s.x[i], s.y[i],
+                                                solid_name(solids, b)));
+}
+
+}  // namespace
+
 ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
   ParticleState s;
   if (scene.initial.from.empty()) {
     s = make_drop_lattice(scene);
+    check_initial_state(scene, s, solids);  // before initialise_at_rest sweeps the geometry
     initialise_at_rest(s, solids, scene.fluid.rho0);
   } else {
     CsvColumns c = load_csv_columns(scene.initial.from, {"x", "y", "u", "v", "m", "R"});
@@ -141,6 +169,7 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
     for (int i = 0; i < s.size(); ++i) { M += s.m[i]; mx += s.m[i] * s.x[i]; my += s.m[i] * s.y[i]; }
     apply_ellipse_map(s, scene.initial.e, mx / M, my / M);
   }
+  check_initial_state(scene, s, solids);  // a cloud file, or a lattice the ellipse map moved
   NeighbourList nbr;  // the evolved-volume diagnostic starts from the geometric volume
   Geometry geo;
   build_neighbours(s.x, s.y, s.R, nbr);
