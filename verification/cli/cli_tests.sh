@@ -5,7 +5,7 @@
 # half-written file under its final name.
 # Usage: cli_tests.sh FVPM_BINARY SOURCE_DIR
 set -u
-fvpm=$1; src=$2; here=$src/verification/cli
+fvpm=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); src=$2; here=$src/verification/cli  # absolute: some tests change folder
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 pass=0; fail=0
 expect() {  # expect NAME EXIT_CODE REGEX -- command...
@@ -31,6 +31,28 @@ expect syntax 2 "syntax.toml:1" -- "$fvpm" check "$here/bad_scenes/syntax.toml"
 expect theta_range 2 "theta_e.*180" -- "$fvpm" check "$here/bad_scenes/theta_out_of_range.toml"
 expect non_ascii 2 "non_ascii.toml:2:1: byte 0xcc" -- "$fvpm" check "$here/bad_scenes/non_ascii.toml"
 expect body_in_wall 2 "body_in_wall.toml: key 'body.centre' = .0, 0.1.: the body .radius 0.2. reaches wall.0" -- "$fvpm" check "$here/bad_scenes/body_in_wall.toml"
+# Refused by `fvpm run` (issue 8 corpus): exit 2, one line naming the file, key and value, and the
+# output folder never created.
+bad=$here/bad_scenes
+refused() {  # refused NAME REGEX -- command...: as expect, plus "no $tmp/refused_NAME afterwards"
+  local name=$1 regex=$2; shift 3
+  expect "$name" 2 "$regex" -- "$@" --set run.t_end=0.001 --out "$tmp/refused_$name" --quiet
+  check "${name}_no_output" -- [ ! -e "$tmp/refused_$name" ]
+}
+refused zero_dx "zero_dx.toml:3: key 'drop.L' = 0.0: must be > 0" -- "$fvpm" run "$bad/zero_dx.toml"
+refused zero_rho "zero_rho.toml:3: key 'fluid.rho0' = 0.0: must be > 0" -- "$fvpm" run "$bad/zero_rho.toml"
+refused negative_rho "negative_rho.toml:3: key 'fluid.rho0' = -1.0: must be > 0" -- "$fvpm" run "$bad/negative_rho.toml"
+refused support_too_small "support_too_small.toml:3: key 'kernel.R_over_dx' = 0.7: must be in \\[0.75, 3\\]" -- \
+  "$fvpm" run "$bad/support_too_small.toml"
+refused support_jitter "support_jitter.toml: key 'kernel.R_over_dx' = 1: must be >= 1.13.* when drop.jitter = 0.3" -- \
+  "$fvpm" run "$bad/support_jitter.toml"
+refused empty_fluid "empty_fluid.toml: key 'body.radius' = 2: .*the fluid is empty" -- "$fvpm" run "$bad/empty_fluid.toml"
+refused empty_bath "empty_bath.toml: key 'drop.height' = 0.1: the bath has no lattice row" -- "$fvpm" run "$bad/empty_bath.toml"
+refused lattice_in_wall "lattice_in_wall.toml: key 'drop.centre' = \\(0, 0\\): particle 0 at .* starts inside wall.0" -- \
+  "$fvpm" run "$bad/lattice_in_wall.toml"
+# The cloud file's path is relative to the working folder: run from bad_scenes/.
+refused initial_in_body "initial_in_body.toml: key 'initial.from' = 'initial_in_body.csv': particle 2 at \\(0.5, 0.5\\) starts inside the body" -- \
+  env -C "$bad" "$fvpm" run initial_in_body.toml
 expect missing_scene 2 "nonexistent.toml" -- "$fvpm" check "$tmp/nonexistent.toml"
 expect bad_set 2 "--set: key 'fluid.mu' = -2" -- "$fvpm" run "$scene" --set fluid.mu=-2 --out "$tmp/r1"
 # /proc refuses new files even to root, so this folder is unwritable on every machine.
@@ -54,6 +76,12 @@ cp "$ck/checkpoint.bin" "$tmp/flip.bin"
 printf '\x55' | dd of="$tmp/flip.bin" bs=1 seek=600 conv=notrunc 2>/dev/null
 expect restart_truncated 2 "trunc.bin: truncated checkpoint: 1000 of" -- \
   "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/trunc.bin" --out "$tmp/r2"
+head -c $(($(stat -c %s "$ck/checkpoint.bin") - 1)) "$ck/checkpoint.bin" >"$tmp/short1.bin"
+: >"$tmp/empty.bin"
+expect restart_one_byte_short 2 "short1.bin: truncated checkpoint: [0-9]+ of [0-9]+ bytes" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/short1.bin" --out "$tmp/r2"
+expect restart_empty 2 "empty.bin: not an fvpm checkpoint" -- \
+  "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/empty.bin" --out "$tmp/r2"
 expect restart_flipped 2 "flip.bin: checkpoint checksum mismatch" -- \
   "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/flip.bin" --out "$tmp/r2"
 expect restart_other_scene 2 "checkpoint.bin: checkpoint of scene [0-9a-f]{16}, not of this scene" -- \
