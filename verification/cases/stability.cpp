@@ -51,8 +51,8 @@ Run run(CaseContext& ctx, const Scene& s, const std::string& tag, const std::vec
     out.error = e.what();
   }
   if (out.ok())
-    std::printf("  stability: %s: %d particles, %ld steps, t* = %.3g, eps_p = %.4e, KE* = %.3e, %.1f s\n", tag.c_str(),
-                out.r.state.size(), out.r.steps, out.r.t_final / tau_nominal(s), out.r.final.eps_p, out.r.KE_star,
+    std::printf("  stability: %s: %d particles, %ld steps, t = %.4g s, eps_p = %.4e, KE* = %.3e, %.1f s\n", tag.c_str(),
+                out.r.state.size(), out.r.steps, out.r.t_final, out.r.final.eps_p, out.r.KE_star,
                 out.r.wall_seconds);
   else
     std::printf("  stability: %s: STOPPED: %s\n", tag.c_str(), out.error.c_str());
@@ -238,7 +238,7 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
 }
 
 // ---------------------------------------------------------------- CFL
-void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans) {
+void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, int L_over_dx) {
   std::vector<Rows> blocks;
   std::vector<std::string> names;
   for (const CflScan& sc : scans) {
@@ -253,8 +253,9 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans) {
                {"stable = 1: reached t_end; 0: stopped by the instability check (fvpm run exit 4)"}, names);
   Rows margins;
   for (const CflScan& sc : scans)
-    margins.push_back({sc.cfl_default, sc.stable_max(), std::isinf(sc.unstable_min()) ? NaN : sc.unstable_min()});
-  write_table(ctx.data_dir() / "cfl_margin.dat", {"cfl_default", "stable_max", "unstable_min"}, margins,
+    margins.push_back({sc.cfl_default, sc.stable_max(), std::isinf(sc.unstable_min()) ? NaN : sc.unstable_min(),
+                       double(L_over_dx)});
+  write_table(ctx.data_dir() / "cfl_margin.dat", {"cfl_default", "stable_max", "unstable_min", "L_over_dx"}, margins,
               {"unstable_min NaN: no probe up to the largest allowed CFL (1) went unstable"});
 }
 
@@ -279,7 +280,7 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
   const double t_cfl = 2.0;
   std::vector<CflScan> scans{scan_cfl("free_drop", drop_scene(laplace_toml, n_cfl, 0.0, t_cfl), margin, 1.0, 4),
                              scan_cfl("drop_on_wall", drop_scene(wall_toml, n_cfl, 0.05, t_cfl), margin, 1.0, 4)};
-  write_cfl(ctx, scans);
+  write_cfl(ctx, scans, n_cfl);
 
   // Impact (full tier): W = 0.36, F = 10 in the 3 x 2.2 l_c bath at 2r/dx = 6 (vella_impact's
   // quick set-up, 1,485 particles); regime tier: also the vella_impact.toml bath at 2r/dx = 8.

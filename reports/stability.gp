@@ -1,0 +1,190 @@
+# reports/stability.gp - figures of the stability case (issue 8 hard cases; conventions:
+# reports/common.gp). Data: verification/cases/stability.cpp. Gate values drawn here mirror
+# reference/stability.toml: energy rise <= 1e-3 E_s(0), KE* <= 1e-10 from t* = 10, |eps_p| within
+# 2x of the plain lattice, CFL margin >= 1.2 x the default, L/dx = 100: |eps_p| <= 0.25%.
+# Figures whose data are absent (impact: full tier; hires: regime tier) are skipped.
+# Units: rho0 = sigma = L = 1 (laplace.toml), so energies per unit depth are in J/m = sigma L.
+
+file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
+GATE_RISE = 1e-3
+GATE_KE = 1e-10
+T_FLOOR = 10
+GATE_CFL = 1.2
+GATE_HIRES = 0.0025
+NU_NAMES = "lattice jittered two-size"
+
+# ---------------------------------------------------------------- energy of the long inviscid run
+reset  # stats honours the ranges a previous figure left
+stats dat('energy.dat') using 3 every ::0::0 nooutput
+Es0 = STATS_max  # surface energy at t = 0
+fig = 'energy'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 1, 2 title "Inviscid square drop run long (Oh = 0)\n{/=11 E = KE + σ × (free-surface polygon length) + Tait elastic energy; E_s(0) = σ × polygon at t = 0}" font ',13'
+  set title 'Energy change' font ',11'
+  set xlabel 't^* = t/τ [-]'
+  set ylabel 'change / E_s(0) [-]'
+  set logscale x
+  set xrange [0.1:*]
+  set yrange [-0.14:0.07]
+  set key below maxrows 3 font ',10' samplen 2
+  plot dat('energy.dat') using 1:6 with lines lt 1 lw 3 title 'total E(t) − E(0)', \
+       '' using 1:(($3 - Es0) / Es0) with lines lt 2 title 'surface', \
+       '' using 1:($2 / Es0) with lines lt 3 title 'kinetic', \
+       '' using 1:($4 / Es0) with lines lt 4 title 'elastic', \
+       GATE_RISE with lines ls GATE lw 2.5 title 'gate: total ≤ +10^{-3}'
+  set title 'Kinetic energy' font ',11'
+  set ylabel 'KE^* = KE / (4 L σ) [-]'
+  set yrange [1e-32:1]
+  set logscale y
+  set format y '10^{%L}'
+  set key below maxrows 3 font ',10' samplen 2
+  set arrow 1 from T_FLOOR, graph 0 to T_FLOOR, graph 1 nohead ls GATE
+  plot dat('energy_ke.dat') using 1:2 with lines lt 1 title 'KE^*', \
+       (x >= T_FLOOR ? GATE_KE : NaN) with lines ls GATE lw 2.5 title 'gate: KE^* ≤ 10^{-10} for t^* ≥ 10'
+  unset arrow 1
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- non-uniform particles
+reset
+stats dat('nonuniform.dat') using 2 every ::0::0 nooutput
+eps_lattice = abs(STATS_max)
+fig = 'nonuniform'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 1, 2 title "Square drop from non-uniform particles, Oh = 0.0166, R/Δx = 1.2\n{/=11 jittered: ±0.3 Δx per coordinate (seed 1); two-size: R/Δx = 1.0 and 1.4 in a checkerboard}" font ',13'
+  set title 'Laplace pressure error' font ',11'
+  set xlabel 't^* = t/τ [-]'
+  set ylabel 'ε_p = (p_{mean} − σ/R) / (σ/R) [-]'
+  set xrange [0:*]
+  set yrange [-0.01:3 * eps_lattice]
+  set key below maxrows 3 font ',10' samplen 2
+  plot for [k = 0:2] dat('nonuniform_history.dat') index k using 1:3 with lines lt k + 1 title word(NU_NAMES, k + 1), \
+       2 * eps_lattice with lines ls GATE lw 2.5 title 'gate: 2 |ε_p(lattice)|', \
+       0 with lines ls REF title 'analytic: p = σ/R'
+  set title 'Kinetic energy' font ',11'
+  set ylabel 'KE^* = KE / (4 L σ) [-]'
+  set yrange [*:*]
+  set logscale y
+  set format y '10^{%L}'
+  set key below maxrows 3 font ',10' samplen 2
+  plot for [k = 0:2] dat('nonuniform_history.dat') index k using 1:2 with lines lt k + 1 title word(NU_NAMES, k + 1)
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+fig = 'nonuniform_particles'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 1, 3 title "Final particles and their supports (t^* = 5); red: free-surface particles" font ',13'
+  set size ratio -1
+  set xlabel 'x/L [-]'
+  set ylabel 'y/L [-]'
+  set xrange [-0.7:0.7]
+  set yrange [-0.7:0.7]
+  set xtics 0.5
+  set ytics 0.5
+  unset key
+  do for [k = 0:2] {
+    set title word(NU_NAMES, k + 1) font ',11'
+    plot dat('nonuniform_final.dat') index k using 1:2:3 with circles lc rgb '#b0c4de' fs transparent solid 0.15 noborder, \
+         '' index k using 1:($4 == 1 ? $2 : NaN) with points pt 7 ps 0.5 lc rgb '#d00000', \
+         '' index k using 1:($4 == 0 ? $2 : NaN) with points pt 7 ps 0.5 lc rgb '#0072B2'
+  }
+  unset multiplot
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- CFL limit
+reset
+stats dat('cfl_margin.dat') using 1 every ::0::0 nooutput
+cfl_default = STATS_max
+stats dat('cfl_margin.dat') using 4 every ::0::0 nooutput
+cfl_ldx = int(STATS_max)
+fig = 'cfl'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set title sprintf("Time-step limit: runs at increasing CFL, default %.2g, L/Δx = %d, to t^* = 2\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
+  set xlabel 'CFL / default CFL [-]'
+  set ylabel ''
+  set xrange [0.8:2.7]
+  set yrange [-0.5:1.7]
+  set ytics ('free drop' 0, 'drop on a wall' 1)
+  unset mytics
+  set key inside top center horizontal maxrows 2 font ',10' samplen 3 width 2
+  set arrow 1 from 1, graph 0 to 1, graph 1 nohead ls REF
+  set arrow 2 from GATE_CFL, graph 0 to GATE_CFL, graph 1 nohead ls GATE lw 2.5
+  plot for [k = 0:1] dat('cfl_scan.dat') index k using 2:($3 == 1 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
+       for [k = 0:1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : ''), \
+       1 / 0 with lines ls REF title 'default CFL', \
+       1 / 0 with lines ls GATE lw 2.5 title sprintf('gate: stable up to %.1f × default', GATE_CFL)
+  unset arrow 1
+  unset arrow 2
+  load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- impact (full tier)
+if (file_ok(dat('impact_F10.dat'))) {
+  fig = 'impact'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot layout 1, 2 title "Cylinder impact W = 0.36, F = 10 (3 × 2.2 l_c bath, 2r/Δx = 6): sinks cleanly" font ',13'
+    set title 'Body and nearest particle' font ',11'
+    set xlabel 't / sqrt(l_c/g) [-]'
+    set xtics 0.1
+    set ylabel 'body centre height y_c / l_c [-]'
+    set y2label 'smallest centre-to-solid distance / Δx [-]'
+    set y2tics
+    set y2range [0:0.6]
+    set key below maxrows 3 font ',10' samplen 2
+    plot dat('impact_F10.dat') using 1:(-$2) with lines lt 1 title 'y_c (left)', \
+         '' using 1:4 axes x1y2 with lines lt 2 title 'distance (right)', \
+         0 axes x1y2 with lines ls GATE lw 2.5 title 'gate: distance > 0'
+    unset y2tics
+    unset y2label
+    set title 'Mass conservation' font ',11'
+    set ylabel '|M(t)/M(0) − 1| [-]'
+    set yrange [1e-17:1e-12]
+    set logscale y
+    set format y '10^{%L}'
+    set key below maxrows 3 font ',10' samplen 2
+    plot dat('impact_F10.dat') using 1:($5 > 0 ? $5 : 1e-17) with lines lt 3 title 'mass drift', \
+         1e-13 with lines ls GATE lw 2.5 title 'gate: 10^{-13}'
+    unset multiplot
+    load 'end_fig.gp'
+  }
+}
+
+# ---------------------------------------------------------------- L/dx = 100 (regime tier)
+if (file_ok(dat('hires.dat'))) {
+  fig = 'hires'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot layout 1, 2 title "Square drop at L/Δx = 100 (10,000 particles), Oh = 0.0166" font ',13'
+    set title 'Laplace pressure error' font ',11'
+    set xlabel 't^* = t/τ [-]'
+    set ylabel 'ε_p [-]'
+    set yrange [-0.01:0.02]
+    set key top right font ',10'
+    plot dat('hires.dat') using 1:3 with lines lt 1 title 'ε_p', \
+         GATE_HIRES with lines ls GATE lw 2.5 title 'gate at the end: |ε_p| ≤ 0.25%', \
+         -GATE_HIRES with lines ls GATE lw 2.5 notitle, \
+         0 with lines ls REF title 'analytic: p = σ/R'
+    set title 'Kinetic energy' font ',11'
+    set ylabel 'KE^* [-]'
+    set yrange [*:*]
+    set logscale y
+    set format y '10^{%L}'
+    plot dat('hires.dat') using 1:2 with lines lt 2 title 'KE^*'
+    unset multiplot
+    load 'end_fig.gp'
+  }
+}
