@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify regime report bench fuzz clean
+.PHONY: all deps configure build test verify regime report bench fuzz debug-compare clean
 
 all: build
 
@@ -27,9 +27,10 @@ verify: build
 	 exit $$status
 
 # The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0 (71 min
-# on 2 cores), gates into build/regime/results.json, figures into build/regime-report/.
+# on 2 cores), plus the stability case's slow runs (L/dx = 100, the impact at 2r/dx = 8); gates
+# into build/regime/results.json, figures into build/regime-report/.
 regime: build
-	@status=0; $(BUILD)/fvpm_verify --tier regime --case vella_impact --out $(BUILD)/regime || status=$$?; \
+	@status=0; $(BUILD)/fvpm_verify --tier regime --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
 	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
 	 exit $$status
 
@@ -46,5 +47,9 @@ FUZZ_SECONDS ?= 60
 fuzz:
 	@bash verification/fuzz/run-fuzz $(CURDIR) $(BUILD) $(FUZZ_SECONDS)
 
+# Debug (-O0) against Release: the same short run, final.csv compared (ci/debug-vs-release; not in CI).
+debug-compare: build
+	@bash ci/debug-vs-release $(BUILD) $(BUILD)-debug
+
 clean:
-	@rm -rf $(BUILD)
+	@rm -rf $(BUILD) $(BUILD)-debug
