@@ -81,7 +81,7 @@ fig = 'nonuniform_particles'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set multiplot layout 1, 3 title "Final particles and their supports (t^* = 5); red: free-surface particles" font ',13'
+  set multiplot layout 1, 3 title "Final particles (t^* = 5)\n{/=11 red: free-surface particles; blue: R = R_{min}, green: R = R_{max} of the drop}" font ',13'
   set size ratio -1
   set xlabel 'x/L [-]'
   set ylabel 'y/L [-]'
@@ -91,10 +91,12 @@ do for [ext in FIG_FORMATS] {
   set ytics 0.5
   unset key
   do for [k = 0:2] {
-    set title word(NU_NAMES, k + 1) font ',11'
-    plot dat('nonuniform_final.dat') index k using 1:2:3 with circles lc rgb '#b0c4de' fs transparent solid 0.15 noborder, \
-         '' index k using 1:($4 == 1 ? $2 : NaN) with points pt 7 ps 0.5 lc rgb '#d00000', \
-         '' index k using 1:($4 == 0 ? $2 : NaN) with points pt 7 ps 0.5 lc rgb '#0072B2'
+    stats dat('nonuniform_final.dat') index k using 3 nooutput
+    R_mid = 0.5 * (STATS_min + STATS_max) * (1 + 1e-9)
+    set title sprintf("%s\n{/=10 R/L = %.3g to %.3g}", word(NU_NAMES, k + 1), STATS_min, STATS_max) font ',11'
+    plot dat('nonuniform_final.dat') index k using 1:($4 == 0 && $3 <= R_mid ? $2 : NaN) with points pt 7 ps 0.6 lc rgb '#0072B2', \
+         '' index k using 1:($4 == 0 && $3 > R_mid ? $2 : NaN) with points pt 7 ps 0.8 lc rgb '#009E73', \
+         '' index k using 1:($4 == 1 ? $2 : NaN) with points pt 7 ps 0.7 lc rgb '#d00000'
   }
   unset multiplot
   load 'end_fig.gp'
