@@ -89,19 +89,15 @@ struct EnergyResult {
   double rise = NaN, rebound = NaN, KE_late = NaN, eps_p = NaN, completed = 0;
 };
 
-EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star, Run& out) {
-  const double tau = tau_nominal(s), t_end_star = s.run.t_end / tau;
-  std::vector<double> captures;
-  for (double t = 0; t <= t_end_star * (1 + 1e-12); t += 0.1) captures.push_back(t * tau);
-  out = run(ctx, s, fmt::format("energy_Ldx{}", s.drop.L_over_dx), captures);
-  EnergyResult e;
+// E at every captured time (rows t*, kinetic, surface, elastic, total, rise); rise and rebound into e.
+Rows energy_rows(const Scene& s, const RunResult& r, EnergyResult& e) {
   Rows rows;
   const TaitEOS eos{s.fluid.rho0, s.fluid.c0, s.fluid.gamma};
-  const std::vector<double>& R = out.r.state.R;
+  const double tau = tau_nominal(s);
   DropEnergy e0;
   double lowest = 0;
-  for (const Capture& c : out.r.captures) {
-    const DropEnergy d = drop_energy(c, R, s.fluid.sigma, eos);
+  for (const Capture& c : r.captures) {
+    const DropEnergy d = drop_energy(c, r.state.R, s.fluid.sigma, eos);
     if (rows.empty()) e0 = d, lowest = d.total(), e.rebound = 0;
     const double rise = (d.total() - e0.total()) / e0.surface;
     if (!rows.empty()) e.rise = std::isnan(e.rise) ? rise : std::max(e.rise, rise);
@@ -109,6 +105,16 @@ EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star,
     e.rebound = std::max(e.rebound, (d.total() - lowest) / e0.surface);
     rows.push_back({c.t / tau, d.kinetic, d.surface, d.elastic, d.total(), rise});
   }
+  return rows;
+}
+
+EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star, Run& out) {
+  const double tau = tau_nominal(s), t_end_star = s.run.t_end / tau;
+  std::vector<double> captures;  // every 0.1 t*: 2,000 energy samples over t* = 200
+  for (double t = 0; t <= t_end_star * (1 + 1e-12); t += 0.1) captures.push_back(t * tau);
+  out = run(ctx, s, fmt::format("energy_Ldx{}", s.drop.L_over_dx), captures);
+  EnergyResult e;
+  const Rows rows = energy_rows(s, out.r, e);
   write_table(ctx.data_dir() / "energy.dat", {"t_star", "kinetic", "surface", "elastic", "total", "rise_over_Es0"},
               rows.empty() ? Rows{{NaN, NaN, NaN, NaN, NaN, NaN}} : rows,
               {fmt::format("inviscid square drop, L/dx = {}, CFL {}, t* in nominal tau = {:.6g} s; energies [J/m]",
@@ -154,6 +160,27 @@ double rest_ratio(const Run& run) {
   return run.r.KE_star / peak;
 }
 
+// Histories, final particles and end values of the three drops, for reports/stability.gp.
+void write_nonuniform(CaseContext& ctx, const std::vector<Run>& runs, double tau, const std::string& params) {
+  std::vector<Rows> hist, shapes;
+  Rows finals;
+  for (const Run& r : runs) {
+    Rows h, p;
+    for (const HistoryRow& row : r.r.history) h.push_back({row.t / tau, row.KE_star, row.d.eps_p, row.d.p_spread});
+    for (int i = 0; i < r.r.state.size(); ++i)
+      p.push_back({r.r.state.x[i], r.r.state.y[i], r.r.state.R[i], double(r.r.geometry.free_surface[i])});
+    hist.push_back(h.empty() ? Rows{{NaN, NaN, NaN, NaN}} : h);
+    shapes.push_back(p.empty() ? Rows{{NaN, NaN, NaN, NaN}} : p);
+    finals.push_back({double(finals.size()), r.ok() ? r.r.final.eps_p : NaN, r.ok() ? r.r.final.p_spread : NaN,
+                      r.ok() ? r.r.KE_star : NaN, rest_ratio(r)});
+  }
+  const std::vector<std::string> names{"lattice", "jittered", "two_size"};
+  write_blocks(ctx.data_dir() / "nonuniform_history.dat", {"t_star", "KE_star", "eps_p", "p_spread"}, hist, {params}, names);
+  write_blocks(ctx.data_dir() / "nonuniform_final.dat", {"x", "y", "R", "free_surface"}, shapes, {params}, names);
+  write_table(ctx.data_dir() / "nonuniform.dat", {"run", "eps_p", "p_spread", "KE_star", "rest_ratio"}, finals, {params});
+}
+
+// The plain lattice, the jittered lattice and the two-size drop, in that order.
 std::vector<Run> nonuniform_study(CaseContext& ctx, int L_over_dx, double t_end_star) {
   // R/dx = 1.2 for all three: the jittered lattice needs >= 1/sqrt2 + sqrt2 0.3 = 1.13 to stay
   // covered (scene.cpp), and the reference differs from it only in the arrangement.
@@ -167,26 +194,9 @@ std::vector<Run> nonuniform_study(CaseContext& ctx, int L_over_dx, double t_end_
   two_size.initial.from = two_size_cloud(ctx, lattice, 1.0, 1.4);  // mean R/dx 1.2
   for (Scene* s : {&lattice, &jittered, &two_size}) validate_scene(*s);
   std::vector<Run> runs{run(ctx, lattice, "lattice"), run(ctx, jittered, "jittered"), run(ctx, two_size, "two_size")};
-  std::vector<Rows> hist;
-  Rows finals;
-  std::vector<Rows> shapes;
-  const double tau = tau_nominal(lattice);
-  for (const Run& r : runs) {
-    Rows h, p;
-    for (const HistoryRow& row : r.r.history) h.push_back({row.t / tau, row.KE_star, row.d.eps_p, row.d.p_spread});
-    for (int i = 0; i < r.r.state.size(); ++i)
-      p.push_back({r.r.state.x[i], r.r.state.y[i], r.r.state.R[i], double(r.r.geometry.free_surface[i])});
-    hist.push_back(h.empty() ? Rows{{NaN, NaN, NaN, NaN}} : h);
-    shapes.push_back(p.empty() ? Rows{{NaN, NaN, NaN, NaN}} : p);
-    finals.push_back({double(finals.size()), r.ok() ? r.r.final.eps_p : NaN, r.ok() ? r.r.final.p_spread : NaN,
-                      r.ok() ? r.r.KE_star : NaN, rest_ratio(r)});
-  }
-  const std::vector<std::string> names{"lattice", "jittered", "two_size"};
-  const std::vector<std::string> params{fmt::format("L/dx = {}, Oh = {}, R/dx = 1.2 (two sizes: 1.0 and 1.4), jitter {} dx, t* = {}",
-                                                    L_over_dx, Oh, jitter, t_end_star)};
-  write_blocks(ctx.data_dir() / "nonuniform_history.dat", {"t_star", "KE_star", "eps_p", "p_spread"}, hist, params, names);
-  write_blocks(ctx.data_dir() / "nonuniform_final.dat", {"x", "y", "R", "free_surface"}, shapes, params, names);
-  write_table(ctx.data_dir() / "nonuniform.dat", {"run", "eps_p", "p_spread", "KE_star", "rest_ratio"}, finals, params);
+  write_nonuniform(ctx, runs, tau_nominal(lattice),
+                   fmt::format("L/dx = {}, Oh = {}, R/dx = 1.2 (two sizes: 1.0 and 1.4), jitter {} dx, t* = {}",
+                               L_over_dx, Oh, jitter, t_end_star));
   return runs;
 }
 
