@@ -112,7 +112,7 @@ fig = 'cfl'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set title sprintf("Time-step limit: runs at increasing CFL, default %.2g, L/Δx = %d, to t^* = 2\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
+  set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
   set xlabel 'CFL / default CFL [-]'
   set ylabel ''
   set xrange [0.8:2.7]
@@ -174,8 +174,9 @@ if (file_ok(dat('hires.dat'))) {
     set title 'Laplace pressure error' font ',11'
     set xlabel 't^* = t/τ [-]'
     set ylabel 'ε_p [-]'
-    set yrange [-0.01:0.02]
-    set key top right font ',10'
+    set yrange [-0.02:0.02]
+    set xtics 0.5
+    set key below maxrows 3 font ',10' samplen 2
     plot dat('hires.dat') using 1:3 with lines lt 1 title 'ε_p', \
          GATE_HIRES with lines ls GATE lw 2.5 title 'gate at the end: |ε_p| ≤ 0.25%', \
          -GATE_HIRES with lines ls GATE lw 2.5 notitle, \
@@ -185,6 +186,7 @@ if (file_ok(dat('hires.dat'))) {
     set yrange [*:*]
     set logscale y
     set format y '10^{%L}'
+    set key below font ',10' samplen 2
     plot dat('hires.dat') using 1:2 with lines lt 2 title 'KE^*'
     unset multiplot
     load 'end_fig.gp'

@@ -3,7 +3,7 @@
 //   nonuniform  jittered lattice (30% of dx) and a two-size drop relax like the plain lattice
 //   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
 //   cfl       where the free drop and the drop on a wall go unstable as the CFL number grows
-//   hires     square drop at L/dx = 100 (regime tier only: ~10 min on one core)
+//   hires     square drop at L/dx = 100 (regime tier only: ~25 min on one shared core)
 // Every run is one thread, in process, one at a time. Gates: reference/stability.toml; where each
 // number comes from: reference/README.md "stability".
 #include <algorithm>
@@ -305,7 +305,7 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
     if (ctx.regime()) imp_big = impact_study(ctx, Impact{.F = 10.0}, "impact_F10_2r8");
   }
 
-  // High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 1.5.
+  // High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 2.5 (reference value).
   Run hires;
   if (ctx.regime()) {
     const Scene s = drop_scene(laplace_toml, 100, 0.0166, ctx.reference_value("hires_t_star"));
