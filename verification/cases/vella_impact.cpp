@@ -23,6 +23,7 @@
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/scene.hpp"
 #include "harness/case.hpp"
+#include "harness/impact_scene.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 #include "harness/workers.hpp"
@@ -34,24 +35,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// One impact configuration (dimensionless groups of method.md 10.1).
-struct Impact {
-  double W = 0.36, F = 3.0;
-  double R = 0.2;              // r / l_c
-  double theta_deg = 100.0;    // contact angle on the cylinder
-  double Re = 220.0;           // rho U_ref 2r / mu, U_ref = F_ref sqrt(g l_c)
-  double F_ref = 3.2;          // the paper's boundary at W = 0.36
-  int two_r_over_dx = 8;
-  double width = 4.0, depth = 2.5;  // bath [l_c]
-  double t_end = 4.0;
-  int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
-  bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
-  // > 0: the body is pushed down at this constant speed [sqrt(g l_c)] from first touch instead of
-  // falling (prescribed motion, no classifier): the quasi-static force-depth curve whose maximum is
-  // the largest weight that can float (method.md 10.5).
-  double push_speed = 0;
-};
-
 struct ImpactRun {
   Impact in;
   std::string tag, outcome = "error", evidence, error;
@@ -62,47 +45,9 @@ struct ImpactRun {
   Rows speeds;      // bath alone: t, max particle speed
 };
 
-// Viscosity of the push runs: damps the meniscus ringing that the start of the push excites
-// (capillary number mu U / sigma = 0.005 at U = 0.1: the dynamic contact angle stays within a
-// fraction of a degree of theta, reference/README.md "static floating").
-constexpr double push_mu = 0.05;
-constexpr double push_speed = 0.1;  // [sqrt(g l_c)]
+// The static push (full tier): speed and duration.
+constexpr double push_speed = 0.1;   // [sqrt(g l_c)]
 constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
-
-Scene impact_scene(const Impact& c) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
-  const double r = c.R, dx = 2.0 * r / c.two_r_over_dx;
-  s.drop.L = c.width;
-  s.drop.L_over_dx = static_cast<int>(std::lround(c.width / dx));
-  s.drop.height = c.depth;
-  s.walls.at(1).point_x = -0.5 * c.width;
-  s.walls.at(2).point_x = 0.5 * c.width;
-  s.body.radius = r;
-  s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
-  s.body.velocity_y = -c.F;
-  s.body.density = c.W / (pi * r * r);
-  s.body.theta_e = c.theta_deg;
-  s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * pi / 180.0);  // deepest fixed-angle meniscus
-  s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
-  s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
-  s.run.t_end = c.t_end;
-  s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
-  s.output.snapshots = c.snapshots;
-  s.output.snapshot_format = "csv";
-  if (c.push_speed > 0) {
-    s.body.density = 0.0;  // prescribed motion
-    s.body.velocity_y = -c.push_speed;
-    s.body.sink_depth = 0.0;
-    s.fluid.mu = push_mu;
-    s.fluid.c0 = 12.0;  // flow speeds stay below 1 sqrt(g l_c): Mach <= 1/12
-  }
-  if (!c.body) {
-    s.body = Scene::Body{};
-    s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
-  }
-  validate_scene(s);
-  return s;
-}
 
 std::mutex print_mutex;
 void report(const ImpactRun& run);
@@ -387,7 +332,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                  {trajectory_block(push)},
                  {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
                               "centre depth {:.4f}; model W_max {:.4f}",
-                              push_speed, push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
+                              push_speed, impact_push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
                               static_W_max(base.R, theta))},
                  {"pushed_run"});
     write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
