@@ -137,22 +137,43 @@ class CircleSweep {
   std::vector<Event> events_;
 };
 
-// Interval of circle (c, Rc) covered by the disc (x, r), d = |x - c| with |Rc - r| < d < Rc + r.
+// Angle in [0, 2 pi) of theta in (-2 pi, 4 pi).
+inline double wrap_angle(double theta) {
+  if (theta < 0.0) return theta + two_pi;
+  if (theta >= two_pi) return theta - two_pi;
+  return theta;
+}
+
+// Cosine of the half-angle of the arc of circle (c, Rc) inside the disc (x, r), d = |x - c|
+// (law of cosines), clamped against round-off.
+inline double cover_cos(double d, double Rc, double r) {
+  return std::clamp((d * d + Rc * Rc - r * r) / (2.0 * d * Rc), -1.0, 1.0);
+}
+
+// Interval of a circle covered on [theta - delta, theta + delta]: e = (cos theta, sin theta) is the
+// direction to the covering centre, cd = cos delta. The end vectors (for the arc normals) come from
+// e and cd without trigonometry; the end angles (for the arc lengths and the event order) from
+// theta and delta, which the caller may share between the two circles of a pair.
 // Returns false when round-off leaves no arc (an empty cut); a cut that closes up becomes full.
-inline bool set_cover_interval(Interval& I, const Vec2& c, double Rc, const Vec2& x, double r, double d) {
-  const Vec2 e = (x - c) / d;
-  const double cd = std::clamp((d * d + Rc * Rc - r * r) / (2.0 * d * Rc), -1.0, 1.0);
+inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta, double delta) {
   const double sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
   I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);  // rotate e by -delta
   I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);  // rotate e by +delta
-  I.a = angle_of(I.ua);
-  I.b = angle_of(I.ub);
+  I.a = wrap_angle(theta - delta);
+  I.b = wrap_angle(theta + delta);
   I.full = false;
-  if (I.a == I.b) {
+  if (!(sd > 0.0) || I.a == I.b) {
     if (cd > 0.0) return false;
     I.full = true;
   }
   return true;
+}
+
+// Interval of circle (c, Rc) covered by the disc (x, r), d = |x - c| with |Rc - r| < d < Rc + r.
+inline bool set_cover_interval(Interval& I, const Vec2& c, double Rc, const Vec2& x, double r, double d) {
+  const Vec2 e = (x - c) / d;
+  const double cd = cover_cos(d, Rc, r);
+  return set_cut_interval(I, e, cd, angle_of(e), std::acos(cd));
 }
 
 }  // namespace fvpm::detail

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <omp.h>
@@ -64,13 +65,9 @@ void add_solid_intervals(const Solids& solids, const Vec2& c, double Rc, CircleS
       const Wall& w = solids.walls[b];
       const double s = (c - w.point).dot(w.normal);
       if (s >= Rc) continue;
-      const double cd = s / Rc, sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
+      const double cd = s / Rc;
       const Vec2 e = -w.normal;  // centre of the excluded arc
-      I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);
-      I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);
-      I.a = detail::angle_of(I.ua);
-      I.b = detail::angle_of(I.ub);
-      if (I.a == I.b) continue;
+      if (!detail::set_cut_interval(I, e, cd, detail::angle_of(e), std::acos(cd))) continue;
     } else {
       const Disc& D = solids.discs[b - nw];
       const double d = (D.centre - c).norm();
@@ -174,11 +171,58 @@ void sweep_disc(const std::vector<double>& x, const std::vector<double>& y, cons
   }
 }
 
+// How the support of j covers the circle of k (method.md 3.7 step 2), d = |x_j - x_k|.
+enum class Cover {
+  same_circle,  // coincident circles: resolved as a vanishing offset by index
+  whole,        // S_j contains circle k
+  nothing,      // S_j lies inside S_k
+  arc,          // circle k is cut: an arc [theta - delta, theta + delta] lies inside S_j
+};
+
+Cover cover_of(double d, double Rk, double Rj) {
+  const double tol = same_point_tol * std::max(Rk, Rj);
+  if (d <= tol && std::abs(Rk - Rj) <= tol) return Cover::same_circle;
+  if (d + Rk <= Rj + tol) return Cover::whole;
+  if (d + Rj <= Rk + tol) return Cover::nothing;
+  return Cover::arc;
+}
+
+// End angles of the covered arc in the sweep of k, for slot (k -> j) with Cover::arc: theta is
+// the direction of x_j seen from x_k, delta the half-angle.
+struct ArcAngles {
+  double theta = 0, delta = 0;
+};
+
+// Fills the ArcAngles of both slots of every pair (i, j > i) of particle i. Seen from x_j the
+// direction is theta + pi and, for equal radii, the half-angle is the same: one atan2 and one acos
+// per pair instead of two atan2 per slot. Each slot is written by the lower index of its pair
+// only, so the table is the same for any thread count.
+void pair_arc_angles(int i, const std::vector<double>& x, const std::vector<double>& y,
+                     const std::vector<double>& R, const NeighbourList& nbr, std::vector<ArcAngles>& out) {
+  const Vec2 xi(x[i], y[i]);
+  for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) {
+    const int j = nbr.index[s];
+    if (j < i || !supports_overlap(x[j] - xi.x(), y[j] - xi.y(), R[i], R[j])) continue;
+    const Vec2 xj(x[j], y[j]);
+    const double d = (xj - xi).norm();
+    const bool cut_i = cover_of(d, R[i], R[j]) == Cover::arc;
+    const bool cut_j = cover_of(d, R[j], R[i]) == Cover::arc;
+    if (!cut_i && !cut_j) continue;
+    const double theta = detail::angle_of((xj - xi) / d);
+    const double delta_i = cut_i ? std::acos(detail::cover_cos(d, R[i], R[j])) : 0.0;
+    double delta_j = 0.0;
+    if (cut_j) delta_j = cut_i && R[i] == R[j] ? delta_i : std::acos(detail::cover_cos(d, R[j], R[i]));
+    out[s] = {theta, delta_i};
+    out[nbr.rev[s]] = {detail::wrap_angle(theta + std::numbers::pi), delta_j};
+  }
+}
+
 // Sweep of particle circle k: per-slot gamma_jk and lambda_jk, Lambda_k, E_k and exposed arcs.
 void sweep_particle(int k, const std::vector<double>& x, const std::vector<double>& y,
                     const std::vector<double>& R, const Solids& solids, const NeighbourList& nbr,
-                    CircleSweep& sw, std::vector<Vec2>& g, std::vector<double>& l, std::vector<double>& Lam,
-                    Geometry& geo, std::vector<ExposedArc>& arcs, const GeometryOptions& opt) {
+                    const std::vector<ArcAngles>& ang, CircleSweep& sw, std::vector<Vec2>& g,
+                    std::vector<double>& l, std::vector<double>& Lam, Geometry& geo,
+                    std::vector<ExposedArc>& arcs, const GeometryOptions& opt) {
   const Vec2 c(x[k], y[k]);
   const double Rk = R[k];
   sw.clear();
@@ -193,20 +237,20 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
     if (!supports_overlap(x[j] - c.x(), y[j] - c.y(), Rk, R[j])) continue;  // skin pair
     const Vec2 xj(x[j], y[j]);
     const double d = (xj - c).norm();
+    const Cover cover = cover_of(d, Rk, R[j]);
+    if (cover == Cover::nothing) continue;
     Interval I;
-    const double tol = same_point_tol * std::max(Rk, R[j]);
-    if (d <= tol && std::abs(Rk - R[j]) <= tol) {
+    if (cover == Cover::same_circle) {
       // Same circle twice: take the limit of a vanishing offset along +x for the higher index,
       // where each covers the half of the other's circle facing it.
       set_half_circle(I, j > k ? Vec2(1, 0) : Vec2(-1, 0));
-    } else if (d + Rk <= R[j] + tol) {
-      I.full = true;  // j covers all of circle k
-    } else if (d + R[j] <= Rk + tol) {
-      continue;  // j lies inside S_k
-    } else if (!detail::set_cover_interval(I, c, Rk, xj, R[j], d)) {
+    } else if (cover == Cover::whole) {
+      I.full = true;
+    } else if (!detail::set_cut_interval(I, (xj - c) / d, detail::cover_cos(d, Rk, R[j]), ang[s].theta,
+                                         ang[s].delta)) {
       continue;
     }
-    sw.iv.push_back(I);
+  sw.iv.push_back(I);
     slot_of.push_back(s);
   }
   const size_t n_cover = sw.iv.size();
@@ -272,6 +316,11 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   g.resize(slots);
   l.resize(slots);
   Lam.assign(n, 0.0);
+  static thread_local std::vector<ArcAngles> ang_table;
+  ang_table.resize(slots);
+  std::vector<ArcAngles>& ang = ang_table;  // the caller's table in every thread, not their own thread_local
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) pair_arc_angles(i, x, y, R, nbr, ang);
   const int nthreads = omp_get_max_threads();
   std::vector<std::vector<ExposedArc>> arcs_of_thread(nthreads);
   std::vector<Vec2>& gr = g;
@@ -282,7 +331,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
     CircleSweep sw;
     auto& arcs = arcs_of_thread[omp_get_thread_num()];
 #pragma omp for schedule(static)
-    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, sw, gr, lr, Lr, geo, arcs, opt);
+    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, ang, sw, gr, lr, Lr, geo, arcs, opt);
   }
   // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
