@@ -369,13 +369,16 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
     const EllipseRun& er = find(fmt::format("inv_Ldx{}", n));
     const Theory th = theory(relaxed[n], 0.0, sigma);
     errs.push_back(er.T_over_tau - 1.0);
+    // The cost of this period: its relaxation run plus the released drop (work-precision page).
     conv.push_back({double(n), 1.0 / n, er.T_over_tau - 1.0, er.T_err_over_tau, th.T_compressible / relaxed[n].tau - 1.0,
-                    er.fD.lambda});
+                    er.fD.lambda, relaxed[n].r.wall_seconds + er.r.wall_seconds});
   }
   write_table(ctx.data_dir() / "period_convergence.dat",
-              {"L_over_dx", "dx_over_L", "T_over_tau_minus_1", "T_err_over_tau", "compressible_minus_1", "lambda_numerical"},
+              {"L_over_dx", "dx_over_L", "T_over_tau_minus_1", "T_err_over_tau", "compressible_minus_1", "lambda_numerical",
+               "wall_seconds"},
               conv, {"inviscid drop, e = 0.55; tau from the relaxed R and rho; compressible: acoustic correction of the "
-                     "continuum period (harness/oscillation_fit.hpp)"});
+                     "continuum period (harness/oscillation_fit.hpp)",
+                     "wall_seconds: relaxation + released run (two runs share the 2 cores: timings are indicative)"});
 
   // Amplitude effect (full tier): T/tau against A_D^2 at L/dx = 25 (and 16), line fit T/tau = a + b A^2.
   LineFit amp_fit{kNaN, kNaN, kNaN};

@@ -150,7 +150,19 @@ constexpr double F_max = 12.0;
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
+  // Each time the bracket is valid or narrower: wall seconds spent so far, lo, hi (the bracket
+  // against its cost, for the work-precision page).
+  Rows progress;
+  double wall = 0;
   double Fc() const { return 0.5 * (lo + hi); }
+  // A pair runs side by side (run_all), so it costs the longer of its two runs.
+  void add_pair(const ImpactRun& a, const ImpactRun& b) {
+    runs.push_back(a);
+    runs.push_back(b);
+    wall += std::max(a.wall_seconds, b.wall_seconds);
+  }
+  void record() { progress.push_back({wall, lo, hi}); }
+  Bisection failed() const { return Bisection{W, NAN, NAN, runs, progress, wall}; }  // no boundary: gates fail
 };
 ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
   ImpactRun r;
@@ -160,31 +172,30 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
   return r;
 }
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag) {
-  Bisection b{base.W, lo, std::min(hi, F_max), {}};
+  Bisection b{base.W, lo, std::min(hi, F_max), {}, {}, 0.0};
   for (int expand = 0; expand < 4; ++expand) {
     ImpactRun r1 = make_run(base, b.lo, tag), r2 = make_run(base, b.hi, tag);
     run_all(ctx, {&r1, &r2});
-    b.runs.push_back(r1);
-    b.runs.push_back(r2);
-    if (!r1.error.empty() || !r2.error.empty()) return Bisection{base.W, NAN, NAN, b.runs};
+    b.add_pair(r1, r2);
+    if (!r1.error.empty() || !r2.error.empty()) return b.failed();
     const bool lo_ok = r1.outcome == "floats", hi_ok = r2.outcome == "sinks";
-    if (lo_ok && hi_ok) break;
-    if (!hi_ok && b.hi >= F_max) return Bisection{base.W, NAN, NAN, b.runs};  // floats at F_max: no boundary found
+    if (lo_ok && hi_ok) { b.record(); break; }
+    if (!hi_ok && b.hi >= F_max) return b.failed();  // floats at F_max: no boundary found
     if (!lo_ok) b.lo /= 1.5;
     if (!hi_ok) b.hi = std::min(1.5 * b.hi, F_max);
-    if (expand == 3) return Bisection{base.W, NAN, NAN, b.runs};
+    if (expand == 3) return b.failed();
   }
   for (int round = 0; b.hi - b.lo > 0.02 * b.Fc() && round < 8; ++round) {
     ImpactRun r1 = make_run(base, b.lo + (b.hi - b.lo) / 3.0, tag), r2 = make_run(base, b.lo + 2.0 * (b.hi - b.lo) / 3.0, tag);
     run_all(ctx, {&r1, &r2});
-    b.runs.push_back(r1);
-    b.runs.push_back(r2);
+    b.add_pair(r1, r2);
     const bool s1 = r1.outcome == "sinks", s2 = r2.outcome == "sinks";
     if (!r1.error.empty() || !r2.error.empty() || r1.outcome == "open" || r2.outcome == "open" || (s1 && !s2))
-      return Bisection{base.W, NAN, NAN, b.runs};  // no clean boundary: reported, gates fail
+      return b.failed();  // no clean boundary: reported, gates fail
     if (s1) b.hi = r1.in.F;
     else if (s2) { b.lo = r1.in.F; b.hi = r2.in.F; }
     else b.lo = r2.in.F;
+    b.record();
   }
   return b;
 }
@@ -284,6 +295,18 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                      critical_froude_point_load(b.W)});
   if (bound.empty()) bound.push_back({NAN, NAN, NAN, NAN, NAN, NAN});
   write_table(ctx.data_dir() / "boundary.dat", {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load"}, bound, params);
+  if (!boundary.empty()) {
+    // Bracket of F_c against the wall time spent on it (reports/work_precision.gp); regime tier only.
+    std::vector<Rows> blocks;
+    std::vector<std::string> names;
+    for (const Bisection& b : boundary) {
+      blocks.push_back(b.progress.empty() ? Rows{{NAN, NAN, NAN}} : b.progress);
+      names.push_back(fmt::format("bisection_W{}", b.W));
+    }
+    write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
+                 {"one row per pair of runs that narrowed the bracket [lo, hi] of F_c; two runs at a time on 2 cores"},
+                 names);
+  }
   write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
   for (const Bisection& b : boundary)
