@@ -1,0 +1,134 @@
+# reports/work_precision.gp - what each verified number cost (issue 7; conventions: reports/common.gp).
+# Data: make-report collects every run's summary.json (wall time, phase timers) into
+# <DATA_DIR>/work_precision/phases.dat; the errors come from the cases' own files next to it:
+#   laplace/cost.dat                wall_seconds abs_eps_p KE_star_final L_over_dx ...
+#   rayleigh/period_convergence.dat L_over_dx ... T_over_tau_minus_1 (col 3) ... wall_seconds (col 7)
+#   contact_angle/summary.dat       L_over_dx theta_e theta error (col 4) ... wall_seconds (col 10)
+#   vella_impact/bisection.dat      per W: wall_s_cumulative lo hi (regime tier only)
+# Timings are data, never gates. Cases run two solver runs side by side on the 2 cores (and the
+# machine may be shared), so a wall time is indicative to a factor ~2; instruction counts and
+# the benchmarks (reports/bench.gp) are the careful measurements (reference/cost.md).
+
+file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
+case_dat(c, f) = data_dir.'/../'.c.'/'.f
+# Panel without data: a centred note in an empty frame (the constant 2 lies outside [0, 1]).
+no_data(msg) = "unset logscale; unset key; set xrange [0:1]; set yrange [0:1]; set format y '%g'; ".\
+    sprintf("set label 99 '%s' at graph 0.5, 0.5 center font ',11' tc rgb '#555555'; ", msg).\
+    "plot 2 notitle; unset label 99"
+# Start of a panel with data: log-log, ranges from the data.
+panel = "set logscale xy; set autoscale xy; set key bottom right noopaque nobox"
+psz(k) = k * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE)
+
+# ---------------------------------------------------------------- 1. phase breakdown per run
+f_ph = dat('phases.dat')
+if (file_ok(f_ph)) {
+  stats f_ph using 6 nooutput
+  n_runs = STATS_records
+  fig = 'phases'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot title sprintf("Where the wall time goes: %d solver runs of this verification", n_runs) font ',13'
+    set lmargin at screen 0.10
+    set rmargin at screen 0.97
+    set style data histograms
+    set style histogram rowstacked
+    set style fill solid 0.85 border rgb '#333333'
+    set boxwidth 0.8
+    set grid noxtics ytics
+    unset mxtics
+    # top: share of each phase
+    set tmargin at screen 0.83
+    set bmargin at screen 0.62
+    set ylabel 'share [-]' offset char 2, 0
+    set yrange [0:1]
+    set format x ''
+    set xtics scale 0
+    set key at screen 0.5, screen 0.94 center top horizontal maxcols 4 samplen 1.2 width -1 font ',9' noopaque nobox
+    set xrange [-0.6:n_runs - 0.4]
+    plot f_ph using ($7/$6) title 'neighbours' lt 1, \
+         '' using ($8/$6) title 'geometry' lt 2, \
+         '' using ($9/$6) title 'fluxes' lt 3, \
+         '' using ($10/$6) title 'surface tension' lt 4, \
+         '' using ($11/$6) title 'integration' lt 5, \
+         '' using ($12/$6) title 'output' lt 6, \
+         '' using ($13/$6) title 'other' lt 8
+    # bottom: cost per particle and step
+    set tmargin at screen 0.60
+    set bmargin at screen 0.37
+    unset key
+    set style histogram clustered gap 1
+    set ylabel 'wall/(N steps) [µs]' font ',11' offset char 2, 0
+    set yrange [0:*]
+    set format x '%g'
+    set xtics rotate by 90 right font ',7' noenhanced
+    plot f_ph using 14:xtic(strcol(1).' '.strcol(2)) lt 1 notitle
+    unset multiplot
+    load 'end_fig.gp'
+  }
+}
+
+# ---------------------------------------------------------------- 2. error against wall time
+f_lap = case_dat('laplace', 'cost.dat')
+f_ray = case_dat('rayleigh', 'period_convergence.dat')
+f_ca = case_dat('contact_angle', 'summary.dat')
+f_bis = case_dat('vella_impact', 'bisection.dat')
+# period_convergence.dat has its wall-time column (7) since the work-precision page.
+ray_ok = file_ok(f_ray) && system("awk '!/^#/ && NF >= 7 { n++ } END { print n + 0 }' '".f_ray."'") + 0 > 0
+fig = 'work_precision'
+do for [ext in FIG_FORMATS] {
+  reset
+  load 'begin_fig.gp'
+  set multiplot layout 2, 2 title "Error against wall time across resolutions\n{/=10 point labels: L/Δx; two runs share the 2 cores, so wall times are indicative}" font ',13'
+  set format x '%g'
+  set xlabel 'wall time [s]'
+  set key bottom right font ',10' noopaque nobox
+  set offsets graph 0.05, graph 0.25, graph 0.1, graph 0.1
+
+  eval panel
+  # (a) laplace: Laplace pressure error and the KE floor of the resolution sweep
+  set title 'laplace: square drop, Oh = 0.0166' font ',11'
+  set key at graph 0.98, graph 0.6 right top
+  set ylabel 'error [-]'
+  set format y '10^{%L}'
+  if (file_ok(f_lap)) {
+    plot f_lap using 1:2 with linespoints lt 1 pt 7 ps psz(1.2) title '|ε_p|', \
+         '' using 1:2:(sprintf('%d', int($4))) with labels left offset char 0.6, 0.5 font ',9' notitle, \
+         '' using 1:3 with linespoints lt 2 pt 5 ps psz(1.2) title 'KE^* at the end'
+  } else { eval no_data('no laplace/cost.dat') }
+
+  eval panel
+  # (b) rayleigh: period error of the inviscid oscillation (relaxation + release)
+  set title 'rayleigh: inviscid period, e = 0.55' font ',11'
+  set ylabel '|T/τ - 1| [-]'
+  if (ray_ok) {
+    plot f_ray using 7:(abs($3)) with linespoints lt 3 pt 9 ps psz(1.2) title '|T/τ - 1|', \
+         '' using 7:(abs($3)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.5 font ',9' notitle
+  } else { eval no_data('no wall time in the data') }
+
+  eval panel
+  # (c) contact_angle: angle error of the drops on a wall
+  set title 'contact\_angle: drop on a wall' font ',11'
+  set key at graph 0.98, graph 0.97 right top
+  set ylabel '|θ - θ_e| [deg]'
+  set format y '%g'
+  if (file_ok(f_ca)) {
+    plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', \
+         '' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', \
+         '' using 10:(abs($4)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.5 font ',9' notitle
+  } else { eval no_data('no contact\_angle/summary.dat') }
+
+  eval panel
+  # (d) vella_impact: bracket of the critical Froude number against the time spent bisecting
+  set title 'vella\_impact: F_c bracket by bisection' font ',11'
+  set key at graph 0.98, graph 0.97 right top
+  set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
+  set format y '10^{%L}'
+  if (file_ok(f_bis)) {
+    w_names = system("awk '/^# bisection_W/ { printf \"%s \", $2 }' '".f_bis."'")
+    plot for [k = 1:words(w_names)] f_bis index word(w_names, k) using 1:(($3 - $2) / (0.5 * ($2 + $3))) \
+         with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:]
+  } else { eval no_data('regime tier only (make regime)') }
+  unset multiplot
+  load 'end_fig.gp'
+}
