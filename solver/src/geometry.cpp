@@ -250,7 +250,7 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
                                          ang[s].delta)) {
       continue;
     }
-  sw.iv.push_back(I);
+    sw.iv.push_back(I);
     slot_of.push_back(s);
   }
   const size_t n_cover = sw.iv.size();
