@@ -24,12 +24,15 @@ f_ph = dat('phases.dat')
 if (file_ok(f_ph)) {
   stats f_ph using 6 nooutput
   n_runs = STATS_records
+  stats f_ph using 14 nooutput
+  us_step = 10**floor(log10(STATS_max / 2))  # about 2-5 tics on the cost axis
+  us_step = STATS_max / us_step > 10 ? 5 * us_step : STATS_max / us_step > 4 ? 2 * us_step : us_step
   fig = 'phases'
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
     set multiplot title sprintf("Where the wall time goes: %d solver runs of this verification", n_runs) font ',13'
-    set lmargin at screen 0.10
+    set lmargin at screen 0.11
     set rmargin at screen 0.97
     set style data histograms
     set style histogram rowstacked
@@ -39,9 +42,12 @@ if (file_ok(f_ph)) {
     unset mxtics
     # top: share of each phase
     set tmargin at screen 0.83
-    set bmargin at screen 0.62
-    set ylabel 'share [-]' offset char 2, 0
+    set bmargin at screen 0.66
+    # y labels as screen labels: the automatic ylabel position differs between the pdf and png fonts
+    set label 97 'share [-]' at screen 0.035, screen 0.745 center rotate by 90 font ',10'
     set yrange [0:1]
+    set ytics 0, 0.5, 1
+    set mytics 5
     set format x ''
     set xtics scale 0
     set key at screen 0.5, screen 0.94 center top horizontal maxcols 4 samplen 1.2 width -1 font ',9' noopaque nobox
@@ -54,11 +60,14 @@ if (file_ok(f_ph)) {
          '' using ($12/$6) title 'output' lt 6, \
          '' using ($13/$6) title 'other' lt 8
     # bottom: cost per particle and step
-    set tmargin at screen 0.60
+    set tmargin at screen 0.64
     set bmargin at screen 0.37
     unset key
     set style histogram clustered gap 1
-    set ylabel 'wall/(N steps) [µs]' font ',11' offset char 2, 0
+    unset label 97
+    set label 98 'wall/(N steps) [µs]' at screen 0.035, screen 0.505 center rotate by 90 font ',10'
+    set ytics us_step
+    set mytics 2
     set yrange [0:*]
     set format x '%g'
     set xtics rotate by 90 right font ',7' noenhanced
@@ -100,6 +109,7 @@ do for [ext in FIG_FORMATS] {
   eval panel
   # (b) rayleigh: period error of the inviscid oscillation (relaxation + release)
   set title 'rayleigh: inviscid period, e = 0.55' font ',11'
+  set key bottom left
   set ylabel '|T/τ - 1| [-]'
   if (ray_ok) {
     plot f_ray using 7:(abs($3)) with linespoints lt 3 pt 9 ps psz(1.2) title '|T/τ - 1|', \
