@@ -94,7 +94,7 @@ do for [ext in FIG_FORMATS] {
   set logscale y
   set format y '10^{%L}'
   set yrange [1e-20:1]
-  set key at graph 0.98, graph 0.4 right top font ',10'
+  set key top right font ',10'
   plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:2 with lines lt k \
          title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
        1e-12 with lines ls GATE title 'gate: 10^{-12} (long runs at L/Δx = 12)'
@@ -106,8 +106,9 @@ fig = 'angle_history'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set title 'Contact angle by circle fit during the run (dashed: prescribed θ_e)'
+  set title 'Contact angle by circle fit, first 10 t* (dashed: prescribed θ_e)'
   set xlabel 't* [-]'
+  set xrange [0:10]
   set ylabel 'θ [deg]'
   set yrange [40:160]
   set key bottom right font ',10'
