@@ -260,7 +260,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     push.in.push_speed = push_speed;
     push.in.t_end = push_t_end;
     push.tag = "static_push";
-    runs.push_back(&push);
+    runs.insert(runs.begin(), &push);  // the longest run first: the two workers finish together
   }
   run_all(ctx, runs);
 
