@@ -216,8 +216,8 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
   for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
   // theta_e = 30, 45 and 150 deg are run and plotted but not gated: the issue's 3 deg bound fails
-  // there (30, 45: the spreading stalls near 55-60 deg and the drop then dewets; 150: still
-  // oscillating at t* = 5, off by 3.25 deg); reference/README.md, contact_angle, "open problems".
+  // there (30, 45: the stretched wall row opens vapour gaps and the drop dewets; 150: the chord
+  // angle of eq. (17) sits ~3 deg off the fitted one); reference/README.md, contact_angle, "open problems".
   for (const AngleRun& a : sweep)
     if (a.theta_e > 50 && a.theta_e < 145) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;
