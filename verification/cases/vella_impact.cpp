@@ -14,7 +14,6 @@
 #include <mutex>
 #include <numbers>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
