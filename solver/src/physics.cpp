@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fvpm/shifting.hpp"
 #include "fvpm/surface_tension.hpp"
 #include "fvpm/timestep.hpp"
 #include "fvpm/viscous.hpp"
@@ -111,11 +112,11 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
   const int n = s.size();
   r.resize(n, static_cast<int>(s.body.size()));
   double t0 = now();
-  // Transport velocity: Lagrangian x_dot = u, except the wall-approach correction near solids.
+  // Transport velocity: Lagrangian x_dot = u, except shifting and the wall-approach correction.
   const std::vector<double>* tx = &w.prim.u;
   const std::vector<double>* ty = &w.prim.v;
-  if (!w.solids.empty()) {
-    wall_transport(s, w);
+  if (!w.solids.empty() || cfg_.shifting()) {
+    transport_velocity(s, w);
     tx = &w.xdot;
     ty = &w.ydot;
   }
@@ -139,16 +140,20 @@ void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers&
   t.surface_tension += t2 - t1;
 }
 
-// Transport velocity near solids (walls.hpp wall_approach_correction), summed over the faces of i.
-void Physics::wall_transport(const ParticleState& s, StageWork& w) const {
+// Transport velocity: u, plus the shifting velocity (shifting.hpp) if the scene enabled it, then
+// the wall-approach correction (walls.hpp) of that velocity summed over the faces of i, so that
+// shifting can never carry a centre into a solid faster than the fluid could.
+void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
   const auto& P = w.prim;
   const auto& G = w.geo;
   const int n = s.size();
-  w.xdot.resize(n);
-  w.ydot.resize(n);
+  w.xdot = P.u;
+  w.ydot = P.v;
+  if (cfg_.shifting()) add_shifting_velocity({s.x, s.y, s.R, w.nbr, G, w.solids}, cfg_.shift_speed, w.xdot, w.ydot);
+  if (w.solids.empty()) return;
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
-    const Vec2 ui(P.u[i], P.v[i]);
+    const Vec2 ui(w.xdot[i], w.ydot[i]);
     Vec2 x_dot = ui;
     const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
     for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {

@@ -65,6 +65,7 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"fluid.mu", FVPM_FIELD(Scene, fluid.mu), ge(0), "Pa s", "dynamic viscosity"},
       {"fluid.sigma", FVPM_FIELD(Scene, fluid.sigma), ge(0), "N/m", "surface tension sigma_lv"},
       {"kernel.R_over_dx", FVPM_FIELD(Scene, kernel.R_over_dx), closed(0.75, 3), "", "support radius / lattice spacing"},
+      {"transport.shift_speed", FVPM_FIELD(Scene, transport.shift_speed), ge(0), "m/s", "particle shifting speed scale U_s (delta_u = -U_s R grad C); 0 = Lagrangian transport"},
       {"ausm.M_inf", FVPM_FIELD(Scene, ausm.M_inf), open_closed(0, 1), "", "AUSM+-up reference Mach number"},
       {"ausm.K_p", FVPM_FIELD(Scene, ausm.K_p), closed(0, 1), "", "AUSM+-up pressure diffusion K_p"},
       {"ausm.K_u", FVPM_FIELD(Scene, ausm.K_u), closed(0, 1), "", "AUSM+-up velocity diffusion K_u"},
@@ -473,8 +474,8 @@ std::string Scene::to_toml() const {
 std::uint64_t Scene::scene_hash() const { return fnv1a64(to_toml()); }
 
 bool Scene::operator==(const Scene& o) const {
-  return run == o.run && fluid == o.fluid && kernel == o.kernel && ausm == o.ausm && drop == o.drop &&
-         initial == o.initial && gravity == o.gravity && body == o.body && walls == o.walls && output == o.output;
+  return run == o.run && fluid == o.fluid && kernel == o.kernel && transport == o.transport && ausm == o.ausm &&
+         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && walls == o.walls && output == o.output;
 }
 
 void apply_override(Scene& s, const std::string& key_eq_value) {

@@ -7,7 +7,8 @@
 // volume equation, adhesion at contact points (surface_tension.hpp, eq. 17), the wall-approach
 // transport correction (walls.hpp) and a check that no centre has reached a solid. Discs move
 // with ParticleState::body; one with mass gets the reaction of all of these (body_rates).
-// Gravity runs about the hydrostatic state (hydrostatic.hpp, add_gravity).
+// Gravity runs about the hydrostatic state (hydrostatic.hpp, add_gravity). Particle shifting
+// (shifting.hpp), only when the scene asks for it, adds to the transport velocity.
 #include <string>
 #include <vector>
 
@@ -38,9 +39,12 @@ struct PhysicsConfig {
   // Verlet skin of the neighbour list, as a fraction of the largest support radius: the list is
   // rebuilt only when some particle has moved more than half the skin. Results do not depend on it.
   double skin_over_R = 0.2;
+  // Speed scale of particle shifting (shifting.hpp) [m/s]; 0 = Lagrangian transport, not computed.
+  double shift_speed = 0.0;
   bool viscous() const { return mu > 0.0; }
   bool cohesion() const { return sigma > 0.0; }
   bool gravity() const { return g.x() != 0.0 || g.y() != 0.0; }
+  bool shifting() const { return shift_speed > 0.0; }
 };
 
 // Wall-clock seconds spent per phase, summed over the run.
@@ -57,7 +61,7 @@ struct StageWork {
   Geometry geo;
   Primitives prim;
   std::vector<Mat2> grad;       // velocity gradients (viscous only)
-  std::vector<double> xdot, ydot;  // transport velocity (solids only; = u elsewhere)
+  std::vector<double> xdot, ydot;  // transport velocity (solids or shifting only; = u elsewhere)
   std::vector<double> fst_x, fst_y;  // surface-tension forces
   std::vector<double> p_flux;        // p - p_h: the pressure the fluxes see (gravity only)
   // A |beta_ij| times the AUSM+-up flux (mass, momentum x, y) of each pair, computed once, in the
@@ -97,7 +101,7 @@ class Physics {
   void pair_fluxes(const ParticleState& s, StageWork& w, const std::vector<double>& tx, const std::vector<double>& ty) const;
   void add_inviscid(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                     const std::vector<double>& ty, Rates& r) const;
-  void wall_transport(const ParticleState& s, StageWork& w) const;
+  void transport_velocity(const ParticleState& s, StageWork& w) const;
   void add_viscous(const ParticleState& s, StageWork& w, Rates& r) const;
   void add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const;
   void add_walls(const ParticleState& s, StageWork& w, const std::vector<double>& tx,

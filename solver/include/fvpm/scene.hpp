@@ -44,6 +44,12 @@ struct Scene {
     bool operator==(const Kernel&) const = default;
   } kernel;
 
+  // Particle transport (shifting.hpp): 0 = Lagrangian, x_dot = u.
+  struct Transport {
+    double shift_speed = 0.0;  // [m/s]
+    bool operator==(const Transport&) const = default;
+  } transport;
+
   struct Ausm {
     double M_inf = 0.05;
     double K_p = 0.25;

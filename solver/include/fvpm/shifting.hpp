@@ -1,0 +1,42 @@
+#pragma once
+// Particle shifting: a transport velocity x_dot = u + delta_u that moves particles from crowded
+// toward sparse regions, so that a stretched part of the cloud is refilled (the row next to a wall
+// under a spreading drop, reference/README.md contact_angle). Off unless the scene sets
+// transport.shift_speed > 0; the fluxes stay conservative because the interparticle and wall terms
+// are already written for x_dot != u (method.md 2.3, moving-interface AUSM+-up).
+//
+// Law (Lind et al. 2012 in velocity form): delta_u_i = -U_s R_i sum_j V_j grad_i W(|x_i - x_j|),
+// W the 2-D Wendland C2 kernel with support R_i + R_j (the neighbour-list range), so the sum is
+// the gradient of the particle concentration and vanishes on a uniform lattice. Boundaries:
+//   * solids: mirror images of i and of its neighbours across the solid's tangent line at their
+//     foot points complete the sum, so a lattice at (k + 1/2) dx from a wall feels no push;
+//   * free surface: the method.md 2.3 free-surface term -rho (u - x_dot) . E_i must vanish, so a
+//     free-surface particle keeps only the part of delta_u tangent to its exposed area vector E_i,
+//     and a particle next to one (its band) loses the part along the sum of its free-surface
+//     neighbours' E_j (otherwise the missing liquid outside would push it into the surface);
+//   * near a solid, the part toward it is dropped as well (a contact particle's tangential shift
+//     can point into the wall).
+#include <vector>
+
+#include "fvpm/geometry.hpp"
+#include "fvpm/neighbours.hpp"
+#include "fvpm/solids.hpp"
+
+namespace fvpm {
+
+struct ShiftInputs {
+  const std::vector<double>& x;
+  const std::vector<double>& y;
+  const std::vector<double>& R;
+  const NeighbourList& nbr;
+  const Geometry& geo;
+  const Solids& solids;
+};
+
+// Adds delta_u (speed scale U_s [m/s]) to (ux, uy), per particle; deterministic for any thread count.
+void add_shifting_velocity(const ShiftInputs& in, double U_s, std::vector<double>& ux, std::vector<double>& uy);
+
+// d/dr of the 2-D Wendland C2 kernel with support radius `support` (W integrates to 1) [1/m^3].
+double wendland_c2_dwdr(double r, double support);
+
+}  // namespace fvpm
