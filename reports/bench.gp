@@ -25,7 +25,7 @@ fig = 'step_throughput'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set title 'Whole SSP-RK2 steps of the square drop (medians)'
+  set title 'Whole SSP-RK2 steps of the square drop, R/Δx = 1 (medians of 5)'
   set xlabel 'particles N [-]'
   set ylabel 'particle-steps per second [1/s]'
   set logscale xy
@@ -33,9 +33,80 @@ do for [ext in FIG_FORMATS] {
   set format y '10^{%L}'
   set yrange [1e5:3e6]
   set key below horizontal maxcols 2 font ',9' height 1
-  plot for [t=1:2] for [v=0:1] dat('step.dat') using (($2 == t && $3 == v) ? $1 : NaN):4 \
+  plot for [t=1:2] for [v=0:1] dat('step.dat') using (($2 == t && $3 == v && $6 == 1.0) ? $1 : NaN):4 \
        with linespoints lw 2 pt (t == 1 ? 7 : 5) dt 1 + v \
        title sprintf('%d thread%s, %s', t, t > 1 ? 's' : '', v ? 'viscous (Oh = 0.0166)' : 'inviscid'), \
        1e6 with lines ls GATE title 'goal: 10^6 at 2 threads'
   load 'end_fig.gp'
+}
+
+# --- 3. O(N): time per particle-step against N, 1 thread; the issue's band is +-15% of N = 1e4 ---
+# A data file with at least one row (a bench.json from an older `make bench` lacks some families).
+file_ok(f) = system("awk '!/^#/ && NF { n++ } END { print (n > 0) }' '".f."' 2>/dev/null") eq "1"
+f_thr = dat('step_threads.dat')
+if (file_ok(f_thr)) {
+  reset  # stats honours the ranges the last figure left
+  stats f_thr using (($1 == 10000 && $2 == 0 && $3 == 1.0) ? $4 : NaN) nooutput
+  us_1e4 = STATS_max
+  fig = 'step_cost_per_particle'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title 'Cost per particle-step against N (1 thread, medians of 5)'
+    set xlabel 'particles N [-]'
+    set ylabel 'wall time per particle-step [µs]'
+    set logscale x
+    set format x '10^{%L}'
+    set yrange [0:*]
+    set key below horizontal maxcols 2 font ',9' height 1
+    plot for [v=0:1] for [r in '1.0 1.5'] f_thr using (($2 == v && abs($3 - real(r)) < 1e-9) ? $1 : NaN):4 \
+         with linespoints lw 2 lt (v + 1) pt (r eq '1.0' ? 7 : 5) dt 1 + (r eq '1.0' ? 0 : 1) \
+         title sprintf('%s, R/Δx = %s', v ? 'viscous (Oh = 0.0166)' : 'inviscid', r), \
+         (x >= 1e4 ? 1.15 * us_1e4 : NaN) with lines ls GATE title 'goal: within ±15% of N = 10^4 (inviscid)', \
+         (x >= 1e4 ? 0.85 * us_1e4 : NaN) with lines ls GATE notitle
+    load 'end_fig.gp'
+  }
+
+  # --- 4. thread speed-up: 1-thread time over 2-thread time ---
+  fig = 'thread_speedup'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title 'Two threads against one: speed-up of whole steps (medians of 5)'
+    set xlabel 'particles N [-]'
+    set ylabel 'speed-up t_1 / t_2 [-]'
+    set logscale x
+    set format x '10^{%L}'
+    set yrange [0.8:2.1]
+    set key below horizontal maxcols 2 font ',9' height 1
+    plot for [v=0:1] for [r in '1.0 1.5'] f_thr using (($2 == v && abs($3 - real(r)) < 1e-9) ? $1 : NaN):6 \
+         with linespoints lw 2 lt (v + 1) pt (r eq '1.0' ? 7 : 5) dt 1 + (r eq '1.0' ? 0 : 1) \
+         title sprintf('%s, R/Δx = %s', v ? 'viscous (Oh = 0.0166)' : 'inviscid', r), \
+         (x >= 1e4 ? 1.8 : NaN) with lines ls GATE title 'goal: 1.8 at N ≥ 10^4', \
+         2 with lines ls REF title 'ideal: 2'
+    load 'end_fig.gp'
+  }
+}
+
+# --- 5. what each optional term costs: N = 1e4, 1 thread ---
+f_terms = dat('terms.dat')
+if (file_ok(f_terms)) {
+  fig = 'term_cost'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title "Cost of each optional physics term (N = 10^4, R/Δx = 1, 1 thread)\n{/=10 a term the scene does not enable is never called}"
+    set ylabel 'wall time per particle-step [µs]'
+    set style data histograms
+    set style fill solid 0.85 border rgb '#333333'
+    set boxwidth 0.7
+    set grid noxtics ytics
+    unset mxtics
+    set xtics scale 0
+    set yrange [0:*]
+    unset key
+    plot f_terms using 3:xtic(strcol(1) eq 'bare' ? 'pressure only' : strcol(1) eq 'all' ? 'all four' : '+ '.strcol(1)) lt 1, \
+         '' using 0:($3 * 1.04):(sprintf('%.2f', $3)) with labels center font ',10' notitle
+    load 'end_fig.gp'
+  }
 }

@@ -78,67 +78,85 @@ if (file_ok(f_ph)) {
 }
 
 # ---------------------------------------------------------------- 2. error against wall time
+# One page per case (a 2 x 2 multiplot was too small to read the point labels).
 f_lap = case_dat('laplace', 'cost.dat')
 f_ray = case_dat('rayleigh', 'period_convergence.dat')
 f_ca = case_dat('contact_angle', 'summary.dat')
 f_bis = case_dat('vella_impact', 'bisection.dat')
 # period_convergence.dat has its wall-time column (7) since the work-precision page.
 ray_ok = file_ok(f_ray) && system("awk '!/^#/ && NF >= 7 { n++ } END { print n + 0 }' '".f_ray."'") + 0 > 0
-fig = 'work_precision'
-do for [ext in FIG_FORMATS] {
-  reset
-  load 'begin_fig.gp'
-  set multiplot layout 2, 2 title "Error against wall time across resolutions\n{/=10 point labels: L/Δx; two runs share the 2 cores, so wall times are indicative}" font ',13'
-  set format x '%g'
-  set xlabel 'wall time [s]'
-  set key bottom right font ',10' noopaque nobox
-  set offsets graph 0.05, graph 0.25, graph 0.1, graph 0.1
+wp_subtitle = "{/=10 point labels: L/Δx; two runs share the 2 cores, so a wall time is indicative to a factor ~2}"
+wp_start = "reset; load 'begin_fig.gp'; eval panel; set xlabel 'wall time of the run [s]'; ".\
+    "set format x '10^{%L}'; set offsets graph 0.05, graph 0.2, graph 0.1, graph 0.1"
 
-  eval panel
-  # (a) laplace: Laplace pressure error and the KE floor of the resolution sweep
-  set title 'laplace: square drop, Oh = 0.0166' font ',11'
-  set key at graph 0.98, graph 0.6 right top
-  set ylabel 'error [-]'
-  set format y '10^{%L}'
-  if (file_ok(f_lap)) {
-    plot f_lap using 1:2 with linespoints lt 1 pt 7 ps psz(1.2) title '|ε_p|', \
-         '' using 1:2:(sprintf('%d', int($4))) with labels left offset char 0.6, 0.5 font ',9' notitle, \
-         '' using 1:3 with linespoints lt 2 pt 5 ps psz(1.2) title 'KE^* at the end'
-  } else { eval no_data('no laplace/cost.dat') }
+# (a) laplace: Laplace pressure error and the KE floor of the resolution sweep, on two y axes
+if (file_ok(f_lap)) {
+  fig = 'laplace'
+  do for [ext in FIG_FORMATS] {
+    eval wp_start
+    set title "laplace: square drop, Oh = 0.0166, error against cost\n".wp_subtitle
+    set ylabel '|ε_p| (Laplace pressure error) [-]'
+    set y2label 'KE^* at the end of the run [-]'
+    set logscale y2
+    set format y '10^{%L}'
+    set format y2 '10^{%L}'
+    set y2tics
+    set ytics nomirror
+    set y2range [1e-22:1e-6]  # the KE* floors of the sweep, with room for the key
+    set key top left opaque box
+    plot f_lap using 1:2 with linespoints lt 1 pt 7 ps psz(1.2) title '|ε_p| (left axis)', \
+         '' using 1:2:(sprintf('%d', int($4))) with labels left offset char 0.6, 0.6 font ',9' tc lt 1 notitle, \
+         '' using 1:3 axes x1y2 with linespoints lt 2 pt 5 ps psz(1.2) title 'KE^* at the end (right axis)'
+    load 'end_fig.gp'
+  }
+}
 
-  eval panel
-  # (b) rayleigh: period error of the inviscid oscillation (relaxation + release)
-  set title 'rayleigh: inviscid period, e = 0.55' font ',11'
-  set key bottom left
-  set ylabel '|T/τ - 1| [-]'
-  if (ray_ok) {
+# (b) rayleigh: period error of the inviscid oscillation (relaxation + release)
+if (ray_ok) {
+  fig = 'rayleigh'
+  do for [ext in FIG_FORMATS] {
+    eval wp_start
+    set title "rayleigh: inviscid period error, e = 0.55, against cost\n".wp_subtitle
+    set ylabel '|T/τ - 1| [-]'
+    set format y '10^{%L}'
+    set key top right opaque box
     plot f_ray using 7:(abs($3)) with linespoints lt 3 pt 9 ps psz(1.2) title '|T/τ - 1|', \
-         '' using 7:(abs($3)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.5 font ',9' notitle
-  } else { eval no_data('no wall time in the data') }
+         '' using 7:(abs($3)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.6 font ',9' notitle
+    load 'end_fig.gp'
+  }
+}
 
-  eval panel
-  # (c) contact_angle: angle error of the drops on a wall
-  set title 'contact\_angle: drop on a wall' font ',11'
-  set key at graph 0.98, graph 0.97 right top
-  set ylabel '|θ - θ_e| [deg]'
-  set format y '%g'
-  if (file_ok(f_ca)) {
+# (c) contact_angle: angle error of the drops on a wall
+if (file_ok(f_ca)) {
+  fig = 'contact_angle'
+  do for [ext in FIG_FORMATS] {
+    eval wp_start
+    set title "contact\\_angle: drop on a wall, angle error against cost\n".\
+        "{/=10 point labels: L/Δx / θ_e; two runs share the 2 cores, so a wall time is indicative to a factor ~2}"
+    set ylabel '|θ - θ_e| [deg]'
+    set format y '10^{%L}'
+    set key outside right top vertical opaque box
     plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', \
          '' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', \
-         '' using 10:(abs($4)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.5 font ',9' notitle
-  } else { eval no_data('no contact\_angle/summary.dat') }
+         '' using 10:(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle
+    load 'end_fig.gp'
+  }
+}
 
-  eval panel
-  # (d) vella_impact: bracket of the critical Froude number against the time spent bisecting
-  set title 'vella\_impact: F_c bracket by bisection' font ',11'
-  set key at graph 0.98, graph 0.97 right top
-  set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
-  set format y '10^{%L}'
-  if (file_ok(f_bis)) {
+# (d) vella_impact: bracket of the critical Froude number against the time spent bisecting
+if (file_ok(f_bis)) {
+  fig = 'vella_impact'
+  do for [ext in FIG_FORMATS] {
+    eval wp_start
+    set title "vella\\_impact: F_c bracket against the time spent bisecting (regime tier)\n".wp_subtitle
+    set xlabel 'cumulative wall time of the bisection [s]'
+    set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
+    set format y '10^{%L}'
+    set key top right opaque box
     w_names = system("awk '/^# bisection_W/ { printf \"%s \", $2 }' '".f_bis."'")
     plot for [k = 1:words(w_names)] f_bis index word(w_names, k) using 1:(($3 - $2) / (0.5 * ($2 + $3))) \
-         with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:]
-  } else { eval no_data('regime tier only (make regime)') }
-  unset multiplot
-  load 'end_fig.gp'
+         with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:], \
+         0.02 with lines ls GATE title 'issue: 2% of F_c'
+    load 'end_fig.gp'
+  }
 }

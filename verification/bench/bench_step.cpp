@@ -1,6 +1,9 @@
-// Whole time steps of the square drop (neighbours, geometry, fluxes, cohesion, SSP-RK2) against
-// the number of particles and threads. Counters: particle-steps per second and the particle count.
-// Error counters come from the verification runs (speed-vs-error figure of the laplace report).
+// Whole time steps of the square drop (neighbours, geometry, fluxes, cohesion, SSP-RK2).
+//   BM_Step:      against the number of particles (N = 625 .. 1e6), threads, viscosity, R/dx;
+//   BM_StepTerms: one optional physics term at a time at N = 1e4, 1 thread, so each term's cost
+//                 is the difference from the bare step (a disabled term is never called).
+// Counters: particle-steps per second and the particle count. Error counters come from the
+// verification runs (speed-vs-error figures of the reports).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -13,41 +16,68 @@ using namespace fvpm;
 
 namespace {
 
-// Args: L/dx (N = (L/dx)^2), threads, viscous (0/1).
-void BM_Step(benchmark::State& state) {
-  const int n_side = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+enum Term { bare = 0, cohesion = 1, viscous = 2, gravity = 3, all_terms = 4 };
+
+PhysicsConfig config_with(Term t) {
+  PhysicsConfig cfg;
+  const bool all = t == all_terms;
+  cfg.sigma = (all || t == cohesion) ? 1.0 : 0.0;
+  cfg.mu = (all || t == viscous) ? 0.0166 : 0.0;
+  if (all || t == gravity) cfg.g = Vec2(0.0, -1.0);
+  return cfg;
+}
+
+// Times steps of a drop with L/dx = n_side; warm-up steps leave the initial transient's first
+// steps and fill every capacity, so the timed steps allocate nothing.
+void time_steps(benchmark::State& state, int n_side, double R_over_dx, const PhysicsConfig& cfg) {
   Scene scene;
   scene.drop.L_over_dx = n_side;
-  PhysicsConfig cfg;
-  cfg.sigma = 1.0;
-  cfg.mu = state.range(2) ? 0.0166 : 0.0;
+  scene.kernel.R_over_dx = R_over_dx;
   Physics ph(cfg, Solids{});
   ParticleState s = make_drop_lattice(scene);
   initialise_at_rest(s, Solids{}, 1.0);
   Integrator integ(2);
   StageWork w;
   PhaseTimers t;
-  for (int k = 0; k < 5; ++k) {  // warm up: leave the initial transient's first steps, fill capacities
+  auto step = [&] {
     integ.begin_step(s, ph, w, t);
     DtLimiter lim;
     integ.finish_step(s, ph.stable_dt(s, w, lim), ph, w, t);
-  }
-  for (auto _ : state) {
-    integ.begin_step(s, ph, w, t);
-    DtLimiter lim;
-    integ.finish_step(s, ph.stable_dt(s, w, lim), ph, w, t);
-  }
+  };
+  for (int k = 0; k < 5; ++k) step();
+  for (auto _ : state) step();
   state.counters["particles"] = s.size();
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(s.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Args: L/dx (N = (L/dx)^2), threads, viscous (0/1), 10 R/dx.
+void BM_Step(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  PhysicsConfig cfg = config_with(state.range(2) ? viscous : bare);
+  cfg.sigma = 1.0;
+  time_steps(state, static_cast<int>(state.range(0)), 0.1 * static_cast<double>(state.range(3)), cfg);
+  omp_set_num_threads(2);
+}
+
+// Args: term (Term), at L/dx = 100, R/dx = 1, 1 thread.
+void BM_StepTerms(benchmark::State& state) {
+  omp_set_num_threads(1);
+  time_steps(state, 100, 1.0, config_with(static_cast<Term>(state.range(0))));
   omp_set_num_threads(2);
 }
 
 }  // namespace
 
 BENCHMARK(BM_Step)
-    ->ArgNames({"L_over_dx", "threads", "viscous"})
-    ->ArgsProduct({{25, 50, 100, 316}, {1, 2}, {0, 1}})
+    ->ArgNames({"L_over_dx", "threads", "viscous", "Rdx10"})
+    ->ArgsProduct({{25, 50, 100, 316, 1000}, {1, 2}, {0, 1}, {10}})
+    ->ArgsProduct({{100, 316}, {1, 2}, {0}, {15}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(BM_StepTerms)
+    ->ArgNames({"term"})
+    ->DenseRange(bare, all_terms)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
