@@ -2,7 +2,7 @@
 # its equilibrium contact angle (Moghimi & Quinlan 2018, section IV.C, Figs. 14-15; conventions:
 # reports/common.gp). Data: verification/cases/contact_angle.cpp. Gate values drawn here mirror
 # reference/contact_angle.toml: |theta - theta_e| <= 1.5 deg at L/dx = 50, 3 deg at L/dx = 25 and
-# in the sweep (L/dx = 20), 5 deg in the quick tier (L/dx = 12).
+# in the sweep (L/dx = 20, with particle shifting), 5 deg in the quick tier (L/dx = 12).
 # Blocks are named Ldx<N>_theta<deg> (shapes.dat, circles.dat, history.dat); the figure set adapts
 # to the tier (quick: Ldx12_theta60 and Ldx12_theta120; full: L/dx = 50 and 25, plus the sweep).
 
@@ -124,7 +124,7 @@ if (file_ok(dat('sweep.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set title 'Measured vs prescribed angle, L/Δx = 20, t* = 5' font ',11'
+    set title 'Measured vs prescribed angle, L/Δx = 20, t* = 11.5, particle shifting' font ',11'
     set xlabel 'prescribed θ_e [deg]'
     set ylabel 'measured θ [deg]'
     set xrange [20:160]
@@ -135,10 +135,6 @@ if (file_ok(dat('sweep.dat'))) {
     set bmargin at screen 0.17
     set tmargin at screen 0.88
     set key at screen 0.56, 0.6 left top Left reverse font ',10' spacing 1.2 noopaque nobox
-    # Not gated (reference/contact_angle.toml): theta_e = 30, 45 (dewetting) and 150 (not settled).
-    set label 1 'not gated' at 32, 48 center font ',9' tc rgb '#555555'
-    set label 2 'not gated' at 45, 88 center font ',9' tc rgb '#555555'
-    set label 3 'not gated' at 150, 127 center font ',9' tc rgb '#555555'
     plot x with lines ls REF title 'θ = θ_e', \
          x - 3 with lines ls GATE title 'gate ±3°', x + 3 with lines ls GATE notitle, \
          dat('sweep.dat') using 1:2 with points lt 1 pt 7 ps psz(1.4) title 'circle fit (gated)', \

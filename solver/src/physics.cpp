@@ -159,7 +159,8 @@ void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
     for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
       const SolidFace& face = G.solid_faces[q];
       x_dot += wall_approach_correction(ui, solid_velocity(w.solids, face.solid),
-                                        solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer);
+                                        solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer,
+                                        cfg_.wall_floor);
     }
     w.xdot[i] = x_dot.x();
     w.ydot[i] = x_dot.y();

@@ -66,13 +66,13 @@ Vec2 surface_normal(const ShiftInputs& in, int i) {
   return n;
 }
 
-// Shifting only redistributes the liquid: it never moves a centre toward a solid (the mirror
-// images balance a lattice, but the free-surface projection can turn the rest toward the wall at
-// a contact line).
+// Inside the wall layer (half a support radius: the first lattice row) shifting never moves a
+// centre toward a solid; the free-surface projection can turn a contact particle's shift into the
+// wall. Farther out it may: that is how the row next to the wall is refilled under a spreading drop.
 Vec2 without_solid_approach(const ShiftInputs& in, int i, Vec2 du) {
   const Vec2 xi(in.x[i], in.y[i]);
   for (int b = 0; b < in.solids.count(); ++b) {
-    if (!(fluid_distance(in.solids, b, xi) < 2.0 * in.R[i])) continue;
+    if (!(fluid_distance(in.solids, b, xi) < 0.5 * in.R[i])) continue;
     const Vec2 N = solid_normal_at(in.solids, b, solid_foot(in.solids, b, xi));
     const double dn = du.dot(N);
     if (dn < 0.0) du -= dn * N;

@@ -263,6 +263,7 @@ PhysicsConfig physics_config(const Scene& scene) {
   c.wall_delta_min = 0.25 * lattice_spacing(scene);  // method.md 4.1
   c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
   c.shift_speed = scene.transport.shift_speed;
+  if (c.shifting()) c.wall_floor = 0.25 * lattice_spacing(scene);  // walls.hpp wall_approach_correction
   return c;
 }
 

@@ -22,10 +22,11 @@ Vec2 wall_pressure_force(const FaceState& s, const Vec2& beta_ib, const Vec2& u_
   return -wall_pressure(s, beta_ib, u_wall, prm).p_b * beta_ib;
 }
 
-Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer) {
+Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer, double floor) {
   const double q = (u_i - u_b).dot(N);
   if (!(q < 0.0) || !(s < layer)) return Vec2(0, 0);
-  return ((s / layer - 1.0) * q) * N;  // > 0 along N: the normal speed to add
+  const double scale = std::max(0.0, (s - floor) / (layer - floor));
+  return ((scale - 1.0) * q) * N;  // > 0 along N: the normal speed to add
 }
 
 Vec2 solid_normal_at(const Solids& solids, int b, const Vec2& P) {

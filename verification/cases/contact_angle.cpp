@@ -40,7 +40,15 @@ struct AngleRun {
   RunResult r;
   double tau = 1;     // t* unit: tau_nominal [s]
   std::string error;  // non-empty: the run stopped (instability, wall crossing)
+  double shift = 0;  // particle shifting speed U_s in units of sqrt(sigma / (rho L)) (shifting.hpp); 0 = Lagrangian
 };
+
+// The sweep runs with particle shifting at U_s = 1 sqrt(sigma / (rho L)) (the capillary speed):
+// Lagrangian transport cannot follow the spreading to 30-45 deg (the wall row stretches and opens
+// vapour gaps) and settles ~3 deg low at 150 deg; reference/README.md, contact_angle, "Sweep".
+constexpr double sweep_shift = 1.0;
+constexpr double sweep_t_star = 11.5;  // 30 deg takes longest: 29.6 deg at t* = 10.8 (measured)
+constexpr int sweep_L_over_dx = 20;
 
 std::string tag(int L_over_dx, double theta_e) { return fmt::format("Ldx{}_theta{}", L_over_dx, theta_e); }
 
@@ -54,6 +62,7 @@ void run_angle(CaseContext& ctx, AngleRun& a) {
   a.tau = tau_nominal(s);
   s.run.t_end = a.t_end_star * a.tau;
   s.run.name = "contact_angle_" + tag(a.L_over_dx, a.theta_e);
+  s.transport.shift_speed = a.shift * std::sqrt(s.fluid.sigma / (s.fluid.rho0 * s.drop.L));
   validate_scene(s);
   RunOptions opt;
   opt.out_dir = ctx.data_dir() / "runs" / tag(a.L_over_dx, a.theta_e);
@@ -149,7 +158,8 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   } else {
     for (double th : {80.0, 110.0}) fine.push_back({th, 50, 3.0, {}, 1, {}});
     for (double th : {80.0, 110.0}) coarse.push_back({th, 25, 4.0, {}, 1, {}});
-    for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0}) sweep.push_back({th, 20, 5.0, {}, 1, {}});
+    for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0})
+      sweep.push_back({th, sweep_L_over_dx, sweep_t_star, {}, 1, {}, sweep_shift});
   }
   // KE* floor (issue 5: below 1e-12): the paper's two angles run long at a coarse resolution.
   // Once the contact line has settled KE* decays exponentially but slowly (measured ~exp(-0.18 t*)
@@ -207,7 +217,8 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   if (!sweep.empty()) {
     write_table(ctx.data_dir() / "sweep.dat",
                 {"theta_e", "theta", "error", "theta_hb", "theta_area", "theta_d", "KE_star_final"}, sw,
-                {fmt::format("L/dx = 20, Oh = {}, t* = 5", Oh)});
+                {fmt::format("L/dx = {}, Oh = {}, t* = {}, particle shifting U_s = {} sqrt(sigma / (rho L))",
+                             sweep_L_over_dx, Oh, sweep_t_star, sweep_shift)});
     write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
   }
 
@@ -215,16 +226,14 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   for (const AngleRun& a : fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
   for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
   for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
-  // theta_e = 30, 45 and 150 deg are run and plotted but not gated: the issue's 3 deg bound fails
-  // there (30, 45: the stretched wall row opens vapour gaps and the drop dewets; 150: the chord
-  // angle of eq. (17) sits ~3 deg off the fitted one); reference/README.md, contact_angle, "open problems".
-  for (const AngleRun& a : sweep)
-    if (a.theta_e > 50 && a.theta_e < 145) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
+  for (const AngleRun& a : sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;
   for (const AngleRun* a : mains) add_checks(main_checks, *a);
   for (const AngleRun& a : sweep) add_checks(sweep_checks, a);
   ctx.gate("mass", std::max(main_checks.mass, sweep.empty() ? 0.0 : sweep_checks.mass));
   ctx.gate("min_wall_distance", std::min(main_checks.min_wall, sweep.empty() ? INFINITY : sweep_checks.min_wall));
   ctx.gate("base_asymmetry", main_checks.asymmetry);
-  if (!sweep.empty()) ctx.gate("sweep_base_asymmetry", sweep_checks.asymmetry);
+  // Shifting rearranges the stretched lattice by an instability that round-off seeds, so the sweep's
+  // base is not mirror-symmetric to round-off; its gate is a drift bound in particle spacings.
+  if (!sweep.empty()) ctx.gate("sweep_base_drift_over_dx", sweep_checks.asymmetry * sweep_L_over_dx);
 }

@@ -14,8 +14,11 @@
 //     free-surface particle keeps only the part of delta_u tangent to its exposed area vector E_i,
 //     and a particle next to one (its band) loses the part along the sum of its free-surface
 //     neighbours' E_j (otherwise the missing liquid outside would push it into the surface);
-//   * near a solid, the part toward it is dropped as well (a contact particle's tangential shift
-//     can point into the wall).
+//   * within half a support radius of a solid, the part toward it is dropped as well (a contact
+//     particle's tangential shift can point into the wall); walls.hpp's approach correction, with
+//     its floor, then keeps every centre at least 0.25 dx from the wall.
+// Not bit-identical to Lagrangian transport, and it leaves a small steady circulation (KE* ~ 1e-6
+// to 1e-5 on a wall, reference/README.md contact_angle), so the paper's cases run without it.
 #include <vector>
 
 #include "fvpm/geometry.hpp"

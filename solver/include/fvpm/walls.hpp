@@ -53,7 +53,11 @@ Vec2 wall_pressure_force(const FaceState& s, const Vec2& beta_ib, const Vec2& u_
 // particle the free-surface term of eq. (5), rho (u - x_dot) . E_i, is then not exactly zero; it
 // is left out (mass stays exactly conserved; the mismatch is delta_n E_i . N at contact particles
 // during approach only). N: unit wall normal into the fluid; s: distance of x_i from the wall.
-Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer);
+// floor > 0 (with particle shifting, shifting.hpp): the scale is (s - floor) / (layer - floor),
+// clipped at 0, so a centre that the flow keeps pressing on the wall stops at the floor instead of
+// creeping toward s = 0 (seen at a spreading contact line); floor = 0 is the scale s / layer.
+Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer,
+                              double floor = 0.0);
 
 // Unit normal of solid b's surface at a surface point P, pointing INTO the fluid.
 Vec2 solid_normal_at(const Solids& solids, int b, const Vec2& P);
