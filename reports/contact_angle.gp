@@ -127,8 +127,10 @@ if (file_ok(dat('sweep.dat'))) {
     set title 'Measured vs prescribed angle, L/Δx = 20, t* = 11.5, particle shifting' font ',11'
     set xlabel 'prescribed θ_e [deg]'
     set ylabel 'measured θ [deg]'
-    set xrange [20:160]
-    set yrange [20:160]
+    set xrange [0:180]
+    set yrange [0:180]
+    set xtics 0, 30, 180
+    set ytics 0, 30, 180
     set size ratio -1
     set lmargin at screen 0.15
     set rmargin at screen 0.52
@@ -140,7 +142,10 @@ if (file_ok(dat('sweep.dat'))) {
          dat('sweep.dat') using 1:2 with points lt 1 pt 7 ps psz(1.4) title 'circle fit (gated)', \
          '' using 1:4 with points lt 2 pt 4 ps psz(1.2) title 'height/base, 2 atan(2h/b)', \
          '' using 1:5 with points lt 3 pt 8 ps psz(1.2) title 'area, A = R_c^2(θ - sinθ cosθ)', \
-         '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles'
+         '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles', \
+         (file_ok(dat('extreme.dat')) ? dat('extreme.dat') : dat('sweep.dat')) \
+             using 1:(file_ok(dat('extreme.dat')) ? $2 : NaN) with points lt 4 pt 15 ps psz(1.5) \
+             title 'extreme wetting, circle fit (15°: gate ±5°; 165°: not gated)'
     load 'end_fig.gp'
   }
 }

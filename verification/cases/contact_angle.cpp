@@ -167,7 +167,15 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   std::vector<AngleRun> settle;
   if (!quick)
     for (double th : {80.0, 110.0}) settle.push_back({th, settle_L_over_dx, settle_t, {}, 1, {}});
-  std::vector<AngleRun*> small;
+  // Extreme wetting (issue 8; reference/README.md stability, "Extreme wetting"), with the sweep's
+  // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.6 deg high at t* = 20.
+  std::vector<AngleRun> extreme;
+  if (!quick) {
+    extreme.push_back({15.0, sweep_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
+    extreme.push_back({165.0, sweep_L_over_dx, sweep_t_star, {}, 1, {}, sweep_shift});
+  }
+  std::vector<AngleRun*> small;  // longest first, so the two workers finish together
+  for (auto& a : extreme) small.push_back(&a);
   for (auto& a : settle) small.push_back(&a);
   for (auto& a : coarse) small.push_back(&a);
   for (auto& a : sweep) small.push_back(&a);
@@ -204,34 +212,46 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
               {"L_over_dx", "theta_e", "theta", "error", "theta_hb", "theta_area", "theta_d", "KE_star_final",
                "t_end_star", "wall_seconds"},
               summary, {"angles in degrees; theta: circle fit (the gated measurement)"});
-  Rows sw;
   std::vector<Rows> sweep_hist;
   std::vector<std::string> sweep_names;
-  for (const AngleRun& a : sweep) {
-    if (!a.error.empty()) continue;
-    const ContactAngle& c = a.r.final.contact;
-    sw.push_back({a.theta_e, c.theta, c.theta - a.theta_e, c.theta_hb, c.theta_area, c.theta_d, a.r.KE_star});
-    sweep_hist.push_back(history_rows(a));
-    sweep_names.push_back("sweep_" + tag(a.L_over_dx, a.theta_e));
-  }
-  if (!sweep.empty()) {
-    write_table(ctx.data_dir() / "sweep.dat",
-                {"theta_e", "theta", "error", "theta_hb", "theta_area", "theta_d", "KE_star_final"}, sw,
-                {fmt::format("L/dx = {}, Oh = {}, t* = {}, particle shifting U_s = {} sqrt(sigma / (rho L))",
-                             sweep_L_over_dx, Oh, sweep_t_star, sweep_shift)});
-    write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
-  }
+  auto angle_rows = [&](const std::vector<AngleRun>& runs) {
+    Rows rows;
+    for (const AngleRun& a : runs) {
+      if (!a.error.empty()) continue;
+      const ContactAngle& c = a.r.final.contact;
+      rows.push_back({a.theta_e, c.theta, c.theta - a.theta_e, c.theta_hb, c.theta_area, c.theta_d, a.r.KE_star,
+                      a.t_end_star});
+      sweep_hist.push_back(history_rows(a));
+      sweep_names.push_back("sweep_" + tag(a.L_over_dx, a.theta_e));
+    }
+    return rows;
+  };
+  const std::vector<std::string> angle_cols = {"theta_e", "theta",    "error",         "theta_hb",
+                                               "theta_area", "theta_d", "KE_star_final", "t_end_star"};
+  const Rows sw = angle_rows(sweep), ex = angle_rows(extreme);
+  const std::string shift_note = fmt::format("L/dx = {}, Oh = {}, particle shifting U_s = {} sqrt(sigma / (rho L))",
+                                             sweep_L_over_dx, Oh, sweep_shift);
+  if (!sw.empty()) write_table(ctx.data_dir() / "sweep.dat", angle_cols, sw, {shift_note});
+  if (!ex.empty()) write_table(ctx.data_dir() / "extreme.dat", angle_cols, ex, {"extreme wetting (issue 8); " + shift_note});
+  if (!sweep_hist.empty()) write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
 
   // ---- gates ----
   for (const AngleRun& a : fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
   for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
   for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
   for (const AngleRun& a : sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
+  // 165 deg is run and plotted but not gated: it settles 5-7 deg low (reference/README.md).
+  for (const AngleRun& a : extreme)
+    if (a.theta_e < 90) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;
   for (const AngleRun* a : mains) add_checks(main_checks, *a);
   for (const AngleRun& a : sweep) add_checks(sweep_checks, a);
-  ctx.gate("mass", std::max(main_checks.mass, sweep.empty() ? 0.0 : sweep_checks.mass));
-  ctx.gate("min_wall_distance", std::min(main_checks.min_wall, sweep.empty() ? INFINITY : sweep_checks.min_wall));
+  Checks extreme_checks;  // mass and wall distance only: a 15 deg film drifts by ~1 dx
+  for (const AngleRun& a : extreme) add_checks(extreme_checks, a);
+  ctx.gate("mass", std::max({main_checks.mass, sweep.empty() ? 0.0 : sweep_checks.mass,
+                             extreme.empty() ? 0.0 : extreme_checks.mass}));
+  ctx.gate("min_wall_distance", std::min({main_checks.min_wall, sweep.empty() ? INFINITY : sweep_checks.min_wall,
+                                          extreme.empty() ? INFINITY : extreme_checks.min_wall}));
   ctx.gate("base_asymmetry", main_checks.asymmetry);
   // Shifting rearranges the stretched lattice by an instability that round-off seeds, so the sweep's
   // base is not mirror-symmetric to round-off; its gate is a drift bound in particle spacings.
