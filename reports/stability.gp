@@ -103,27 +103,41 @@ do for [ext in FIG_FORMATS] {
 }
 
 # ---------------------------------------------------------------- CFL limit
+# One block of cfl_scan.dat per scan: free drop, drop on a wall and (full and regime tiers) the
+# cylinder impact; cfl_margin.dat has one row per block (its column 4: L/dx or 2r/dx).
 reset
 stats dat('cfl_margin.dat') using 1 every ::0::0 nooutput
 cfl_default = STATS_max
+stats dat('cfl_margin.dat') using 4 nooutput
+n_scans = int(STATS_records)
 stats dat('cfl_margin.dat') using 4 every ::0::0 nooutput
 cfl_ldx = int(STATS_max)
+impact_note = ''
+if (n_scans > 2) {
+  stats dat('cfl_scan.dat') index 2 using 1 nooutput
+  impact_note = STATS_records <= 2 ? '; full tier: default and 1.2 × default only' : ''
+}
 fig = 'cfl'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
+  if (n_scans > 2) {
+    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the sink decision%s)}", cfl_default, cfl_ldx, impact_note) font ',13'
+    set ytics ('free drop' 0, 'drop on a wall' 1, 'cylinder impact' 2)
+  } else {
+    set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
+    set ytics ('free drop' 0, 'drop on a wall' 1)
+  }
   set xlabel 'CFL / default CFL [-]'
   set ylabel ''
   set xrange [0.8:2.7]
-  set yrange [-0.5:1.7]
-  set ytics ('free drop' 0, 'drop on a wall' 1)
+  set yrange [-0.5:n_scans - 0.3]
   unset mytics
   set key inside top center horizontal maxrows 2 font ',10' samplen 3 width 2
   set arrow 1 from 1, graph 0 to 1, graph 1 nohead ls REF
   set arrow 2 from GATE_CFL, graph 0 to GATE_CFL, graph 1 nohead ls GATE lw 2.5
-  plot for [k = 0:1] dat('cfl_scan.dat') index k using 2:($3 == 1 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
-       for [k = 0:1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : ''), \
+  plot for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 1 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
+       for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : ''), \
        1 / 0 with lines ls REF title 'default CFL', \
        1 / 0 with lines ls GATE lw 2.5 title sprintf('gate: stable up to %.1f × default', GATE_CFL)
   unset arrow 1

@@ -2,7 +2,7 @@
 //   energy    inviscid square drop run long: mechanical energy never rises, KE floor kept
 //   nonuniform  jittered lattice (30% of dx) and a two-size drop relax like the plain lattice
 //   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
-//   cfl       where the free drop and the drop on a wall go unstable as the CFL number grows
+//   cfl       where the free drop, the drop on a wall and the impact go unstable as the CFL grows
 //   hires     square drop at L/dx = 100 (regime tier only: ~25 min on one shared core)
 // Every run is one thread, in process, one at a time. Gates: reference/stability.toml; where each
 // number comes from: reference/README.md "stability".
@@ -208,6 +208,7 @@ double eps_ratio(const Run& run, const Run& ref) {
 // ---------------------------------------------------------------- impact
 struct ImpactCheck {
   double sinks = 0, lost = NaN, min_distance = NaN, mass = NaN;
+  CflProbe probe;  // the same run as a probe of the impact's CFL scan (at the default CFL)
 };
 
 // Particles of the final state that are finite, on the fluid side of every wall and outside the
@@ -229,6 +230,7 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
   const Scene s = impact_scene(in);
   const Run out = run(ctx, s, tag);
   ImpactCheck c;
+  c.probe = CflProbe{s.run.cfl, out.ok(), out.r.steps, out.r.wall_seconds, out.error};
   Rows rows;
   const double dx = lattice_spacing(s);
   for (const HistoryRow& h : out.r.history)
@@ -248,7 +250,8 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
 }
 
 // ---------------------------------------------------------------- CFL
-void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, int L_over_dx) {
+// resolution: per scan, L/dx of a drop or 2r/dx of the impact.
+void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, const std::vector<int>& resolution) {
   std::vector<Rows> blocks;
   std::vector<std::string> names;
   for (const CflScan& sc : scans) {
@@ -260,13 +263,18 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, int L_over_d
     names.push_back(sc.name);
   }
   write_blocks(ctx.data_dir() / "cfl_scan.dat", {"cfl", "cfl_over_default", "stable", "steps", "wall_s"}, blocks,
-               {"stable = 1: reached t_end; 0: stopped by the instability check (fvpm run exit 4)"}, names);
+               {"stable = 1: reached t_end (impact: the sink decision); 0: stopped by the instability check (fvpm run exit 4)"},
+               names);
   Rows margins;
-  for (const CflScan& sc : scans)
+  for (std::size_t k = 0; k < scans.size(); ++k) {
+    const CflScan& sc = scans[k];
     margins.push_back({sc.cfl_default, sc.stable_max(), std::isinf(sc.unstable_min()) ? NaN : sc.unstable_min(),
-                       double(L_over_dx)});
-  write_table(ctx.data_dir() / "cfl_margin.dat", {"cfl_default", "stable_max", "unstable_min", "L_over_dx"}, margins,
-              {"unstable_min NaN: no probe up to the largest allowed CFL (1) went unstable"});
+                       double(resolution.at(k))});
+  }
+  write_table(ctx.data_dir() / "cfl_margin.dat", {"cfl_default", "stable_max", "unstable_min", "resolution"}, margins,
+              {"one row per block of cfl_scan.dat; resolution: L/dx of a drop, 2r/dx of the impact",
+               "unstable_min NaN: no probe up to the largest allowed CFL (1) went unstable (full-tier impact: only "
+               "the default and 1.2 x default ran)"});
 }
 
 }  // namespace
@@ -290,10 +298,14 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
   const double t_cfl = 2.0;
   std::vector<CflScan> scans{scan_cfl("free_drop", drop_scene(laplace_toml, n_cfl, 0.0, t_cfl), margin, 1.0, 4),
                              scan_cfl("drop_on_wall", drop_scene(wall_toml, n_cfl, 0.05, t_cfl), margin, 1.0, 4)};
-  write_cfl(ctx, scans, n_cfl);
+  std::vector<int> cfl_resolution{n_cfl, n_cfl};
 
   // Impact (full tier): W = 0.36, F = 10 in the 3 x 2.2 l_c bath at 2r/dx = 6 (vella_impact's
   // quick set-up, 1,485 particles); regime tier: also the vella_impact.toml bath at 2r/dx = 8.
+  // Its CFL scan runs the same scene to the sink decision (t ~ 0.49 s: near the limit the
+  // instability stops come at t = 0.44-0.45 s, so a shorter window would miss them): the full tier
+  // adds only the 1.2 x default probe (~45 s; the default probe is the impact run itself), the
+  // regime tier the rest of the scan (CFL 1 and four bisection steps, ~3 min more).
   ImpactCheck imp, imp_big;
   if (!quick) {
     Impact in;
@@ -302,8 +314,14 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
     in.width = 3.0;
     in.depth = 2.2;
     imp = impact_study(ctx, in, "impact_F10");
+    const Scene s = impact_scene(in);
+    CflScan impact_cfl{"impact", s.run.cfl, {imp.probe, cfl_probe("impact", s, margin * s.run.cfl)}};
+    if (ctx.regime()) impact_cfl = scan_cfl("impact", s, margin, 1.0, 4, impact_cfl.probes);
+    scans.push_back(impact_cfl);
+    cfl_resolution.push_back(in.two_r_over_dx);
     if (ctx.regime()) imp_big = impact_study(ctx, Impact{.F = 10.0}, "impact_F10_2r8");
   }
+  write_cfl(ctx, scans, cfl_resolution);
 
   // High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 2.5 (reference value).
   Run hires;

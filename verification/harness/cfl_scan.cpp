@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "fvpm/physics.hpp"
@@ -24,9 +25,8 @@ double CflScan::stable_max() const {
   return s;
 }
 
-namespace {
-
-CflProbe probe(const std::string& name, Scene s, double cfl) {
+CflProbe cfl_probe(const std::string& name, const Scene& base, double cfl) {
+  Scene s = base;
   s.run.cfl = cfl;
   CflProbe p;
   p.cfl = cfl;
@@ -46,15 +46,16 @@ CflProbe probe(const std::string& name, Scene s, double cfl) {
   return p;
 }
 
-}  // namespace
-
-CflScan scan_cfl(const std::string& name, const Scene& base, double margin, double cfl_max, int rounds) {
-  CflScan scan{name, base.run.cfl, {}};
-  for (double c : {base.run.cfl, margin * base.run.cfl, cfl_max}) scan.probes.push_back(probe(name, base, c));
+CflScan scan_cfl(const std::string& name, const Scene& base, double margin, double cfl_max, int rounds,
+                 const std::vector<CflProbe>& done) {
+  CflScan scan{name, base.run.cfl, done};
+  for (double c : {base.run.cfl, margin * base.run.cfl, cfl_max})
+    if (std::none_of(done.begin(), done.end(), [c](const CflProbe& p) { return std::abs(p.cfl - c) <= 1e-12 * c; }))
+      scan.probes.push_back(cfl_probe(name, base, c));
   for (int k = 0; k < rounds && scan.unstable_min() <= cfl_max; ++k) {
     const double lo = scan.stable_max(), hi = scan.unstable_min();
     if (lo <= 0) break;  // the default itself is unstable: nothing to bisect
-    scan.probes.push_back(probe(name, base, 0.5 * (lo + hi)));
+    scan.probes.push_back(cfl_probe(name, base, 0.5 * (lo + hi)));
   }
   return scan;
 }

@@ -32,8 +32,13 @@ struct CflScan {
   double stable_max() const;
 };
 
+// One run of base at this CFL, to its end (stable) or to the instability stop; prints one line.
+CflProbe cfl_probe(const std::string& name, const Scene& base, double cfl);
+
 // base: the scene at its default CFL (base.run.cfl), with its end time set. rounds: bisection steps
-// after the three fixed probes.
-CflScan scan_cfl(const std::string& name, const Scene& base, double margin, double cfl_max, int rounds);
+// after the three fixed probes. done: probes of base already run (e.g. the default run of another
+// study, or a cheaper tier's part of the scan); a fixed probe among them is not run again.
+CflScan scan_cfl(const std::string& name, const Scene& base, double margin, double cfl_max, int rounds,
+                 const std::vector<CflProbe>& done = {});
 
 }  // namespace fvpm::verify
