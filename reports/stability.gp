@@ -104,7 +104,9 @@ do for [ext in FIG_FORMATS] {
 
 # ---------------------------------------------------------------- CFL limit
 # One block of cfl_scan.dat per scan: free drop, drop on a wall and (full and regime tiers) the
-# cylinder impact; cfl_margin.dat has one row per block (its column 4: L/dx or 2r/dx).
+# cylinder impact; cfl_margin.dat has one row per block (its column 4: L/dx or 2r/dx). An impact
+# probe that stayed stable but ended with another float/sink outcome than the default CFL's
+# (column 7 = 0) is drawn apart.
 reset
 stats dat('cfl_margin.dat') using 1 every ::0::0 nooutput
 cfl_default = STATS_max
@@ -117,12 +119,15 @@ if (n_scans > 2) {
   stats dat('cfl_scan.dat') index 2 using 1 nooutput
   impact_note = STATS_records <= 2 ? '; full tier: default and 1.2 × default only' : ''
 }
+# the impact's stable probes with another outcome than the default's (none without the impact);
+# a macro, so defined before the loop (gnuplot expands macros of a block when it reads the block)
+OTHER_OUTCOME = n_scans > 2 ? "dat('cfl_scan.dat') index 2 using 2:($3 == 1 && $7 == 0 ? 2 : NaN) with points pt 6 ps 2.0 lw 3 lc rgb '#0072B2' title 'stable, other outcome (floats)'," : ""
 fig = 'cfl'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
   if (n_scans > 2) {
-    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the sink decision%s)}", cfl_default, cfl_ldx, impact_note) font ',13'
+    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the float/sink decision%s)}", cfl_default, cfl_ldx, impact_note) font ',13'
     set ytics ('free drop' 0, 'drop on a wall' 1, 'cylinder impact' 2)
   } else {
     set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
@@ -136,7 +141,8 @@ do for [ext in FIG_FORMATS] {
   set key inside top center horizontal maxrows 2 font ',10' samplen 3 width 2
   set arrow 1 from 1, graph 0 to 1, graph 1 nohead ls REF
   set arrow 2 from GATE_CFL, graph 0 to GATE_CFL, graph 1 nohead ls GATE lw 2.5
-  plot for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 1 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
+  plot for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 1 && $7 != 0 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
+       @OTHER_OUTCOME \
        for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : ''), \
        1 / 0 with lines ls REF title 'default CFL', \
        1 / 0 with lines ls GATE lw 2.5 title sprintf('gate: stable up to %.1f × default', GATE_CFL)

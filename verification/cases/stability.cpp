@@ -230,7 +230,8 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
   const Scene s = impact_scene(in);
   const Run out = run(ctx, s, tag);
   ImpactCheck c;
-  c.probe = CflProbe{s.run.cfl, out.ok(), out.r.steps, out.r.wall_seconds, out.error};
+  c.probe = CflProbe{s.run.cfl, out.ok(), out.r.steps, out.r.wall_seconds, out.error,
+                     out.ok() ? out.r.t_final : NaN, out.r.impact.outcome};
   Rows rows;
   const double dx = lattice_spacing(s);
   for (const HistoryRow& h : out.r.history)
@@ -256,14 +257,22 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, const std::v
   std::vector<std::string> names;
   for (const CflScan& sc : scans) {
     Rows rows;
-    for (const CflProbe& p : sc.probes)
-      rows.push_back({p.cfl, p.cfl / sc.cfl_default, p.stable ? 1.0 : 0.0, double(p.steps), p.wall_seconds});
+    const auto def = std::find_if(sc.probes.begin(), sc.probes.end(), [&](const CflProbe& p) { return p.cfl == sc.cfl_default; });
+    for (const CflProbe& p : sc.probes) {
+      const double same = !p.stable || def == sc.probes.end() || !def->stable ? NaN : p.outcome == def->outcome ? 1.0 : 0.0;
+      rows.push_back({p.cfl, p.cfl / sc.cfl_default, p.stable ? 1.0 : 0.0, double(p.steps), p.wall_seconds,
+                      p.stable ? p.t_final : NaN, same});
+    }
     std::sort(rows.begin(), rows.end());
     blocks.push_back(rows);
     names.push_back(sc.name);
   }
-  write_blocks(ctx.data_dir() / "cfl_scan.dat", {"cfl", "cfl_over_default", "stable", "steps", "wall_s"}, blocks,
-               {"stable = 1: reached t_end (impact: the sink decision); 0: stopped by the instability check (fvpm run exit 4)"},
+  write_blocks(ctx.data_dir() / "cfl_scan.dat",
+               {"cfl", "cfl_over_default", "stable", "steps", "wall_s", "t_final", "same_outcome"}, blocks,
+               {"stable = 1: reached t_end (impact: the float/sink decision); 0: stopped by the instability check (fvpm "
+                "run exit 4)",
+                "t_final [s]: end of a stable run; same_outcome: 1 when its float/sink outcome is the default CFL's "
+                "(drops: always), NaN when unstable"},
                names);
   Rows margins;
   for (std::size_t k = 0; k < scans.size(); ++k) {
@@ -302,10 +311,10 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
 
   // Impact (full tier): W = 0.36, F = 10 in the 3 x 2.2 l_c bath at 2r/dx = 6 (vella_impact's
   // quick set-up, 1,485 particles); regime tier: also the vella_impact.toml bath at 2r/dx = 8.
-  // Its CFL scan runs the same scene to the sink decision (t ~ 0.49 s: near the limit the
+  // Its CFL scan runs the same scene to the float/sink decision (t ~ 0.49 s: near the limit the
   // instability stops come at t = 0.44-0.45 s, so a shorter window would miss them): the full tier
   // adds only the 1.2 x default probe (~45 s; the default probe is the impact run itself), the
-  // regime tier the rest of the scan (CFL 1 and four bisection steps, ~3 min more).
+  // regime tier the rest of the scan (CFL 1 and four bisection steps, ~200 s more).
   ImpactCheck imp, imp_big;
   if (!quick) {
     Impact in;

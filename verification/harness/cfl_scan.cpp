@@ -34,14 +34,20 @@ CflProbe cfl_probe(const std::string& name, const Scene& base, double cfl) {
   try {
     RunOptions opt;  // in memory: only the outcome matters
     opt.quiet = true;
-    p.steps = run_simulation(s, opt).steps;
+    const RunResult r = run_simulation(s, opt);
+    p.steps = r.steps;
+    p.t_final = r.t_final;
+    p.outcome = r.impact.outcome;
     p.stable = true;
   } catch (const InstabilityError& e) {
     p.diagnosis = e.what();
   }
   p.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("  stability: CFL scan %s: CFL %.4f %s (%.1f s)%s%s\n", name.c_str(), cfl, p.stable ? "stable" : "UNSTABLE",
-              p.wall_seconds, p.stable ? "" : ": ", p.diagnosis.c_str());
+  const std::string ended = !p.stable ? ": " + p.diagnosis
+                            : s.body.radius > 0 ? ", " + p.outcome + " at t = " + std::to_string(p.t_final) + " s"
+                                                : "";
+  std::printf("  stability: CFL scan %s: CFL %.4f %s (%.1f s)%s\n", name.c_str(), cfl, p.stable ? "stable" : "UNSTABLE",
+              p.wall_seconds, ended.c_str());
   std::fflush(stdout);
   return p;
 }

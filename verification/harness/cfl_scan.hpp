@@ -20,6 +20,10 @@ struct CflProbe {
   long steps = 0;          // steps of a stable run
   double wall_seconds = 0;
   std::string diagnosis;   // the instability message, empty when stable
+  // Of a stable run: where it ended (t_end, or the float/sink decision with a body) and the
+  // classifier's outcome (open | floats | sinks; "open" without a body).
+  double t_final = std::numeric_limits<double>::quiet_NaN();
+  std::string outcome;
 };
 
 struct CflScan {
