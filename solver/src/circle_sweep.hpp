@@ -3,6 +3,7 @@
 // Internal to the geometry; shared by the particle-circle sweep and the body-circle sweep.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct Interval {
   bool full = false;      // covers the whole circle
   bool excluded = false;  // a solid: sub-arcs under it are outside the fluid domain
   int tag = 0;            // caller's label (e.g. the solid code)
+  // Positions of the start and end events in the sorted event list: in, the caller's guess
+  // (those of the previous sweep of the same circle, none_rank if unknown); out, the actual ones.
+  static constexpr int none_rank = 255;
+  int rank_a = none_rank, rank_b = none_rank;
   // outputs: sum over the covered, non-excluded sub-arcs under this interval of weight(n) N, weight(n) L
   Vec2 dN{0, 0};
   double dL = 0;
@@ -52,24 +57,54 @@ class CircleSweep {
   // own_weight(n): factor for Lambda on every non-excluded sub-arc (n >= 0).
   template <class Weight, class OwnWeight>
   void run(double radius, Weight weight, OwnWeight own_weight, bool want_runs) {
-    events_.clear();
     runs.clear();
-    int n = 0, ne = 0;
-    for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
-      Interval& I = iv[k];
+    int n = 0, ne = 0, m = 0;
+    for (Interval& I : iv) {
       I.dN = Vec2(0, 0);
       I.dL = 0;
       if (I.full || I.a > I.b) (I.excluded ? ne : n) += 1;  // active at angle 0
-      if (I.full) continue;
-      events_.push_back({I.a, k, +1});
-      events_.push_back({I.b, k, -1});
+      if (!I.full) m += 2;
     }
-    // Starts before ends at equal angles: no zero-length exposed gaps where circles meet.
-    std::sort(events_.begin(), events_.end(), [](const Event& p, const Event& q) {
-      if (p.angle != q.angle) return p.angle < q.angle;
-      if (p.type != q.type) return p.type > q.type;
-      return p.k < q.k;
-    });
+    // Sorted by angle; starts before ends at equal angles (no zero-length exposed gaps where
+    // circles meet), then by interval index (Event::operator<). Particles move little between
+    // stages, so the guessed ranks usually are the sorted order already: the events are placed
+    // there and an insertion sort, linear on sorted input, checks and finishes the order. Without
+    // a consistent guess (new intervals, a changed neighbour list): std::sort. Either way the
+    // result is the one sorted order; the guess changes only the cost.
+    std::uint64_t used[4] = {0, 0, 0, 0};  // ranks taken, m <= 255
+    bool guessed = m <= Interval::none_rank;
+    if (guessed) {
+      events_.resize(m);
+      auto take = [&](int r) {
+        if (r >= m || (used[r >> 6] >> (r & 63)) & 1u) return false;
+        used[r >> 6] |= std::uint64_t{1} << (r & 63);
+        return true;
+      };
+      for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
+        const Interval& I = iv[k];
+        if (I.full) continue;
+        if (!take(I.rank_a) || !take(I.rank_b)) { guessed = false; break; }
+        events_[I.rank_a] = Event::start_of(I.a, k);
+        events_[I.rank_b] = Event::end_of(I.b, k);
+      }
+    }
+    if (guessed) {
+      for (int p = 1; p < m; ++p) {
+        const Event e = events_[p];
+        int q = p;
+        for (; q > 0 && e < events_[q - 1]; --q) events_[q] = events_[q - 1];
+        events_[q] = e;
+      }
+    } else {
+      events_.clear();
+      for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
+        const Interval& I = iv[k];
+        if (I.full) continue;
+        events_.push_back(Event::start_of(I.a, k));
+        events_.push_back(Event::end_of(I.b, k));
+      }
+      std::sort(events_.begin(), events_.end());
+    }
     Vec2 PN(0, 0), u_prev(1, 0);
     double PL = 0, t_prev = 0;
     int owner_prev = -1;
@@ -100,15 +135,20 @@ class CircleSweep {
         }
       }
     };
+    int rank = 0;
     for (const Event& e : events_) {
-      Interval& I = iv[e.k];
-      const Vec2& u = e.type > 0 ? I.ua : I.ub;
-      sub_arc(u, e.angle, e.k);
-      if (e.type > 0) { I.PNa = PN; I.PLa = PL; (I.excluded ? ne : n) += 1; }
-      else            { I.PNb = PN; I.PLb = PL; (I.excluded ? ne : n) -= 1; }
+      const int k = e.k();
+      const bool start = e.start();
+      Interval& I = iv[k];
+      (start ? I.rank_a : I.rank_b) = rank++;
+      const Vec2& u = start ? I.ua : I.ub;
+      const double angle = e.angle;
+      sub_arc(u, angle, k);
+      if (start) { I.PNa = PN; I.PLa = PL; (I.excluded ? ne : n) += 1; }
+      else       { I.PNb = PN; I.PLb = PL; (I.excluded ? ne : n) -= 1; }
       u_prev = u;
-      t_prev = e.angle;
-      owner_prev = e.k;
+      t_prev = angle;
+      owner_prev = k;
     }
     sub_arc(Vec2(1, 0), two_pi, -1);
     if (open) runs.push_back(cur);
@@ -129,10 +169,16 @@ class CircleSweep {
   }
 
  private:
+  // An interval end: its angle, then 0 for a start or 1 for an end, then the interval index in
+  // one integer, so that the order (angle, start first, index) takes at most two comparisons.
   struct Event {
     double angle;
-    int k;
-    int type;
+    std::uint32_t tie;
+    static Event start_of(double a, int k) { return {a, static_cast<std::uint32_t>(k)}; }
+    static Event end_of(double b, int k) { return {b, 0x80000000u | static_cast<std::uint32_t>(k)}; }
+    int k() const { return static_cast<int>(tie & 0x7fffffffu); }
+    bool start() const { return (tie >> 31) == 0; }
+    bool operator<(const Event& q) const { return angle < q.angle || (angle == q.angle && tie < q.tie); }
   };
   std::vector<Event> events_;
 };

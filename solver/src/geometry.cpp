@@ -234,6 +234,8 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
     const int j = nbr.index[s];
     g[s] = Vec2(0, 0);
     l[s] = 0;
+    const int rank_a = geo.sweep_rank[2 * s], rank_b = geo.sweep_rank[2 * s + 1];
+    geo.sweep_rank[2 * s] = geo.sweep_rank[2 * s + 1] = Interval::none_rank;
     if (!supports_overlap(x[j] - c.x(), y[j] - c.y(), Rk, R[j])) continue;  // skin pair
     const Vec2 xj(x[j], y[j]);
     const double d = (xj - c).norm();
@@ -250,6 +252,8 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
                                          ang[s].delta)) {
       continue;
     }
+    I.rank_a = rank_a;
+    I.rank_b = rank_b;
     sw.iv.push_back(I);
     slot_of.push_back(s);
   }
@@ -259,6 +263,10 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   for (size_t q = 0; q < n_cover; ++q) {
     g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, method.md 3.2
     l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, method.md 3.5
+    if (sw.iv[q].full) continue;
+    const auto rank = [](int r) { return static_cast<std::uint8_t>(std::min(r, int(Interval::none_rank))); };
+    geo.sweep_rank[2 * slot_of[q]] = rank(sw.iv[q].rank_a);
+    geo.sweep_rank[2 * slot_of[q] + 1] = rank(sw.iv[q].rank_b);
   }
   Lam[k] = sw.Lambda;
   geo.E[k] = sw.E;
@@ -291,6 +299,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   geo.beta.resize(slots);
   geo.gamma_ij.resize(slots);
   geo.gamma_ji.resize(slots);
+  geo.sweep_rank.resize(2 * static_cast<size_t>(slots), Interval::none_rank);  // a guess: old content is fine
   geo.arcs.clear();
 
   SolidContribution sc;

@@ -63,6 +63,10 @@ struct Geometry {
   std::vector<ExposedArc> arcs;
   std::vector<SolidFace> solid_faces;
   std::vector<std::int32_t> solid_face_offset;  // size N+1: faces of i in [off[i], off[i+1])
+  // Not a result: per slot (i -> j), the positions of the two events of S_j's arc in the sorted
+  // event list of circle i's last sweep (255: none), a guess that makes the next sort linear.
+  // Any content gives the same geometry; compute_geometry reads and rewrites it.
+  std::vector<std::uint8_t> sweep_rank;
 };
 
 struct GeometryOptions {
