@@ -28,6 +28,23 @@ void combine(ParticleState& out, double a, const ParticleState& y0, double b, co
   for (std::size_t k = 0; k < y.body.size(); ++k) out.body[k] = a * y0.body[k] + b * (y.body[k] + dt * r.body[k]);
 }
 
+// out = y, field by field in one parallel region (a vector's operator= copies on one thread).
+void copy_state(ParticleState& out, const ParticleState& y) {
+  const int n = y.size();
+  out.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    out.x[i] = y.x[i];
+    out.y[i] = y.y[i];
+    out.m[i] = y.m[i];
+    out.px[i] = y.px[i];
+    out.py[i] = y.py[i];
+    out.R[i] = y.R[i];
+    out.V_evolved[i] = y.V_evolved[i];
+  }
+  out.body = y.body;
+}
+
 }  // namespace
 
 Integrator::Integrator(int stages) : stages_(stages) {
@@ -41,8 +58,8 @@ void Integrator::begin_step(const ParticleState& s, const Physics& ph, StageWork
 
 void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, StageWork& w, PhaseTimers& t) {
   double t0 = now();
-  y0_ = s;  // copies into existing capacity: no allocation once warm
-  y1_ = s;
+  copy_state(y0_, s);  // into existing capacity: no allocation once warm
+  copy_state(y1_, s);
   combine(y1_, 0.0, y0_, 1.0, y0_, dt, r0_);  // Y1 = Yn + dt L(Yn)
   t.integration += now() - t0;
   ph.prepare(y1_, w, t);
@@ -57,7 +74,7 @@ void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, Sta
     ph.prepare(y2, w, t);
     ph.rates(y2, w, r_, t);
     t0 = now();
-    y1_ = y2;
+    copy_state(y1_, y2);
     combine(s, 1.0 / 3.0, y0_, 2.0 / 3.0, y1_, dt, r_);  // Yn+1 = 1/3 Yn + 2/3 (Y2 + dt L(Y2))
   }
   t.integration += now() - t0;

@@ -12,6 +12,7 @@
 #include "fvpm/walls.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 namespace fvpm {
 namespace {
@@ -76,15 +77,18 @@ void Physics::check_centres(const ParticleState& s, const Solids& solids) const 
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
   const int n = s.size();
+  // max and && are exact and order-free: the same outcome for any thread count.
   double rmax = 0;
+#pragma omp parallel for schedule(static) reduction(max : rmax) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) rmax = std::max(rmax, s.R[i]);
   const double skin = cfg_.skin_over_R * rmax;
   bool valid = static_cast<int>(w.x_built.size()) == n && w.nbr.size() == n;
   if (valid) {
     const double limit2 = 0.25 * skin * skin;
-    for (int i = 0; i < n && valid; ++i) {
+#pragma omp parallel for schedule(static) reduction(&& : valid) if (n >= parallel_min_particles)
+    for (int i = 0; i < n; ++i) {
       const double dx = s.x[i] - w.x_built[i], dy = s.y[i] - w.y_built[i];
-      valid = dx * dx + dy * dy <= limit2;
+      valid = valid && dx * dx + dy * dy <= limit2;
     }
   }
   if (valid) return;
@@ -372,6 +376,7 @@ void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r
   w.fst_x.assign(n, 0.0);
   w.fst_y.assign(n, 0.0);
   fvpm::add_surface_tension(s.x, s.y, s.R, w.geo, w.solids, cfg_.sigma, w.st, w.fst_x, w.fst_y);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     r.px[i] += w.fst_x[i];
     r.py[i] += w.fst_y[i];
@@ -380,18 +385,35 @@ void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r
 
 // Finite-volume acoustic limit dt <= C V_i / sum_j |beta_ij| (c_i + |u_i|) (method.md 8.3), and the
 // viscous, capillary and gravity limits on the smallest particle length sqrt(V_i).
+// The minima are taken per thread over a static block and then over the threads in order, with
+// std::min throughout (which, like the serial loop, never takes a NaN): a minimum does not
+// depend on the order, so dt is the same for any thread count.
 double Physics::stable_dt(const ParticleState& s, const StageWork& w, DtLimiter& limiter) const {
   const int n = s.size();
-  double dt_a = std::numeric_limits<double>::infinity(), h_min = dt_a;
-  for (int i = 0; i < n; ++i) {
-    double area = 0;
-    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) area += w.geo.beta[q].norm();
-    if (!w.solids.empty())
-      for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f)
-        area += w.geo.solid_faces[f].beta.norm();
-    const double speed = w.prim.c[i] + std::hypot(w.prim.u[i], w.prim.v[i]);
-    if (area > 0) dt_a = std::min(dt_a, cfg_.cfl * w.geo.V[i] / (area * speed));
-    h_min = std::min(h_min, std::sqrt(w.geo.V[i]));
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const int nthreads = n >= parallel_min_particles ? omp_get_max_threads() : 1;
+  std::vector<double> dt_of_thread(nthreads, inf), h_of_thread(nthreads, inf);
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+  {
+    double dt_t = inf, h_t = inf;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      double area = 0;
+      for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) area += w.geo.beta[q].norm();
+      if (!w.solids.empty())
+        for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f)
+          area += w.geo.solid_faces[f].beta.norm();
+      const double speed = w.prim.c[i] + std::hypot(w.prim.u[i], w.prim.v[i]);
+      if (area > 0) dt_t = std::min(dt_t, cfg_.cfl * w.geo.V[i] / (area * speed));
+      h_t = std::min(h_t, std::sqrt(w.geo.V[i]));
+    }
+    dt_of_thread[omp_get_thread_num()] = dt_t;
+    h_of_thread[omp_get_thread_num()] = h_t;
+  }
+  double dt_a = inf, h_min = inf;
+  for (int k = 0; k < nthreads; ++k) {
+    dt_a = std::min(dt_a, dt_of_thread[k]);
+    h_min = std::min(h_min, h_of_thread[k]);
   }
   const double rho0 = cfg_.eos.rho0;
   const double candidates[] = {dt_a, dt_viscous(rho0, h_min, cfg_.mu), dt_capillary(rho0, h_min, cfg_.sigma),

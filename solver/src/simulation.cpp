@@ -17,6 +17,7 @@
 #include "fvpm/checkpoint.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
+#include "fvpm/parallel.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/vtk.hpp"
@@ -59,8 +60,18 @@ double surface_energy_scale(const Scene& scene) {
 }
 
 // Stops at the first non-physical value with the particle and quantity that showed it.
+// The scan runs in parallel and reports the lowest such index (an integer min: thread-free).
 void check_state(const ParticleState& s, const StageWork& w, long step, double t) {
-  for (int i = 0; i < s.size(); ++i) {
+  const int n = s.size();
+  auto bad = [&](int i) {
+    return !std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !(w.geo.V[i] > 0.0) || !(w.prim.rho[i] > 0.0) ||
+           !std::isfinite(w.prim.rho[i]) || !std::isfinite(w.prim.u[i]) || !std::isfinite(w.prim.v[i]);
+  };
+  int first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i)
+    if (bad(i)) first = std::min(first, i);
+  for (int i = first; i < n; ++i) {
     const char* what = nullptr;
     double value = 0;
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) { what = "position"; value = s.x[i] + s.y[i]; }
