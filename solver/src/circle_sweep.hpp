@@ -71,31 +71,28 @@ class CircleSweep {
     // there and an insertion sort, linear on sorted input, checks and finishes the order. Without
     // a consistent guess (new intervals, a changed neighbour list): std::sort. Either way the
     // result is the one sorted order; the guess changes only the cost.
-    std::uint64_t used[4] = {0, 0, 0, 0};  // ranks taken, m <= 255
     bool guessed = m <= Interval::none_rank;
     if (guessed) {
-      events_.resize(m);
-      auto take = [&](int r) {
-        if (r >= m || (used[r >> 6] >> (r & 63)) & 1u) return false;
-        used[r >> 6] |= std::uint64_t{1} << (r & 63);
-        return true;
-      };
-      for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
+      // Every rank < m and m events: the guess is a permutation exactly when no slot keeps the
+      // filler, which the insertion sort checks as it goes.
+      events_.assign(m, Event::filler());
+      for (int k = 0; k < static_cast<int>(iv.size()) && guessed; ++k) {
         const Interval& I = iv[k];
         if (I.full) continue;
-        if (!take(I.rank_a) || !take(I.rank_b)) { guessed = false; break; }
+        guessed = I.rank_a < m && I.rank_b < m;
+        if (!guessed) break;
         events_[I.rank_a] = Event::start_of(I.a, k);
         events_[I.rank_b] = Event::end_of(I.b, k);
       }
-    }
-    if (guessed) {
-      for (int p = 1; p < m; ++p) {
+      for (int p = 0; p < m && guessed; ++p) {
         const Event e = events_[p];
+        guessed = !e.is_filler();
         int q = p;
         for (; q > 0 && e < events_[q - 1]; --q) events_[q] = events_[q - 1];
         events_[q] = e;
       }
-    } else {
+    }
+    if (!guessed) {
       events_.clear();
       for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
         const Interval& I = iv[k];
@@ -176,6 +173,8 @@ class CircleSweep {
     std::uint32_t tie;
     static Event start_of(double a, int k) { return {a, static_cast<std::uint32_t>(k)}; }
     static Event end_of(double b, int k) { return {b, 0x80000000u | static_cast<std::uint32_t>(k)}; }
+    static Event filler() { return {0.0, 0xffffffffu}; }  // no interval has index 2^31 - 1
+    bool is_filler() const { return tie == 0xffffffffu; }
     int k() const { return static_cast<int>(tie & 0x7fffffffu); }
     bool start() const { return (tie >> 31) == 0; }
     bool operator<(const Event& q) const { return angle < q.angle || (angle == q.angle && tie < q.tie); }
@@ -201,10 +200,11 @@ inline double cover_cos(double d, double Rc, double r) {
 // e and cd without trigonometry; the end angles (for the arc lengths and the event order) from
 // theta and delta, which the caller may share between the two circles of a pair.
 // Returns false when round-off leaves no arc (an empty cut); a cut that closes up becomes full.
-inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta, double delta) {
-  const double sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
-  I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);  // rotate e by -delta
-  I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);  // rotate e by +delta
+// set_cut_ends is the part after the end vectors ua, ub (sd = sin delta, sin_of_cos(cd)).
+inline bool set_cut_ends(Interval& I, const Vec2& ua, const Vec2& ub, double cd, double sd, double theta,
+                         double delta) {
+  I.ua = ua;
+  I.ub = ub;
   I.a = wrap_angle(theta - delta);
   I.b = wrap_angle(theta + delta);
   I.full = false;
@@ -213,6 +213,15 @@ inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta
     I.full = true;
   }
   return true;
+}
+
+inline double sin_of_cos(double cd) { return std::sqrt(std::max(0.0, 1.0 - cd * cd)); }
+
+inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta, double delta) {
+  const double sd = sin_of_cos(cd);
+  return set_cut_ends(I, Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd),  // rotate e by -delta
+                      Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd),      // rotate e by +delta
+                      cd, sd, theta, delta);
 }
 
 // Interval of circle (c, Rc) covered by the disc (x, r), d = |x - c| with |Rc - r| < d < Rc + r.

@@ -187,40 +187,92 @@ Cover cover_of(double d, double Rk, double Rj) {
   return Cover::arc;
 }
 
-// End angles of the covered arc in the sweep of k, for slot (k -> j) with Cover::arc: theta is
-// the direction of x_j seen from x_k, delta the half-angle.
-struct ArcAngles {
-  double theta = 0, delta = 0;
+// How S_j covers circle k in the sweep of k, for slot (k -> j): whether it adds an interval, and
+// its ends (vectors and angles), exactly as the sweep used to compute them itself.
+struct SlotCover {
+  enum Kind : std::uint8_t { none, cut, full };  // none: a skin pair, S_j inside S_k, or an empty cut
+  Kind kind = none;
+  Vec2 ua{0, 0}, ub{0, 0};  // cut only
+  double a = 0, b = 0;      // cut only
 };
 
-// Fills the ArcAngles of both slots of every pair (i, j > i) of particle i. Seen from x_j the
-// direction is theta + pi and, for equal radii, the half-angle is the same: one atan2 and one acos
-// per pair instead of two atan2 per slot. Each slot is written by the lower index of its pair
-// only, so the table is the same for any thread count.
-void pair_arc_angles(int i, const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<double>& R, const NeighbourList& nbr, std::vector<ArcAngles>& out) {
+SlotCover slot_cover_of(const Interval& I, bool kept) {
+  SlotCover c;
+  if (!kept) return c;
+  c.kind = I.full ? SlotCover::full : SlotCover::cut;
+  if (I.full) return c;  // the sweep reads no end of a full interval
+  c.ua = I.ua;
+  c.ub = I.ub;
+  c.a = I.a;
+  c.b = I.b;
+  return c;
+}
+
+// Interval of slot (k -> j) for circle (c, Rk) and the other support (xj, Rj), d = |xj - c|,
+// cover its classification, cd its cover_cos (Cover::arc only), theta and delta its end angles.
+SlotCover one_slot_cover(int k, int j, const Vec2& c, const Vec2& xj, double d, Cover cover, double cd,
+                         double theta, double delta) {
+  Interval I;
+  bool kept = true;
+  if (cover == Cover::nothing) kept = false;
+  // Same circle twice: take the limit of a vanishing offset along +x for the higher index,
+  // where each covers the half of the other's circle facing it.
+  else if (cover == Cover::same_circle) set_half_circle(I, j > k ? Vec2(1, 0) : Vec2(-1, 0));
+  else if (cover == Cover::whole) I.full = true;
+  else kept = detail::set_cut_interval(I, (xj - c) / d, cd, theta, delta);
+  return slot_cover_of(I, kept);
+}
+
+// Fills the SlotCover of both slots of every pair (i, j > i) of particle i, so that the work shared
+// by a pair is done once. Seen from x_j the direction is theta + pi and, for equal radii, the
+// half-angle is the same: one atan2 and one acos per pair instead of two atan2 per slot; and
+// x_i - x_j = -(x_j - x_i) exactly, so the end vectors of j's interval are exact negatives of
+// i's (rotations of -e by the same cos and sin). Each slot is written by the lower index of its
+// pair only, so the table is the same for any thread count.
+void pair_slot_covers(int i, const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& R, const NeighbourList& nbr, std::vector<SlotCover>& out) {
   const Vec2 xi(x[i], y[i]);
   for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) {
     const int j = nbr.index[s];
-    if (j < i || !supports_overlap(x[j] - xi.x(), y[j] - xi.y(), R[i], R[j])) continue;
+    if (j < i) continue;
+    const int r = nbr.rev[s];
+    if (!supports_overlap(x[j] - xi.x(), y[j] - xi.y(), R[i], R[j])) {  // skin pair
+      out[s] = out[r] = SlotCover{};
+      continue;
+    }
     const Vec2 xj(x[j], y[j]);
     const double d = (xj - xi).norm();
-    const bool cut_i = cover_of(d, R[i], R[j]) == Cover::arc;
-    const bool cut_j = cover_of(d, R[j], R[i]) == Cover::arc;
-    if (!cut_i && !cut_j) continue;
-    const double theta = detail::angle_of((xj - xi) / d);
-    const double delta_i = cut_i ? std::acos(detail::cover_cos(d, R[i], R[j])) : 0.0;
-    double delta_j = 0.0;
-    if (cut_j) delta_j = cut_i && R[i] == R[j] ? delta_i : std::acos(detail::cover_cos(d, R[j], R[i]));
-    out[s] = {theta, delta_i};
-    out[nbr.rev[s]] = {detail::wrap_angle(theta + std::numbers::pi), delta_j};
+    const Cover cover_i = cover_of(d, R[i], R[j]), cover_j = cover_of(d, R[j], R[i]);
+    const bool cut_i = cover_i == Cover::arc, cut_j = cover_j == Cover::arc;
+    if (!cut_i && !cut_j) {
+      out[s] = one_slot_cover(i, j, xi, xj, d, cover_i, 0, 0, 0);
+      out[r] = one_slot_cover(j, i, xj, xi, d, cover_j, 0, 0, 0);
+      continue;
+    }
+    const double theta = detail::angle_of((xj - xi) / d), theta_j = detail::wrap_angle(theta + std::numbers::pi);
+    const double cd_i = cut_i ? detail::cover_cos(d, R[i], R[j]) : 0.0;
+    const double delta_i = cut_i ? std::acos(cd_i) : 0.0;
+    if (cut_i && cut_j && R[i] == R[j]) {
+      const Vec2 e = (xj - xi) / d;
+      const double sd = detail::sin_of_cos(cd_i);
+      const Vec2 ua(e.x() * cd_i + e.y() * sd, e.y() * cd_i - e.x() * sd);  // rotate e by -delta
+      const Vec2 ub(e.x() * cd_i - e.y() * sd, e.y() * cd_i + e.x() * sd);  // rotate e by +delta
+      Interval I;
+      out[s] = slot_cover_of(I, detail::set_cut_ends(I, ua, ub, cd_i, sd, theta, delta_i));
+      out[r] = slot_cover_of(I, detail::set_cut_ends(I, -ua, -ub, cd_i, sd, theta_j, delta_i));
+      continue;
+    }
+    const double cd_j = cut_j ? detail::cover_cos(d, R[j], R[i]) : 0.0;
+    const double delta_j = cut_j ? std::acos(cd_j) : 0.0;
+    out[s] = one_slot_cover(i, j, xi, xj, d, cover_i, cd_i, theta, delta_i);
+    out[r] = one_slot_cover(j, i, xj, xi, (xi - xj).norm(), cover_j, cd_j, theta_j, delta_j);
   }
 }
 
 // Sweep of particle circle k: per-slot gamma_jk and lambda_jk, Lambda_k, E_k and exposed arcs.
 void sweep_particle(int k, const std::vector<double>& x, const std::vector<double>& y,
                     const std::vector<double>& R, const Solids& solids, const NeighbourList& nbr,
-                    const std::vector<ArcAngles>& ang, CircleSweep& sw, std::vector<Vec2>& g,
+                    const std::vector<SlotCover>& cover, CircleSweep& sw, std::vector<Vec2>& g,
                     std::vector<double>& l, std::vector<double>& Lam, Geometry& geo,
                     std::vector<ExposedArc>& arcs, const GeometryOptions& opt) {
   const Vec2 c(x[k], y[k]);
@@ -231,30 +283,20 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   static thread_local std::vector<int> slot_of;
   slot_of.clear();
   for (int s = s0; s < s1; ++s) {
-    const int j = nbr.index[s];
     g[s] = Vec2(0, 0);
     l[s] = 0;
     const int rank_a = geo.sweep_rank[2 * s], rank_b = geo.sweep_rank[2 * s + 1];
     geo.sweep_rank[2 * s] = geo.sweep_rank[2 * s + 1] = Interval::none_rank;
-    if (!supports_overlap(x[j] - c.x(), y[j] - c.y(), Rk, R[j])) continue;  // skin pair
-    const Vec2 xj(x[j], y[j]);
-    const double d = (xj - c).norm();
-    const Cover cover = cover_of(d, Rk, R[j]);
-    if (cover == Cover::nothing) continue;
-    Interval I;
-    if (cover == Cover::same_circle) {
-      // Same circle twice: take the limit of a vanishing offset along +x for the higher index,
-      // where each covers the half of the other's circle facing it.
-      set_half_circle(I, j > k ? Vec2(1, 0) : Vec2(-1, 0));
-    } else if (cover == Cover::whole) {
-      I.full = true;
-    } else if (!detail::set_cut_interval(I, (xj - c) / d, detail::cover_cos(d, Rk, R[j]), ang[s].theta,
-                                         ang[s].delta)) {
-      continue;
-    }
+    const SlotCover& sc = cover[s];
+    if (sc.kind == SlotCover::none) continue;
+    Interval& I = sw.iv.emplace_back();
+    I.full = sc.kind == SlotCover::full;
+    I.ua = sc.ua;
+    I.ub = sc.ub;
+    I.a = sc.a;
+    I.b = sc.b;
     I.rank_a = rank_a;
     I.rank_b = rank_b;
-    sw.iv.push_back(I);
     slot_of.push_back(s);
   }
   const size_t n_cover = sw.iv.size();
@@ -325,11 +367,11 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   g.resize(slots);
   l.resize(slots);
   Lam.assign(n, 0.0);
-  static thread_local std::vector<ArcAngles> ang_table;
-  ang_table.resize(slots);
-  std::vector<ArcAngles>& ang = ang_table;  // the caller's table in every thread, not their own thread_local
+  static thread_local std::vector<SlotCover> cover_table;
+  cover_table.resize(slots);
+  std::vector<SlotCover>& cover = cover_table;  // the caller's table in every thread, not their own thread_local
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) pair_arc_angles(i, x, y, R, nbr, ang);
+  for (int i = 0; i < n; ++i) pair_slot_covers(i, x, y, R, nbr, cover);
   const int nthreads = omp_get_max_threads();
   std::vector<std::vector<ExposedArc>> arcs_of_thread(nthreads);
   std::vector<Vec2>& gr = g;
@@ -340,7 +382,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
     CircleSweep sw;
     auto& arcs = arcs_of_thread[omp_get_thread_num()];
 #pragma omp for schedule(static)
-    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, ang, sw, gr, lr, Lr, geo, arcs, opt);
+    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, cover, sw, gr, lr, Lr, geo, arcs, opt);
   }
   // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
