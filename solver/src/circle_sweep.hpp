@@ -109,7 +109,8 @@ class CircleSweep {
     Lambda = 0;
     bool open = false;
     ExposedRun cur{};
-    auto sub_arc = [&](const Vec2& u, double t, int owner_next) {
+    // Inlined: a call per event (prologue, spills of the captured sums) cost more than its body.
+    auto sub_arc = [&](const Vec2& u, double t, int owner_next) __attribute__((always_inline)) {
       const double dt = t - t_prev;
       if (!(dt > 0.0)) return;
       if (ne > 0) {
