@@ -269,6 +269,20 @@ void pair_slot_covers(int i, const std::vector<double>& x, const std::vector<dou
   }
 }
 
+// The weights of the sweep's sub-arcs (see the top of this file) for the usual n, looked up
+// instead of two divisions per sub-arc: the same expressions, evaluated once.
+struct SweepWeights {
+  static constexpr int size = 64;
+  double cover[size], own[size];  // 1/(n (n + 1)) (n >= 1 only), 1/(n + 1)
+  SweepWeights() {
+    for (int n = 0; n < size; ++n) {
+      cover[n] = 1.0 / (n * (n + 1.0));
+      own[n] = 1.0 / (n + 1.0);
+    }
+  }
+};
+const SweepWeights sweep_weights;
+
 // Sweep of particle circle k: per-slot gamma_jk and lambda_jk, Lambda_k, E_k and exposed arcs.
 void sweep_particle(int k, const std::vector<double>& x, const std::vector<double>& y,
                     const std::vector<double>& R, const Solids& solids, const NeighbourList& nbr,
@@ -301,7 +315,8 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   }
   const size_t n_cover = sw.iv.size();
   if (!solids.empty()) add_solid_intervals(solids, c, Rk, sw);
-  sw.run(Rk, [](int n) { return 1.0 / (n * (n + 1.0)); }, [](int n) { return 1.0 / (n + 1.0); }, true);
+  sw.run(Rk, [](int n) { return n < SweepWeights::size ? sweep_weights.cover[n] : 1.0 / (n * (n + 1.0)); },
+         [](int n) { return n < SweepWeights::size ? sweep_weights.own[n] : 1.0 / (n + 1.0); }, true);
   for (size_t q = 0; q < n_cover; ++q) {
     g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, method.md 3.2
     l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, method.md 3.5
