@@ -28,10 +28,15 @@ std::string where(int i, double x, double y) {
 
 void check_centres_in_fluid(const std::vector<double>& x, const std::vector<double>& y,
                             const Solids& solids) {
-  for (int b = 0; b < solids.count(); ++b)
-    for (size_t i = 0; i < x.size(); ++i)
-      if (!(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0))
-        throw GeometryError(where(static_cast<int>(i), x[i], y[i]) + " is inside solid " + std::to_string(b));
+  // The first solid with a centre inside, and on it the lowest index (as a serial scan).
+  const int n = static_cast<int>(x.size());
+  for (int b = 0; b < solids.count(); ++b) {
+    int first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
+    for (int i = 0; i < n; ++i)
+      if (!(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0)) first = std::min(first, i);
+    if (first < n) throw GeometryError(where(first, x[first], y[first]) + " is inside solid " + std::to_string(b));
+  }
   for (size_t i = 0; i < solids.discs.size(); ++i)
     for (const Wall& w : solids.walls) {
       const Disc& d = solids.discs[i];

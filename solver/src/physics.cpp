@@ -66,13 +66,19 @@ void Physics::stage_solids(const ParticleState& s, StageWork& w) const {
   }
 }
 
+// Reports the same (solid, particle) as a serial scan: the first solid with a crossing, and on it
+// the lowest particle index (an integer min over the threads).
 void Physics::check_centres(const ParticleState& s, const Solids& solids) const {
-  for (int b = 0; b < solids.count(); ++b)
-    for (int i = 0; i < s.size(); ++i) {
-      const Vec2 xi(s.x[i], s.y[i]);
-      const double d = fluid_distance(solids, b, xi);
-      if (!(d > 0.0)) throw SolidCrossingError(i, b, xi, d);
-    }
+  const int n = s.size();
+  for (int b = 0; b < solids.count(); ++b) {
+    int first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
+    for (int i = 0; i < n; ++i)
+      if (!(fluid_distance(solids, b, Vec2(s.x[i], s.y[i])) > 0.0)) first = std::min(first, i);
+    if (first == n) continue;
+    const Vec2 xi(s.x[first], s.y[first]);
+    throw SolidCrossingError(first, b, xi, fluid_distance(solids, b, xi));
+  }
 }
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
