@@ -6,27 +6,42 @@
 #include <stdexcept>
 #include <string>
 
+#include <omp.h>
+
 namespace fvpm {
 namespace {
 
 // Turns per-particle candidate lists into CSR with sorted rows and the reverse slot index.
+// One candidate scan: each thread emits the rows of its block of particles into its own buffer
+// and counts them, then (after the prefix sum) copies its rows into place and sorts them. A row
+// depends only on its particle, so the lists are the same for any thread count and blocking.
 template <class ForEachCandidate>
 void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   out.offset.assign(n + 1, 0);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    candidates(i, [&](int) { ++c; });
-    out.offset[i + 1] = c;
-  }
-  for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.index.resize(out.offset[n]);
-  out.rev.resize(out.offset[n]);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    int s = out.offset[i];
-    candidates(i, [&](int j) { out.index[s++] = j; });
-    std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
+  const int nthreads = n >= parallel_min_particles ? omp_get_max_threads() : 1;
+  std::vector<std::vector<std::int32_t>> rows_of_thread(nthreads);
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long long>(n) * t / nt);
+    const int hi = static_cast<int>(static_cast<long long>(n) * (t + 1) / nt);
+    std::vector<std::int32_t>& rows = rows_of_thread[t];
+    rows.reserve(out.index.size() * (hi - lo) / std::max(n, 1) + 64);  // the old list's size: a guess
+    for (int i = lo; i < hi; ++i) {
+      const std::size_t before = rows.size();
+      candidates(i, [&](int j) { rows.push_back(j); });
+      out.offset[i + 1] = static_cast<std::int32_t>(rows.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+      out.index.resize(out.offset[n]);
+      out.rev.resize(out.offset[n]);
+    }
+    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[lo]);
+    for (int i = lo; i < hi; ++i)
+      std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
   }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
