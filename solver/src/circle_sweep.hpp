@@ -3,6 +3,7 @@
 // Internal to the geometry; shared by the particle-circle sweep and the body-circle sweep.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct Interval {
   bool full = false;      // covers the whole circle
   bool excluded = false;  // a solid: sub-arcs under it are outside the fluid domain
   int tag = 0;            // caller's label (e.g. the solid code)
+  // Positions of the start and end events in the sorted event list: in, the caller's guess
+  // (those of the previous sweep of the same circle, none_rank if unknown); out, the actual ones.
+  static constexpr int none_rank = 255;
+  int rank_a = none_rank, rank_b = none_rank;
   // outputs: sum over the covered, non-excluded sub-arcs under this interval of weight(n) N, weight(n) L
   Vec2 dN{0, 0};
   double dL = 0;
@@ -52,24 +57,51 @@ class CircleSweep {
   // own_weight(n): factor for Lambda on every non-excluded sub-arc (n >= 0).
   template <class Weight, class OwnWeight>
   void run(double radius, Weight weight, OwnWeight own_weight, bool want_runs) {
-    events_.clear();
     runs.clear();
-    int n = 0, ne = 0;
-    for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
-      Interval& I = iv[k];
+    int n = 0, ne = 0, m = 0;
+    for (Interval& I : iv) {
       I.dN = Vec2(0, 0);
       I.dL = 0;
       if (I.full || I.a > I.b) (I.excluded ? ne : n) += 1;  // active at angle 0
-      if (I.full) continue;
-      events_.push_back({I.a, k, +1});
-      events_.push_back({I.b, k, -1});
+      if (!I.full) m += 2;
     }
-    // Starts before ends at equal angles: no zero-length exposed gaps where circles meet.
-    std::sort(events_.begin(), events_.end(), [](const Event& p, const Event& q) {
-      if (p.angle != q.angle) return p.angle < q.angle;
-      if (p.type != q.type) return p.type > q.type;
-      return p.k < q.k;
-    });
+    // Sorted by angle; starts before ends at equal angles (no zero-length exposed gaps where
+    // circles meet), then by interval index (Event::operator<). Particles move little between
+    // stages, so the guessed ranks usually are the sorted order already: the events are placed
+    // there and an insertion sort, linear on sorted input, checks and finishes the order. Without
+    // a consistent guess (new intervals, a changed neighbour list): std::sort. Either way the
+    // result is the one sorted order; the guess changes only the cost.
+    bool guessed = m <= Interval::none_rank;
+    if (guessed) {
+      // Every rank < m and m events: the guess is a permutation exactly when no slot keeps the
+      // filler, which the insertion sort checks as it goes.
+      events_.assign(m, Event::filler());
+      for (int k = 0; k < static_cast<int>(iv.size()) && guessed; ++k) {
+        const Interval& I = iv[k];
+        if (I.full) continue;
+        guessed = I.rank_a < m && I.rank_b < m;
+        if (!guessed) break;
+        events_[I.rank_a] = Event::start_of(I.a, k);
+        events_[I.rank_b] = Event::end_of(I.b, k);
+      }
+      for (int p = 0; p < m && guessed; ++p) {
+        const Event e = events_[p];
+        guessed = !e.is_filler();
+        int q = p;
+        for (; q > 0 && e < events_[q - 1]; --q) events_[q] = events_[q - 1];
+        events_[q] = e;
+      }
+    }
+    if (!guessed) {
+      events_.clear();
+      for (int k = 0; k < static_cast<int>(iv.size()); ++k) {
+        const Interval& I = iv[k];
+        if (I.full) continue;
+        events_.push_back(Event::start_of(I.a, k));
+        events_.push_back(Event::end_of(I.b, k));
+      }
+      std::sort(events_.begin(), events_.end());
+    }
     Vec2 PN(0, 0), u_prev(1, 0);
     double PL = 0, t_prev = 0;
     int owner_prev = -1;
@@ -77,7 +109,8 @@ class CircleSweep {
     Lambda = 0;
     bool open = false;
     ExposedRun cur{};
-    auto sub_arc = [&](const Vec2& u, double t, int owner_next) {
+    // Inlined: a call per event (prologue, spills of the captured sums) cost more than its body.
+    auto sub_arc = [&](const Vec2& u, double t, int owner_next) __attribute__((always_inline)) {
       const double dt = t - t_prev;
       if (!(dt > 0.0)) return;
       if (ne > 0) {
@@ -100,15 +133,20 @@ class CircleSweep {
         }
       }
     };
+    int rank = 0;
     for (const Event& e : events_) {
-      Interval& I = iv[e.k];
-      const Vec2& u = e.type > 0 ? I.ua : I.ub;
-      sub_arc(u, e.angle, e.k);
-      if (e.type > 0) { I.PNa = PN; I.PLa = PL; (I.excluded ? ne : n) += 1; }
-      else            { I.PNb = PN; I.PLb = PL; (I.excluded ? ne : n) -= 1; }
+      const int k = e.k();
+      const bool start = e.start();
+      Interval& I = iv[k];
+      (start ? I.rank_a : I.rank_b) = rank++;
+      const Vec2& u = start ? I.ua : I.ub;
+      const double angle = e.angle;
+      sub_arc(u, angle, k);
+      if (start) { I.PNa = PN; I.PLa = PL; (I.excluded ? ne : n) += 1; }
+      else       { I.PNb = PN; I.PLb = PL; (I.excluded ? ne : n) -= 1; }
       u_prev = u;
-      t_prev = e.angle;
-      owner_prev = e.k;
+      t_prev = angle;
+      owner_prev = k;
     }
     sub_arc(Vec2(1, 0), two_pi, -1);
     if (open) runs.push_back(cur);
@@ -129,10 +167,18 @@ class CircleSweep {
   }
 
  private:
+  // An interval end: its angle, then 0 for a start or 1 for an end, then the interval index in
+  // one integer, so that the order (angle, start first, index) takes at most two comparisons.
   struct Event {
     double angle;
-    int k;
-    int type;
+    std::uint32_t tie;
+    static Event start_of(double a, int k) { return {a, static_cast<std::uint32_t>(k)}; }
+    static Event end_of(double b, int k) { return {b, 0x80000000u | static_cast<std::uint32_t>(k)}; }
+    static Event filler() { return {0.0, 0xffffffffu}; }  // no interval has index 2^31 - 1
+    bool is_filler() const { return tie == 0xffffffffu; }
+    int k() const { return static_cast<int>(tie & 0x7fffffffu); }
+    bool start() const { return (tie >> 31) == 0; }
+    bool operator<(const Event& q) const { return angle < q.angle || (angle == q.angle && tie < q.tie); }
   };
   std::vector<Event> events_;
 };
@@ -155,10 +201,11 @@ inline double cover_cos(double d, double Rc, double r) {
 // e and cd without trigonometry; the end angles (for the arc lengths and the event order) from
 // theta and delta, which the caller may share between the two circles of a pair.
 // Returns false when round-off leaves no arc (an empty cut); a cut that closes up becomes full.
-inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta, double delta) {
-  const double sd = std::sqrt(std::max(0.0, 1.0 - cd * cd));
-  I.ua = Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd);  // rotate e by -delta
-  I.ub = Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);  // rotate e by +delta
+// set_cut_ends is the part after the end vectors ua, ub (sd = sin delta, sin_of_cos(cd)).
+inline bool set_cut_ends(Interval& I, const Vec2& ua, const Vec2& ub, double cd, double sd, double theta,
+                         double delta) {
+  I.ua = ua;
+  I.ub = ub;
   I.a = wrap_angle(theta - delta);
   I.b = wrap_angle(theta + delta);
   I.full = false;
@@ -167,6 +214,15 @@ inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta
     I.full = true;
   }
   return true;
+}
+
+inline double sin_of_cos(double cd) { return std::sqrt(std::max(0.0, 1.0 - cd * cd)); }
+
+inline bool set_cut_interval(Interval& I, const Vec2& e, double cd, double theta, double delta) {
+  const double sd = sin_of_cos(cd);
+  return set_cut_ends(I, Vec2(e.x() * cd + e.y() * sd, e.y() * cd - e.x() * sd),  // rotate e by -delta
+                      Vec2(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd),      // rotate e by +delta
+                      cd, sd, theta, delta);
 }
 
 // Interval of circle (c, Rc) covered by the disc (x, r), d = |x - c| with |Rc - r| < d < Rc + r.
