@@ -124,7 +124,9 @@ if (file_ok(dat('sweep.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set title 'Measured vs prescribed angle, L/Δx = 20, t* = 11.5, particle shifting' font ',11'
+    # The plot sits left of the key, so the title goes on the page centre, not over the plot.
+    set label 10 'Measured vs prescribed angle (L/Δx = 20, t* = 11.5, particle shifting)' \
+        at screen 0.5, screen 0.95 center font ',11'
     set xlabel 'prescribed θ_e [deg]'
     set ylabel 'measured θ [deg]'
     set xrange [0:180]
@@ -145,7 +147,7 @@ if (file_ok(dat('sweep.dat'))) {
          '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles', \
          (file_ok(dat('extreme.dat')) ? dat('extreme.dat') : dat('sweep.dat')) \
              using 1:(file_ok(dat('extreme.dat')) ? $2 : NaN) with points lt 4 pt 15 ps psz(1.5) \
-             title 'extreme wetting, circle fit (15°: gate ±5°; 165°: not gated)'
+             title "extreme wetting, circle fit\n(15°: gate ±5°; 165°: not gated)"
     load 'end_fig.gp'
   }
 }

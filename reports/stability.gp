@@ -117,7 +117,7 @@ cfl_ldx = int(STATS_max)
 impact_note = ''
 if (n_scans > 2) {
   stats dat('cfl_scan.dat') index 2 using 1 nooutput
-  impact_note = STATS_records <= 2 ? '; full tier: default and 1.2 × default only' : ''
+  impact_note = STATS_records <= 2 ? '\n{/=11 (full tier: the impact at the default and 1.2 × default only)}' : ''
 }
 # the impact's stable probes with another outcome than the default's (none without the impact);
 # a macro, so defined before the loop (gnuplot expands macros of a block when it reads the block)
@@ -127,7 +127,7 @@ do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
   if (n_scans > 2) {
-    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the float/sink decision%s)}", cfl_default, cfl_ldx, impact_note) font ',13'
+    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the float/sink decision)}%s", cfl_default, cfl_ldx, impact_note) font ',13'
     set ytics ('free drop' 0, 'drop on a wall' 1, 'cylinder impact' 2)
   } else {
     set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
@@ -138,7 +138,8 @@ do for [ext in FIG_FORMATS] {
   set xrange [0.8:2.7]
   set yrange [-0.5:n_scans - 0.3]
   unset mytics
-  set key inside top center horizontal maxrows 2 font ',10' samplen 3 width 2
+  # below the plot: inside, it hid the impact's 1.2 x probe
+  set key below center horizontal maxrows 2 font ',10' samplen 3 width 2
   set arrow 1 from 1, graph 0 to 1, graph 1 nohead ls REF
   set arrow 2 from GATE_CFL, graph 0 to GATE_CFL, graph 1 nohead ls GATE lw 2.5
   plot for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 1 && $7 != 0 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
