@@ -11,7 +11,7 @@ do for [ext in FIG_FORMATS] {
   set ylabel 'time per particle [ns]'
   set logscale xy
   set format x '10^{%L}'
-  set key below horizontal maxcols 2 font ',9' height 1
+  set key outside right top vertical font ',8' samplen 2
   plot for [f in 'Only WithNeighbours'] for [t=1:2] for [r in '1.0 1.5'] \
        dat('geometry.dat') using ((strcol(1) eq f && $4 == t && abs($3 - real(r)) < 1e-9) ? $2 : NaN):5 \
        with linespoints lw 2 pt (t == 1 ? 7 : 5) dt 1 + (f eq 'Only' ? 0 : 1) \
@@ -32,7 +32,7 @@ do for [ext in FIG_FORMATS] {
   set format x '10^{%L}'
   set format y '10^{%L}'
   set yrange [1e5:3e6]
-  set key below horizontal maxcols 2 font ',9' height 1
+  set key inside bottom right opaque box font ',9'
   plot for [t=1:2] for [v=0:1] dat('step.dat') using (($2 == t && $3 == v && $6 == 1.0) ? $1 : NaN):4 \
        with linespoints lw 2 pt (t == 1 ? 7 : 5) dt 1 + v \
        title sprintf('%d thread%s, %s', t, t > 1 ? 's' : '', v ? 'viscous (Oh = 0.0166)' : 'inviscid'), \
@@ -58,10 +58,10 @@ if (file_ok(f_thr)) {
     set logscale x
     set format x '10^{%L}'
     set yrange [0:*]
-    set key below horizontal maxcols 2 font ',9' height 1
-    plot for [v=0:1] for [r in '1.0 1.5'] f_thr using (($2 == v && abs($3 - real(r)) < 1e-9) ? $1 : NaN):4 \
-         with linespoints lw 2 lt (v + 1) pt (r eq '1.0' ? 7 : 5) dt 1 + (r eq '1.0' ? 0 : 1) \
-         title sprintf('%s, R/Δx = %s', v ? 'viscous (Oh = 0.0166)' : 'inviscid', r), \
+    set key inside bottom right opaque box font ',9'
+    plot for [c in '0:1.0 0:1.5 1:1.0'] f_thr using (($2 == int(c[1:1]) && abs($3 - real(c[3:])) < 1e-9) ? $1 : NaN):4 \
+         with linespoints lw 2 lt (int(c[1:1]) + 1) pt (c[3:] eq '1.0' ? 7 : 5) dt 1 + (c[3:] eq '1.0' ? 0 : 1) \
+         title sprintf('%s, R/Δx = %s', int(c[1:1]) ? 'viscous (Oh = 0.0166)' : 'inviscid', c[3:]), \
          (x >= 1e4 ? 1.15 * us_1e4 : NaN) with lines ls GATE title 'goal: within ±15% of N = 10^4 (inviscid)', \
          (x >= 1e4 ? 0.85 * us_1e4 : NaN) with lines ls GATE notitle
     load 'end_fig.gp'
@@ -78,10 +78,10 @@ if (file_ok(f_thr)) {
     set logscale x
     set format x '10^{%L}'
     set yrange [0.8:2.1]
-    set key below horizontal maxcols 2 font ',9' height 1
-    plot for [v=0:1] for [r in '1.0 1.5'] f_thr using (($2 == v && abs($3 - real(r)) < 1e-9) ? $1 : NaN):6 \
-         with linespoints lw 2 lt (v + 1) pt (r eq '1.0' ? 7 : 5) dt 1 + (r eq '1.0' ? 0 : 1) \
-         title sprintf('%s, R/Δx = %s', v ? 'viscous (Oh = 0.0166)' : 'inviscid', r), \
+    set key inside bottom right opaque box font ',9'
+    plot for [c in '0:1.0 0:1.5 1:1.0'] f_thr using (($2 == int(c[1:1]) && abs($3 - real(c[3:])) < 1e-9) ? $1 : NaN):6 \
+         with linespoints lw 2 lt (int(c[1:1]) + 1) pt (c[3:] eq '1.0' ? 7 : 5) dt 1 + (c[3:] eq '1.0' ? 0 : 1) \
+         title sprintf('%s, R/Δx = %s', int(c[1:1]) ? 'viscous (Oh = 0.0166)' : 'inviscid', c[3:]), \
          (x >= 1e4 ? 1.8 : NaN) with lines ls GATE title 'goal: 1.8 at N ≥ 10^4', \
          2 with lines ls REF title 'ideal: 2'
     load 'end_fig.gp'
@@ -95,7 +95,7 @@ if (file_ok(f_terms)) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set title "Cost of each optional physics term (N = 10^4, R/Δx = 1, 1 thread)\n{/=10 a term the scene does not enable is never called}"
+    set title "Cost of each optional physics term (N = 10^4, R/Δx = 1, 1 thread, medians of 5)\n{/=10 bare step: pressure fluxes, geometry, neighbours, RK2; a term the scene does not enable is never called}"
     set ylabel 'wall time per particle-step [µs]'
     set style data histograms
     set style fill solid 0.85 border rgb '#333333'
@@ -105,7 +105,7 @@ if (file_ok(f_terms)) {
     set xtics scale 0
     set yrange [0:*]
     unset key
-    plot f_terms using 3:xtic(strcol(1) eq 'bare' ? 'pressure only' : strcol(1) eq 'all' ? 'all four' : '+ '.strcol(1)) lt 1, \
+    plot f_terms using 3:xtic(strcol(1) eq 'bare' ? 'bare step' : strcol(1) eq 'all' ? 'all three' : '+ '.strcol(1)) lt 1, \
          '' using 0:($3 * 1.04):(sprintf('%.2f', $3)) with labels center font ',10' notitle
     load 'end_fig.gp'
   }
