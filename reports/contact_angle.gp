@@ -147,7 +147,7 @@ if (file_ok(dat('sweep.dat'))) {
          '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles', \
          (file_ok(dat('extreme.dat')) ? dat('extreme.dat') : dat('sweep.dat')) \
              using 1:(file_ok(dat('extreme.dat')) ? $2 : NaN) with points lt 4 pt 15 ps psz(1.5) \
-             title "15°, 165° (15°: gate ±5°)"
+             title "15°, 165° (gate ±5°; 165° at L/dx 40)"
     load 'end_fig.gp'
   }
 }

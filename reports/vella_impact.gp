@@ -75,7 +75,7 @@ fig = 'snapshots'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set multiplot layout 2,3 title "Snapshots at W = 0.36 (top: F = 2, floats; bottom: F = 10, sinks); red: free-surface particles" font ',11'
+  set multiplot layout 2,3 title "Snapshots at W = 0.36 (top: F = 2, floats; bottom: F = 10, sinks); red: free-surface particles\nthe run models x > 0 (symmetry line x = 0); x < 0 is its mirror image, open symbols" font ',11'
   set datafile separator ','
   set size ratio -1
   set xrange [-1.0:1.0]
@@ -94,7 +94,9 @@ do for [ext in FIG_FORMATS] {
       set title sprintf('t = %.2f', snap_t(f)) font ',10'
       set object 1 circle at body_x(f), body_y(f) size body_r(f) fc rgb BODY_C fs solid 0.8 noborder front
       plot f every ::1 using 1:($10 == 0 ? $2 : 1/0) with points pt 7 ps psz(0.25) lc rgb INNER_C, \
-           f every ::1 using 1:($10 > 0 ? $2 : 1/0) with points pt 7 ps psz(0.35) lc rgb FS_RED
+           f every ::1 using 1:($10 > 0 ? $2 : 1/0) with points pt 7 ps psz(0.35) lc rgb FS_RED, \
+           f every ::1 using (-$1):($10 == 0 ? $2 : 1/0) with points pt 6 ps psz(0.25) lc rgb INNER_C, \
+           f every ::1 using (-$1):($10 > 0 ? $2 : 1/0) with points pt 6 ps psz(0.35) lc rgb FS_RED
       unset object 1
     }
   }

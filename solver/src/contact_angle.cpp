@@ -101,7 +101,9 @@ ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vect
     hi = std::max(hi, t);
     ++out.contact_points;
   };
+  const int n_real = static_cast<int>(x.size());  // the geometry may also hold mirror ghosts (mirror.hpp)
   for (const ExposedArc& a : g.arcs) {
+    if (a.i >= n_real) continue;
     const Vec2 c(x[a.i], y[a.i]);
     if (a.start.is_particle()) take(a.point_a);
     if (a.end.is_particle()) take(a.point_b);
@@ -116,7 +118,7 @@ ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vect
     h = std::max(h, top);
   }
   double area = 0;
-  for (double v : V) area += v;
+  for (int i = 0; i < n_real; ++i) area += V[i];
   const CircleFit fit = fit_circle(pts);
   out.fit_points = fit.points;
   if (!fit.ok || out.contact_points < 2) return out;
@@ -135,7 +137,7 @@ ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vect
   double sum = 0;
   int nc = 0;
   for (const ContactPoint& cp : contacts)
-    if (cp.solid == wall) {
+    if (cp.solid == wall && cp.i < n_real) {
       sum += std::acos(std::clamp(cp.cos_theta_d, -1.0, 1.0)) * deg;
       ++nc;
     }

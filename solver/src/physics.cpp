@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fvpm/mirror.hpp"
 #include "fvpm/shifting.hpp"
 #include "fvpm/surface_tension.hpp"
 #include "fvpm/timestep.hpp"
@@ -39,10 +40,16 @@ const char* to_string(DtLimiter l) {
 }
 
 SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, double distance_)
-    : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached solid {} (signed distance {:.3g} m): "
+    : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached {} (signed distance {:.3g} m): "
                                      "a particle centre may not cross a wall",
-                                     particle_, x_.x(), x_.y(), solid_, distance_)),
+                                     particle_, x_.x(), x_.y(),
+                                     solid_ == symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid_),
+                                     distance_)),
       particle(particle_), solid(solid_), x(x_), distance(distance_) {}
+
+std::string SolidCrossingError::what_was_reached() const {
+  return solid == symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid);
+}
 
 // Gravity always runs about a hydrostatic state; without a datum from the caller it is at 0.
 Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
@@ -82,22 +89,63 @@ void Physics::check_centres(const ParticleState& s, const Solids& solids) const 
   }
 }
 
-void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
+namespace {
+
+// The largest support radius (max is exact and order-free: the same for any thread count).
+double max_radius(const ParticleState& s) {
   const int n = s.size();
-  // max and && are exact and order-free: the same outcome for any thread count.
   double rmax = 0;
 #pragma omp parallel for schedule(static) reduction(max : rmax) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) rmax = std::max(rmax, s.R[i]);
-  const double skin = cfg_.skin_over_R * rmax;
-  bool valid = static_cast<int>(w.x_built.size()) == n && w.nbr.size() == n;
-  if (valid) {
-    const double limit2 = 0.25 * skin * skin;
+  return rmax;
+}
+
+// Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
+// last neighbour-list build (&& is exact and order-free).
+bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, const std::vector<double>& yb, int n,
+                      double skin) {
+  bool valid = true;
+  const double limit2 = 0.25 * skin * skin;
 #pragma omp parallel for schedule(static) reduction(&& : valid) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i) {
-      const double dx = s.x[i] - w.x_built[i], dy = s.y[i] - w.y_built[i];
-      valid = valid && dx * dx + dy * dy <= limit2;
-    }
+  for (int i = 0; i < n; ++i) {
+    const double dx = s.x[i] - xb[i], dy = s.y[i] - yb[i];
+    valid = valid && dx * dx + dy * dy <= limit2;
   }
+  return valid;
+}
+
+}  // namespace
+
+// The real particles plus their mirror ghosts (mirror.hpp). The ghost sources are chosen anew
+// only when the neighbour list has to be rebuilt anyway (a real particle moved more than half the
+// skin), so the ghost count and order stay fixed between builds and the list stays valid. A
+// source within band = 2 R_max + skin of the line covers every pair that can form before then.
+const ParticleState& Physics::with_ghosts(const ParticleState& s, StageWork& w) const {
+  const int n = s.size();
+  const double x0 = cfg_.mirror.x;
+  int first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i)
+    if (!(s.x[i] > x0)) first = std::min(first, i);
+  if (first < n)
+    throw SolidCrossingError(first, SolidCrossingError::symmetry_line, Vec2(s.x[first], s.y[first]), s.x[first] - x0);
+  const double rmax = max_radius(s), skin = cfg_.skin_over_R * rmax;
+  const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghost_src.size() &&
+                     within_half_skin(s, w.x_built, w.y_built, n, skin);
+  if (!valid) {
+    select_ghost_sources(s, x0, 2.0 * rmax + skin, w.ghost_src);
+    w.x_built.clear();  // forces the rebuild in update_neighbours
+  }
+  w.n_real = n;
+  extend_with_ghosts(s, x0, w.ghost_src, w.ext);
+  return w.ext;
+}
+
+void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
+  const int n = s.size();
+  const double skin = cfg_.skin_over_R * max_radius(s);
+  const bool valid = static_cast<int>(w.x_built.size()) == n && w.nbr.size() == n &&
+                     within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (valid) return;
   build_neighbours(s.x, s.y, s.R, w.nbr, skin);
   w.x_built = s.x;
@@ -105,20 +153,26 @@ void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
   ++w.neighbour_builds;
 }
 
-void Physics::prepare(const ParticleState& s, StageWork& w, PhaseTimers& t) const {
+void Physics::prepare(const ParticleState& real, StageWork& w, PhaseTimers& t) const {
   double t0 = now();
+  const ParticleState& s = cfg_.mirror.enabled ? with_ghosts(real, w) : real;
+  w.n_real = real.size();
   update_neighbours(s, w);
   double t1 = now();
   stage_solids(s, w);
   if (!w.solids.empty()) check_centres(s, w.solids);
   compute_geometry(s.x, s.y, s.R, w.solids, w.nbr, w.geo);
+  if (cfg_.mirror.enabled) copy_to_ghosts(w.geo.V, w.n_real, w.ghost_src);
   w.prim.compute(s, w.geo, cfg_.eos);
   double t2 = now();
   t.neighbours += t1 - t0;
   t.geometry += t2 - t1;
 }
 
-void Physics::rates(const ParticleState& s, StageWork& w, Rates& r, PhaseTimers& t) const {
+// With a symmetry line the rates are those of the extended cloud that prepare() built; the
+// ghosts' entries are computed (they complete their real neighbours' sums) and then not used.
+void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTimers& t) const {
+  const ParticleState& s = cfg_.mirror.enabled ? w.ext : real;
   const int n = s.size();
   r.resize(n, static_cast<int>(s.body.size()));
   double t0 = now();
@@ -160,7 +214,13 @@ void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
   w.xdot = P.u;
   w.ydot = P.v;
   if (cfg_.shifting()) add_shifting_velocity({s.x, s.y, s.R, w.nbr, G, w.solids}, cfg_.shift_speed, w.xdot, w.ydot);
-  if (w.solids.empty()) return;
+  if (w.solids.empty()) {
+    if (cfg_.mirror.enabled) {
+      copy_to_ghosts(w.xdot, w.n_real, w.ghost_src, -1.0);
+      copy_to_ghosts(w.ydot, w.n_real, w.ghost_src);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 ui(w.xdot[i], w.ydot[i]);
@@ -174,6 +234,10 @@ void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
     }
     w.xdot[i] = x_dot.x();
     w.ydot[i] = x_dot.y();
+  }
+  if (cfg_.mirror.enabled) {
+    copy_to_ghosts(w.xdot, w.n_real, w.ghost_src, -1.0);
+    copy_to_ghosts(w.ydot, w.n_real, w.ghost_src);
   }
 }
 
@@ -266,16 +330,30 @@ void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const 
     // No-slip ghost point (method.md 6): the wall foot point with the wall velocity, placed no
     // closer than the wall-distance floor of the shear stress (method.md 4.1), so a centre that
     // comes very near a wall cannot make the gradient (and the explicit viscous step) blow up.
+    // A free-slip wall's ghost is the particle's mirror image (velocity reflected): zero normal
+    // derivative of the tangential velocity.
     if (!w.solids.empty())
       for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f) {
         const SolidFace& face = w.geo.solid_faces[f];
         const Vec2 ub = solid_velocity(w.solids, face.solid);
-        const Vec2 xi(s.x[i], s.y[i]);
+        const Vec2 xi(s.x[i], s.y[i]), ui(P.u[i], P.v[i]);
+        if (solid_slips(w.solids, face.solid)) {
+          const Vec2 N = solid_normal_at(w.solids, face.solid, face.foot);
+          lsq.add(2.0 * (face.foot - xi), -2.0 * (ui - ub).dot(N) * N);
+          continue;
+        }
         const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
         const Vec2 r = face.distance >= floor ? Vec2(face.foot - xi) : Vec2((face.foot - xi) * (floor / face.distance));
-        lsq.add(r, Vec2(ub.x() - P.u[i], ub.y() - P.v[i]));
+        lsq.add(r, ub - ui);
       }
     w.grad[i] = lsq.solve();
+  }
+  // A ghost's gradient is its source's, mirrored: x -> -x and u -> -u flip du/dy and dv/dx.
+  for (std::size_t k = 0; cfg_.mirror.enabled && k < w.ghost_src.size(); ++k) {
+    Mat2 G = w.grad[w.ghost_src[k]];
+    G(0, 1) = -G(0, 1);
+    G(1, 0) = -G(1, 0);
+    w.grad[w.n_real + k] = G;
   }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
@@ -316,7 +394,7 @@ void Physics::add_walls(const ParticleState& s, StageWork& w, const std::vector<
       if (!(A > min_face_over_R * s.R[i])) continue;
       const Vec2 ub = solid_velocity(w.solids, face.solid);
       Vec2 fq = wall_pressure_force(Li, face.beta, ub, cfg_.ausm);
-      if (cfg_.viscous()) {
+      if (cfg_.viscous() && !solid_slips(w.solids, face.solid)) {
         const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
         fq += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, cfg_.mu);
       }
@@ -362,16 +440,17 @@ void Physics::body_rates(StageWork& w, Rates& r) const {
   const int nw = static_cast<int>(w.solids.walls.size());
   const int nd = static_cast<int>(w.solids.discs.size());
   w.body_force.assign(nd, Vec2(0, 0));
+  // Real particles only: with a symmetry line this is the force on the modelled half of the body.
   for (std::size_t q = 0; q < w.geo.solid_faces.size(); ++q) {
     const SolidFace& face = w.geo.solid_faces[q];
-    if (face.solid < nw) continue;
+    if (face.solid < nw || face.i >= w.n_real) continue;
     Vec2 F = -w.face_force[q];
     if (cfg_.gravity()) F += cfg_.hydro.pressure(face.foot) * face.beta;
     w.body_force[face.solid - nw] += F;
   }
   if (cfg_.cohesion())
     for (const ContactPoint& c : w.st.contacts)
-      if (c.solid >= nw) w.body_force[c.solid - nw] += c.F_c - c.F;
+      if (c.solid >= nw && c.i < w.n_real) w.body_force[c.solid - nw] += c.F_c - c.F;
   for (int k = 0; k < nd; ++k) {
     const Disc& d = w.solids.discs[k];
     r.body[4 * k] = d.velocity.x();

@@ -92,6 +92,8 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"body.motion", FVPM_FIELD(Scene, body.motion), one_of({"vertical", "free"}), "", "dynamic body: vertical | free translation"},
       {"body.theta_e", FVPM_FIELD(Scene, body.theta_e), open(0, 180), "deg", "equilibrium contact angle on the body"},
       {"body.sink_depth", FVPM_FIELD(Scene, body.sink_depth), ge(0), "m", "float/sink classifier: depth of the body top below the datum that counts as sunk; 0 = off"},
+      {"symmetry.enabled", FVPM_FIELD(Scene, symmetry.enabled), any(), "", "model only the side x > symmetry.x of a mirror-symmetric scene (ghost particles mirror it)"},
+      {"symmetry.x", FVPM_FIELD(Scene, symmetry.x), any(), "m", "the mirror line x = symmetry.x"},
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
       {"gravity.g_y", FVPM_FIELD(Scene, gravity.g_y), any(), "m/s^2", "gravity, y"},
       {"output.history_every", FVPM_FIELD(Scene, output.history_every), ge(1), "steps", "history.csv row every N steps"},
@@ -111,6 +113,7 @@ const std::vector<Binding<Scene::WallSpec>>& wall_bindings() {
       {"normal_x", FVPM_FIELD(W, normal_x), any(), "", "normal into the fluid, x (normalised on use)"},
       {"normal_y", FVPM_FIELD(W, normal_y), any(), "", "normal into the fluid, y (normalised on use)"},
       {"theta_e", FVPM_FIELD(W, theta_e), open(0, 180), "deg", "equilibrium contact angle through the liquid"},
+      {"kind", FVPM_FIELD(W, kind), one_of({"no_slip", "free_slip"}), "", "no_slip | free_slip (no shear stress)"},
   };
   return table;
 }
@@ -475,7 +478,7 @@ std::uint64_t Scene::scene_hash() const { return fnv1a64(to_toml()); }
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && transport == o.transport && ausm == o.ausm &&
-         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && walls == o.walls && output == o.output;
+         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && symmetry == o.symmetry && walls == o.walls && output == o.output;
 }
 
 void apply_override(Scene& s, const std::string& key_eq_value) {
@@ -556,6 +559,27 @@ void validate_scene(const Scene& scene) {
                          shortest(s.body.radius), wall_section, k, shortest(d)),
              "");
     }
+  // A symmetry line mirrors the whole scene: the body sits on it and moves along it, every wall
+  // is its own mirror image near the line (horizontal) or stands on the modelled side (vertical).
+  if (s.symmetry.enabled) {
+    if (s.body.radius > 0 && s.body.centre_x != s.symmetry.x)
+      fail(source, "body.centre_x", shortest(s.body.centre_x),
+           fmt::format("must equal symmetry.x = {} (the body is centred on the mirror line)", shortest(s.symmetry.x)), "m");
+    if (s.body.radius > 0 && (s.body.motion != "vertical" || s.body.velocity_x != 0.0))
+      fail(source, "body.motion", "\"" + s.body.motion + "\"",
+           "must be \"vertical\" with body.velocity_x = 0 on a symmetry line", "");
+    if (s.gravity.g_x != 0.0)
+      fail(source, "gravity.g_x", shortest(s.gravity.g_x), "must be 0 with a symmetry line (along it only)", "m/s^2");
+    for (std::size_t k = 0; k < s.walls.size(); ++k) {
+      const auto& w = s.walls[k];
+      const bool horizontal = w.normal_x == 0.0;
+      const bool vertical_on_side = w.normal_y == 0.0 && w.point_x > s.symmetry.x && w.normal_x < 0.0;
+      if (!horizontal && !vertical_on_side)
+        fail(source, fmt::format("{}.{}.normal_x", wall_section, k), shortest(w.normal_x),
+             "with a symmetry line a wall must be horizontal (normal_x = 0) or vertical on the modelled side "
+             "(point_x > symmetry.x, normal_x < 0, normal_y = 0)", "");
+    }
+  }
   // A drop on a wall needs that wall.
   if (s.drop.on_wall >= static_cast<int>(s.walls.size()))
     fail(source, "drop.on_wall", std::to_string(s.drop.on_wall),

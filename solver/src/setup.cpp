@@ -90,11 +90,9 @@ ParticleState make_drop_lattice(const Scene& scene) {
   return s;
 }
 
-void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0) {
-  NeighbourList nbr;
+void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLine& line) {
   Geometry geo;
-  build_neighbours(s.x, s.y, s.R, nbr);
-  compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
+  compute_geometry_with_ghosts(s, solids, line, geo);
   for (int i = 0; i < s.size(); ++i) {
     s.m[i] = rho0 * geo.V[i];
     s.V_evolved[i] = geo.V[i];
@@ -141,12 +139,14 @@ void check_initial_state(const Scene& scene, const ParticleState& s, const Solid
 
 }  // namespace
 
+SymmetryLine symmetry_line(const Scene& scene) { return {scene.symmetry.enabled, scene.symmetry.x}; }
+
 ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
   ParticleState s;
   if (scene.initial.from.empty()) {
     s = make_drop_lattice(scene);
     check_initial_state(scene, s, solids);  // before initialise_at_rest sweeps the geometry
-    initialise_at_rest(s, solids, scene.fluid.rho0);
+    initialise_at_rest(s, solids, scene.fluid.rho0, symmetry_line(scene));
   } else {
     CsvColumns c = load_csv_columns(scene.initial.from, {"x", "y", "u", "v", "m", "R"});
     const int n = static_cast<int>(c[0].size());
@@ -170,11 +170,9 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
     apply_ellipse_map(s, scene.initial.e, mx / M, my / M);
   }
   check_initial_state(scene, s, solids);  // a cloud file, or a lattice the ellipse map moved
-  NeighbourList nbr;  // the evolved-volume diagnostic starts from the geometric volume
-  Geometry geo;
-  build_neighbours(s.x, s.y, s.R, nbr);
-  compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
-  s.V_evolved = geo.V;
+  Geometry geo;  // the evolved-volume diagnostic starts from the geometric volume
+  compute_geometry_with_ghosts(s, solids, symmetry_line(scene), geo);
+  s.V_evolved.assign(geo.V.begin(), geo.V.begin() + s.size());
   return s;
 }
 

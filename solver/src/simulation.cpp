@@ -35,6 +35,7 @@ Solids scene_solids(const Scene& scene) {
     wall.point = Vec2(w.point_x, w.point_y);
     wall.normal = Vec2(w.normal_x, w.normal_y).normalized();
     wall.theta_e = w.theta_e;
+    wall.kind = w.kind == "free_slip" ? WallKind::free_slip : WallKind::no_slip;
     s.walls.push_back(wall);
   }
   if (scene.body.radius > 0) {
@@ -43,7 +44,9 @@ Solids scene_solids(const Scene& scene) {
     d.radius = scene.body.radius;
     d.theta_e = scene.body.theta_e;
     d.velocity = Vec2(scene.body.velocity_x, scene.body.velocity_y);
-    d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius;
+    // On a symmetry line only the half on the modelled side is modelled, and it feels only the
+    // real particles' forces (Physics::body_rates): its mass is the half's.
+    d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius * (scene.symmetry.enabled ? 0.5 : 1.0);
     d.vertical_only = scene.body.motion == "vertical";
     s.discs.push_back(d);
   }
@@ -85,10 +88,13 @@ void check_state(const ParticleState& s, const StageWork& w, long step, double t
 }
 
 std::string snapshot_vtp(const ParticleState& s, const StageWork& w) {
-  std::vector<double> fs(w.geo.free_surface.begin(), w.geo.free_surface.end());
-  return vtp_points(s.x, s.y,
-                    {{"pressure", &w.prim.p}, {"density", &w.prim.rho}, {"volume", &w.geo.V}, {"free_surface", &fs}},
-                    {{"velocity", {&w.prim.u, &w.prim.v}}}, VtkEncoding::base64);
+  // The real particles only (with a symmetry line the stage arrays also hold the ghosts).
+  const auto n = static_cast<std::ptrdiff_t>(s.size());
+  auto real = [n](const auto& v) { return std::vector<double>(v.begin(), v.begin() + n); };
+  const std::vector<double> fs = real(w.geo.free_surface), p = real(w.prim.p), rho = real(w.prim.rho),
+                            V = real(w.geo.V), u = real(w.prim.u), v = real(w.prim.v);
+  return vtp_points(s.x, s.y, {{"pressure", &p}, {"density", &rho}, {"volume", &V}, {"free_surface", &fs}},
+                    {{"velocity", {&u, &v}}}, VtkEncoding::base64);
 }
 
 // Contact-angle columns, written when the drop rests on a wall (drop.on_wall >= 0).
@@ -190,11 +196,12 @@ RunState start_state(const Scene& scene, const Solids& solids, const RunOptions&
   rs.s = make_initial_state(scene, solids);
   rs.s.body = initial_body_state(solids);
   if (cfg.gravity()) {
-    NeighbourList nbr;
     Geometry geo;
-    build_neighbours(rs.s.x, rs.s.y, rs.s.R, nbr);
-    compute_geometry(rs.s.x, rs.s.y, rs.s.R, solids, nbr, geo);
-    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, rs.s.x, rs.s.y, rs.s.R, geo.arcs));
+    compute_geometry_with_ghosts(rs.s, solids, cfg.mirror, geo);
+    std::vector<ExposedArc> real_arcs;  // a ghost's arc mirrors a real one: the datum is the real surface's
+    for (const ExposedArc& a : geo.arcs)
+      if (a.i < rs.s.size()) real_arcs.push_back(a);
+    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, rs.s.x, rs.s.y, rs.s.R, real_arcs));
     if (scene.initial.from.empty()) apply_hydrostatic_density(rs.s, geo, cfg.hydro);  // a lattice starts at rest
   }
   if (!opt.restart.empty()) return read_checkpoint(opt.restart, scene.scene_hash());
@@ -274,6 +281,7 @@ PhysicsConfig physics_config(const Scene& scene) {
   c.wall_delta_min = 0.25 * lattice_spacing(scene);  // method.md 4.1
   c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
   c.shift_speed = scene.transport.shift_speed;
+  c.mirror = symmetry_line(scene);
   if (c.shifting()) c.wall_floor = 0.25 * lattice_spacing(scene);  // walls.hpp wall_approach_correction
   return c;
 }
@@ -316,7 +324,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   double& t = rs.t;
   long& step = rs.step;
   auto body_sample = [&](double t_now) {
-    return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]), solid_contacts(w.geo, body_solid)};
+    return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]), solid_contacts(w.geo, body_solid, s.size())};
   };
   const double wall_before = rs.wall_seconds;  // earlier sessions of a restarted run
 
@@ -365,9 +373,9 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       // A centre reaching a wall stops the run with the same one-line diagnosis as an instability.
       auto crossed = [&](const SolidCrossingError& e) {
         return InstabilityError(fmt::format(
-            "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached solid {} "
+            "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached {} "
             "(signed distance {:.3g} m), particles may not cross walls",
-            step, t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
+            step, t, e.particle, e.x.x(), e.x.y(), e.what_was_reached(), e.distance));
       };
       // Checkpoints are taken here, before stage 1, where the state is exactly the RunState.
       const bool finished = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
@@ -406,7 +414,7 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
           h.body_centre = Vec2(s.body[0], s.body[1]);
           h.body_velocity = Vec2(s.body[2], s.body[3]);
           h.body_force = w.body_force.empty() ? Vec2(0, 0) : w.body_force[0];
-          h.body_contacts = solid_contacts(w.geo, body_solid);
+          h.body_contacts = solid_contacts(w.geo, body_solid, s.size());
         }
         rs.history.push_back(h);
         progress.update(step, t, dt, lim, h.KE_star, h.d.max_speed, h.wall, (step - res.first_step) * s.size());

@@ -50,6 +50,10 @@ Vec2 solid_velocity(const Solids& solids, int b) {
   return b < nw ? solids.walls[b].velocity : solids.discs[b - nw].velocity;
 }
 
+bool solid_slips(const Solids& solids, int b) {
+  return b < static_cast<int>(solids.walls.size()) && solids.walls[b].slip();
+}
+
 double solid_theta_e(const Solids& solids, int b) {
   const int nw = static_cast<int>(solids.walls.size());
   return b < nw ? solids.walls[b].theta_e : solids.discs[b - nw].theta_e;

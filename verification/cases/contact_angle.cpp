@@ -49,6 +49,7 @@ struct AngleRun {
 constexpr double sweep_shift = 1.0;
 constexpr double sweep_t_star = 11.5;  // 30 deg takes longest: 29.6 deg at t* = 10.8 (measured)
 constexpr int sweep_L_over_dx = 20;
+constexpr int extreme_obtuse_L_over_dx = 40;  // the 165 deg run (issue 8)
 
 std::string tag(int L_over_dx, double theta_e) { return fmt::format("Ldx{}_theta{}", L_over_dx, theta_e); }
 
@@ -168,11 +169,12 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   if (!quick)
     for (double th : {80.0, 110.0}) settle.push_back({th, settle_L_over_dx, settle_t, {}, 1, {}});
   // Extreme wetting (issue 8; reference/README.md stability, "Extreme wetting"), with the sweep's
-  // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.6 deg high at t* = 20.
+  // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.8 deg high at t* = 20. At
+  // 165 deg the base is a quarter of the drop radius; it needs L/dx = 40 (8 and 5 deg low at 20, 30).
   std::vector<AngleRun> extreme;
   if (!quick) {
+    extreme.push_back({165.0, extreme_obtuse_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
     extreme.push_back({15.0, sweep_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
-    extreme.push_back({165.0, sweep_L_over_dx, sweep_t_star, {}, 1, {}, sweep_shift});
   }
   std::vector<AngleRun*> small;  // longest first, so the two workers finish together
   for (auto& a : extreme) small.push_back(&a);
@@ -232,7 +234,10 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   const std::string shift_note = fmt::format("L/dx = {}, Oh = {}, particle shifting U_s = {} sqrt(sigma / (rho L))",
                                              sweep_L_over_dx, Oh, sweep_shift);
   if (!sw.empty()) write_table(ctx.data_dir() / "sweep.dat", angle_cols, sw, {shift_note});
-  if (!ex.empty()) write_table(ctx.data_dir() / "extreme.dat", angle_cols, ex, {"extreme wetting (issue 8); " + shift_note});
+  if (!ex.empty())
+    write_table(ctx.data_dir() / "extreme.dat", angle_cols, ex,
+                {fmt::format("extreme wetting (issue 8); as the sweep, but 165 deg at L/dx = {}; {}",
+                             extreme_obtuse_L_over_dx, shift_note)});
   if (!sweep_hist.empty()) write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
 
   // ---- gates ----
@@ -240,9 +245,7 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
   for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
   for (const AngleRun& a : sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
-  // 165 deg is run and plotted but not gated: it settles 5-7 deg low (reference/README.md).
-  for (const AngleRun& a : extreme)
-    if (a.theta_e < 90) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
+  for (const AngleRun& a : extreme) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;
   for (const AngleRun* a : mains) add_checks(main_checks, *a);
   for (const AngleRun& a : sweep) add_checks(sweep_checks, a);

@@ -14,6 +14,15 @@ Scene impact_scene(const Impact& c) {
   s.drop.height = c.depth;
   s.walls.at(1).point_x = -0.5 * c.width;
   s.walls.at(2).point_x = 0.5 * c.width;
+  if (c.free_slip_side_walls) s.walls.at(1).kind = s.walls.at(2).kind = "free_slip";
+  if (c.symmetry) {  // the half x > 0: the lattice from x = 0, a mirror line through the axis
+    s.drop.L = 0.5 * c.width;
+    s.drop.centre_x = 0.25 * c.width;
+    s.drop.L_over_dx = static_cast<int>(std::lround(s.drop.L / dx));
+    s.walls.erase(s.walls.begin() + 1);  // the left wall
+    s.symmetry.enabled = true;
+    s.symmetry.x = 0.0;
+  }
   s.body.radius = r;
   s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
   s.body.velocity_y = -c.F;

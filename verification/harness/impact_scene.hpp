@@ -22,6 +22,13 @@ struct Impact {
   // of falling (prescribed motion, no classifier, mu = impact_push_mu, c0 = 12): the quasi-static
   // force-depth curve whose maximum is the largest weight that can float (method.md 10.5).
   double push_speed = 0;
+  // Model the half x > 0 only: a symmetry line through the cylinder's axis (scene [symmetry],
+  // mirror ghost particles) and the half body. The whole bath's numbers to round-off (unit test
+  // test_mirror.cpp) at half the particles.
+  bool symmetry = true;
+  // The side walls free-slip: they only bound the bath, and a no-slip boundary layer on them is
+  // not part of the problem.
+  bool free_slip_side_walls = true;
 };
 
 // Viscosity of the push runs: damps the meniscus ringing that the start of the push excites

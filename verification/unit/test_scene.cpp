@@ -213,6 +213,14 @@ TEST_CASE("scene: cross-field checks", "[scene]") {
   CHECK(one_line(e2));
   CHECK(e2.find("key 'kernel.R_over_dx' = 1: must be >= 1.13") != std::string::npos);
   CHECK(error_of("[kernel]\nR_over_dx = 1.2\n[drop]\njitter = 0.3\n").empty());
+  // A symmetry line: the body on it, walls their own mirror images or on the modelled side.
+  const auto e3 = error_of("[symmetry]\nenabled = true\n[body]\nradius = 0.1\ncentre_x = 0.5\ncentre_y = 2\n");
+  CHECK(e3.find("key 'body.centre_x' = 0.5: must equal symmetry.x = 0") != std::string::npos);
+  const auto e4 = error_of("[symmetry]\nenabled = true\n[[wall]]\npoint_x = -1\nnormal_x = 1\nnormal_y = 0\n");
+  CHECK(e4.find("key 'wall.0.normal_x' = 1: with a symmetry line a wall must be horizontal") != std::string::npos);
+  CHECK(error_of("[symmetry]\nenabled = true\n[[wall]]\npoint_x = 1\nnormal_x = -1\nnormal_y = 0\n").empty());
+  CHECK(error_of("[[wall]]\nkind = \"sticky\"\n").find("key 'wall.0.kind' = \"sticky\": must be one of no_slip, free_slip") !=
+        std::string::npos);
 }
 
 TEST_CASE("scene: TOML syntax errors are one line with the position", "[scene]") {

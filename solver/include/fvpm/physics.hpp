@@ -15,6 +15,7 @@
 #include "fvpm/flux.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/hydrostatic.hpp"
+#include "fvpm/mirror.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/solids.hpp"
 #include "fvpm/surface_tension.hpp"
@@ -43,6 +44,9 @@ struct PhysicsConfig {
   double skin_over_R = 0.2;
   // Speed scale of particle shifting (shifting.hpp) [m/s]; 0 = Lagrangian transport, not computed.
   double shift_speed = 0.0;
+  // Symmetry line x = mirror_x (mirror.hpp): every stage runs on the particles plus the mirror
+  // images of those near the line; only the real particles' rates are used.
+  SymmetryLine mirror;
   bool viscous() const { return mu > 0.0; }
   bool cohesion() const { return sigma > 0.0; }
   bool gravity() const { return g.x() != 0.0 || g.y() != 0.0; }
@@ -57,6 +61,12 @@ struct PhaseTimers {
 // Everything a stage computes, kept between stages so a step allocates nothing once warm.
 struct StageWork {
   Solids solids;  // the solids at this stage: discs moved to the state's body positions
+  // With a symmetry line: the real particles followed by their mirror ghosts (mirror.hpp), the
+  // ghosts' sources (fixed between neighbour-list builds), and the number of real particles. Every
+  // per-particle array below then has the extended size; index i < n_real is real particle i.
+  ParticleState ext;
+  std::vector<int> ghost_src;
+  int n_real = 0;
   NeighbourList nbr;
   std::vector<double> x_built, y_built;  // positions at the last neighbour-list build
   long neighbour_builds = 0;
@@ -113,6 +123,7 @@ class Physics {
   void stage_solids(const ParticleState& s, StageWork& w) const;
   void check_centres(const ParticleState& s, const Solids& solids) const;
   void update_neighbours(const ParticleState& s, StageWork& w) const;
+  const ParticleState& with_ghosts(const ParticleState& s, StageWork& w) const;
   PhysicsConfig cfg_;
   Solids solids_;
 };
@@ -126,9 +137,12 @@ struct InstabilityError : std::runtime_error {
 };
 
 // A particle centre reached a solid (Physics::prepare checks before the geometry, which cannot
-// represent it). The run loop turns it into an InstabilityError with the step and time.
+// represent it), or the symmetry line (solid = symmetry_line). The run loop turns it into an
+// InstabilityError with the step and time.
 struct SolidCrossingError : std::runtime_error {
+  static constexpr int symmetry_line = -1;
   SolidCrossingError(int particle, int solid, Vec2 x, double distance);
+  std::string what_was_reached() const;  // "solid 2", "the symmetry line"
   int particle, solid;
   Vec2 x;           // the centre [m]
   double distance;  // signed distance from the solid surface, <= 0 [m]

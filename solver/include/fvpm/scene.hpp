@@ -102,10 +102,20 @@ struct Scene {
     bool operator==(const Body&) const = default;
   } body;
 
+  // A vertical mirror line x = symmetry.x (mirror.hpp): the scene models the side x > symmetry.x
+  // of a mirror-symmetric flow, the other side is the mirror image (ghost particles). A body must be
+  // centred on the line and move along it; only its half on the modelled side is modelled.
+  struct Symmetry {
+    bool enabled = false;
+    double x = 0;  // [m]
+    bool operator==(const Symmetry&) const = default;
+  } symmetry;
+
   struct WallSpec {
     double point_x = 0, point_y = 0;   // [m]
     double normal_x = 0, normal_y = 1; // into the fluid; any non-zero length
     double theta_e = 90;               // [deg], (0, 180)
+    std::string kind = "no_slip";      // no_slip | free_slip (solids.hpp WallKind)
     bool operator==(const WallSpec&) const = default;
   };
   std::vector<WallSpec> walls;  // TOML array of tables [[wall]]; keys wall.N.<name>

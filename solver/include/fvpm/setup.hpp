@@ -2,6 +2,7 @@
 // Initial particle sets from the scene: lattice drops (method.md 8.4). Masses are rho0 * V_i with
 // the exact geometric volume, so every particle starts at rho0 (p = 0) whatever its exposure.
 #include "fvpm/hydrostatic.hpp"
+#include "fvpm/mirror.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/scene.hpp"
 
@@ -14,12 +15,15 @@ namespace fvpm {
 // lattice_rows() rows. Points within dx/2 of the [body] disc are left out.
 ParticleState make_drop_lattice(const Scene& scene);
 
-// Sets m = rho0 V_i and zero momentum.
-void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0);
+// Sets m = rho0 V_i and zero momentum (V with the mirror ghosts of a symmetry line, mirror.hpp).
+void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLine& line = {});
 
 // The scene's initial state: the drop lattice at rest, or an earlier run's final.csv
 // ([initial] from), with the optional deformation map applied about the mass centroid.
 ParticleState make_initial_state(const Scene& scene, const Solids& solids);
+
+// The scene's [symmetry] line (mirror.hpp).
+SymmetryLine symmetry_line(const Scene& scene);
 
 // Paper eq. (21): x' = sqrt(2/sin phi) sin(phi/2) x, y' = sqrt(2/sin phi) cos(phi/2) y, phi = e pi,
 // about (cx, cy). Area preserving (Jacobian 1); aspect ratio tan(phi/2).

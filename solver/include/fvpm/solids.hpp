@@ -7,6 +7,11 @@
 
 namespace fvpm {
 
+// How a wall treats the fluid's tangential velocity: no_slip has the wall shear stress of
+// viscous.hpp and a no-slip ghost point in the velocity gradient; free_slip has no shear stress and
+// the particle's mirror image as the gradient's ghost point.
+enum class WallKind { no_slip, free_slip };
+
 // Half-plane wall: the solid is {x : (x - point) . normal < 0}; `normal` is the unit normal
 // pointing INTO the fluid.
 struct Wall {
@@ -14,6 +19,8 @@ struct Wall {
   Vec2 normal{0.0, 1.0};
   double theta_e = 90.0;  // equilibrium contact angle through the liquid [deg]
   Vec2 velocity{0.0, 0.0};
+  WallKind kind = WallKind::no_slip;
+  bool slip() const { return kind == WallKind::free_slip; }
 };
 
 // Rigid disc, fluid outside (the cylinder of the impact case, method.md 4.2).
@@ -39,5 +46,6 @@ struct Solids {
 
 // Signed distance of x from the solid surface, positive in the fluid.
 double fluid_distance(const Solids& s, int b, const Vec2& x);
+
 
 }  // namespace fvpm

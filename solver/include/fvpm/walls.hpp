@@ -68,6 +68,9 @@ Vec2 solid_foot(const Solids& solids, int b, const Vec2& x);
 // Velocity of solid b's surface (translation only: walls and non-rotating discs) [m/s].
 Vec2 solid_velocity(const Solids& solids, int b);
 
+// True for a free-slip or symmetry wall: no shear stress (discs are no-slip).
+bool solid_slips(const Solids& solids, int b);
+
 // Equilibrium contact angle of solid b [deg].
 double solid_theta_e(const Solids& solids, int b);
 
