@@ -6,6 +6,7 @@
 FS_RED = '#d00000'
 INNER_C = '#6a9fcf'
 BODY_C = '#404040'
+file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
 params = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs.dat')."'")
 paper_float = 3.075
@@ -141,4 +142,26 @@ do for [ext in FIG_FORMATS] {
        dat('static_model.dat') using 2:3 with lines ls REF title 'fixed-angle model, infinite bath (method.md 10.5)', \
        W_max with lines lt 2 lw 1.5 title sprintf('W_{max} = %.3f (model); shaded: gate ±10%%', W_max)
   load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 6. bath-size sensitivity (regime tier)
+if (file_ok(dat('bath_size.dat'))) {
+  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('bath_size.dat')."'")
+  fig = 'bath_size'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title "Bath-size sensitivity of the critical Froude number (gate: change < 2%)\n".bath_note noenhanced font ',10'
+    set xlabel 'bath width / l_c [-]'
+    set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
+    set xrange [*:*]
+    set offsets graph 0.25, graph 0.25, graph 0.3, graph 0.3
+    set key top left
+    Fc0 = real(system("awk '!/^#/ && NF && $1 + 0 == $1 { print $5; exit }' '".dat('bath_size.dat')."'"))
+    plot dat('bath_size.dat') using 1:5:3:4 with yerrorbars pt 7 ps psz(1.5) lw 2 lc rgb '#009E73' title 'bisected bracket [lo, hi] and midpoint', \
+         Fc0 * 1.02 with lines ls GATE title '±2% of the smaller bath', Fc0 * 0.98 with lines ls GATE notitle, \
+         Fc0 with lines ls REF notitle, \
+         dat('bath_size.dat') using 1:4:(sprintf('%g x %g l_c, %d particles', $1, $2, $6)) with labels offset 0,1 font ',9' notitle
+    load 'end_fig.gp'
+  }
 }

@@ -111,10 +111,11 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 
 // Critical F by bisection: the bracket's ends are run first (lo must float, hi sink; an end that
 // does not is moved outward by 1.5x, hi at most to F_max), then two runs per round at the
-// bracket's thirds, until the bracket is narrower than 2% of its mid-point. Each round's two runs
+// bracket's thirds, until the bracket is narrower than `width` (2%, the issue's) of its mid-point. Each round's two runs
 // are separate processes. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
+constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -139,7 +140,8 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
   r.tag = fmt::format("{}_F{:.4f}", tag, F);
   return r;
 }
-Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag) {
+Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
+                 double width = 0.02) {
   Bisection b{base.W, lo, std::min(hi, F_max), {}, {}, 0.0};
   for (int expand = 0; expand < 4; ++expand) {
     ImpactRun r1 = make_run(base, b.lo, tag), r2 = make_run(base, b.hi, tag);
@@ -153,7 +155,7 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
     if (!hi_ok) b.hi = std::min(1.5 * b.hi, F_max);
     if (expand == 3) return b.failed();
   }
-  for (int round = 0; b.hi - b.lo > 0.02 * b.Fc() && round < 8; ++round) {
+  for (int round = 0; b.hi - b.lo > width * b.Fc() && round < 8; ++round) {
     ImpactRun r1 = make_run(base, b.lo + (b.hi - b.lo) / 3.0, tag), r2 = make_run(base, b.lo + 2.0 * (b.hi - b.lo) / 3.0, tag);
     run_all(ctx, {&r1, &r2});
     b.add_pair(r1, r2);
@@ -271,21 +273,23 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       Impact b = base;
       b.W = W;
       const double Fm = critical_froude_fixed_angle(W, base.R, theta);
-      boundary.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W)));
+      boundary.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W),
+                                W == bath_check_W ? bath_check_width : 0.02));
     }
-  // Bath-size sensitivity (issue 6): the W = 0.6 bracket ends again in a 1.5x wider, 1.4x deeper
-  // bath. The same outcomes put the enlarged bath's F_c inside the bracket (< 2% of F_c).
-  std::vector<ImpactRun> enlarged;
+  // Bath-size sensitivity (issue 6): F_c at W = 0.6 bisected again in a 1.5x wider, 1.4x deeper
+  // bath, from the base bracket (bisect() widens it if F_c has moved out). Both brackets are
+  // narrower than 1% of F_c, so the change of their midpoints resolves the issue's 2%.
+  Bisection enlarged;
+  const Bisection* bath_base = nullptr;
   for (const Bisection& b : boundary)
-    if (b.W == bath_check_W && std::isfinite(b.lo))
-      for (double F : {b.lo, b.hi}) {
-        Impact big = base;
-        big.W = b.W;
-        big.width = 1.5 * base.width;
-        big.depth = 1.4 * base.depth;
-        enlarged.push_back(make_run(big, F, fmt::format("bath_x1.5_W{}", b.W)));
-      }
-  if (!enlarged.empty()) run_all(ctx, {&enlarged[0], &enlarged[1]});
+    if (b.W == bath_check_W && std::isfinite(b.lo)) {
+      Impact big = base;
+      big.W = b.W;
+      big.width = 1.5 * base.width;
+      big.depth = 1.4 * base.depth;
+      enlarged = bisect(ctx, big, b.lo, b.hi, fmt::format("bath_x1.5_W{}", b.W), bath_check_width);
+      bath_base = &b;
+    }
 
   // ---- data for reports/vella_impact.gp ----
   std::vector<ImpactRun*> all{&slow, &fast};
@@ -296,7 +300,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   for (auto& r : brackets) all.push_back(&r);
   for (auto& b : boundary)
     for (auto& r : b.runs) all.push_back(&r);
-  for (auto& r : enlarged) all.push_back(&r);
+  for (auto& r : enlarged.runs) all.push_back(&r);
   Rows regime;
   for (const ImpactRun* r : all)
     regime.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
@@ -328,6 +332,13 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
                  {"one row per pair of runs that narrowed the bracket [lo, hi] of F_c; two runs at a time on 2 cores"},
                  names);
+  }
+  if (bath_base) {  // bath-size check: F_c bracket per bath (regime tier), for the bath_size page
+    auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
+    write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
+                {{base.width, base.depth, bath_base->lo, bath_base->hi, bath_base->Fc(), particles(*bath_base)},
+                 {1.5 * base.width, 1.4 * base.depth, enlarged.lo, enlarged.hi, enlarged.Fc(), particles(enlarged)}},
+                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, params[0])});
   }
   write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
@@ -387,7 +398,10 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       if (k > 0 && !(b.Fc() < boundary[k - 1].Fc())) ++decreasing_violations;
     }
     ctx.gate("boundary_decreasing_in_W", decreasing_violations);
-    ctx.gate("bath_enlarged_same_bracket_W0.6",
-             enlarged.size() == 2 ? outcome_is(enlarged[0], "floats") * outcome_is(enlarged[1], "sinks") : 0.0);
+    ctx.gate("bath_Fc_change_W0.6", bath_base ? std::abs(enlarged.Fc() / bath_base->Fc() - 1.0) : NAN);
+    if (bath_base)
+      std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
+                  base.depth, bath_check_W, bath_base->lo, bath_base->hi, 1.5 * base.width, 1.4 * base.depth, enlarged.lo,
+                  enlarged.hi);
   }
 }

@@ -30,6 +30,7 @@ expect wrong_type 2 "wrong_type.toml:2: key 'drop.L_over_dx'" -- "$fvpm" check "
 expect syntax 2 "syntax.toml:1" -- "$fvpm" check "$here/bad_scenes/syntax.toml"
 expect theta_range 2 "theta_e.*180" -- "$fvpm" check "$here/bad_scenes/theta_out_of_range.toml"
 expect non_ascii 2 "non_ascii.toml:2:1: byte 0xcc" -- "$fvpm" check "$here/bad_scenes/non_ascii.toml"
+expect body_off_symmetry 2 "body_off_symmetry.toml: key 'body.centre_x' = 0.5: must equal symmetry.x = 0" -- "$fvpm" check "$here/bad_scenes/body_off_symmetry.toml"
 expect body_in_wall 2 "body_in_wall.toml: key 'body.centre' = .0, 0.1.: the body .radius 0.2. reaches wall.0" -- "$fvpm" check "$here/bad_scenes/body_in_wall.toml"
 # Refused by `fvpm run` (issue 8 corpus): exit 2, one line naming the file, key and value, and the
 # output folder never created.
@@ -50,6 +51,8 @@ refused empty_fluid "empty_fluid.toml: key 'body.radius' = 2: .*the fluid is emp
 refused empty_bath "empty_bath.toml: key 'drop.height' = 0.1: the bath has no lattice row" -- "$fvpm" run "$bad/empty_bath.toml"
 refused lattice_in_wall "lattice_in_wall.toml: key 'drop.centre' = \\(0, 0\\): particle 0 at .* starts inside wall.0" -- \
   "$fvpm" run "$bad/lattice_in_wall.toml"
+refused lattice_across_symmetry "lattice_across_symmetry.toml: key 'symmetry.x' = 0.5: particle 0 at .* is not on the modelled side x > 0.5" -- \
+  "$fvpm" run "$bad/lattice_across_symmetry.toml"
 # The cloud file's path is relative to the working folder: run from bad_scenes/.
 refused initial_in_body "initial_in_body.toml: key 'initial.from' = 'initial_in_body.csv': particle 2 at \\(0.5, 0.5\\) starts inside the body" -- \
   env -C "$bad" "$fvpm" run initial_in_body.toml
