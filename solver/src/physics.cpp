@@ -39,17 +39,19 @@ const char* to_string(DtLimiter l) {
   return "?";
 }
 
+namespace {
+std::string solid_or_line(int solid) {
+  return solid == SolidCrossingError::symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid);
+}
+}  // namespace
+
 SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, double distance_)
     : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached {} (signed distance {:.3g} m): "
                                      "a particle centre may not cross a wall",
-                                     particle_, x_.x(), x_.y(),
-                                     solid_ == symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid_),
-                                     distance_)),
+                                     particle_, x_.x(), x_.y(), solid_or_line(solid_), distance_)),
       particle(particle_), solid(solid_), x(x_), distance(distance_) {}
 
-std::string SolidCrossingError::what_was_reached() const {
-  return solid == symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid);
-}
+std::string SolidCrossingError::what_was_reached() const { return solid_or_line(solid); }
 
 // Gravity always runs about a hydrostatic state; without a datum from the caller it is at 0.
 Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
@@ -214,26 +216,21 @@ void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
   w.xdot = P.u;
   w.ydot = P.v;
   if (cfg_.shifting()) add_shifting_velocity({s.x, s.y, s.R, w.nbr, G, w.solids}, cfg_.shift_speed, w.xdot, w.ydot);
-  if (w.solids.empty()) {
-    if (cfg_.mirror.enabled) {
-      copy_to_ghosts(w.xdot, w.n_real, w.ghost_src, -1.0);
-      copy_to_ghosts(w.ydot, w.n_real, w.ghost_src);
-    }
-    return;
-  }
+  if (!w.solids.empty()) {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 ui(w.xdot[i], w.ydot[i]);
-    Vec2 x_dot = ui;
-    const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
-    for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
-      const SolidFace& face = G.solid_faces[q];
-      x_dot += wall_approach_correction(ui, solid_velocity(w.solids, face.solid),
-                                        solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer,
-                                        cfg_.wall_floor);
+    for (int i = 0; i < n; ++i) {
+      const Vec2 ui(w.xdot[i], w.ydot[i]);
+      Vec2 x_dot = ui;
+      const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
+      for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
+        const SolidFace& face = G.solid_faces[q];
+        x_dot += wall_approach_correction(ui, solid_velocity(w.solids, face.solid),
+                                          solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer,
+                                          cfg_.wall_floor);
+      }
+      w.xdot[i] = x_dot.x();
+      w.ydot[i] = x_dot.y();
     }
-    w.xdot[i] = x_dot.x();
-    w.ydot[i] = x_dot.y();
   }
   if (cfg_.mirror.enabled) {
     copy_to_ghosts(w.xdot, w.n_real, w.ghost_src, -1.0);

@@ -309,26 +309,24 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
                              scan_cfl("drop_on_wall", drop_scene(wall_toml, n_cfl, 0.05, t_cfl), margin, 1.0, 4)};
   std::vector<int> cfl_resolution{n_cfl, n_cfl};
 
-  // Impact (full tier): W = 0.36, F = 10 in the 3 x 2.2 l_c bath at 2r/dx = 6 (vella_impact's
-  // quick set-up, 1,485 particles); regime tier: also the vella_impact.toml bath at 2r/dx = 8.
-  // Its CFL scan runs the same scene to the float/sink decision (t ~ 0.49 s: near the limit the
-  // instability stops come at t = 0.44-0.45 s, so a shorter window would miss them): the full tier
-  // adds only the 1.2 x default probe (~45 s; the default probe is the impact run itself), the
-  // regime tier the rest of the scan (CFL 1 and four bisection steps, ~200 s more).
-  ImpactCheck imp, imp_big;
+  // Impact (full tier): W = 0.36, F = 10 in the vella_impact bath (4 x 2.5 l_c, 2r/dx = 8, the half
+  // x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath (earlier sessions)
+  // F = 10 only just sinks, and whether depends on the lattice's alignment with the axis
+  // (reference/README.md stability, "Violent impact"), so that is no margin for a gate.
+  // Its CFL scan runs the same scene to the float/sink decision (near the limit the instability
+  // stops come late, so a shorter window would miss them): the full tier adds only the 1.2 x
+  // default probe (the default probe is the impact run itself), the regime tier the rest of the
+  // scan (CFL 1 and four bisection steps).
+  ImpactCheck imp;
   if (!quick) {
     Impact in;
     in.F = 10.0;
-    in.two_r_over_dx = 6;
-    in.width = 3.0;
-    in.depth = 2.2;
     imp = impact_study(ctx, in, "impact_F10");
     const Scene s = impact_scene(in);
     CflScan impact_cfl{"impact", s.run.cfl, {imp.probe, cfl_probe("impact", s, margin * s.run.cfl)}};
     if (ctx.regime()) impact_cfl = scan_cfl("impact", s, margin, 1.0, 4, impact_cfl.probes);
     scans.push_back(impact_cfl);
     cfl_resolution.push_back(in.two_r_over_dx);
-    if (ctx.regime()) imp_big = impact_study(ctx, Impact{.F = 10.0}, "impact_F10_2r8");
   }
   write_cfl(ctx, scans, cfl_resolution);
 
@@ -364,10 +362,6 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
     ctx.gate("impact_mass", imp.mass);
   }
   if (ctx.regime()) {
-    ctx.gate("impact_2r8_sinks", imp_big.sinks);
-    ctx.gate("impact_2r8_particles_lost", imp_big.lost);
-    ctx.gate("impact_2r8_min_solid_distance", imp_big.min_distance);
-    ctx.gate("impact_2r8_mass", imp_big.mass);
     ctx.gate("hires_eps_p", hires.ok() ? std::abs(hires.r.final.eps_p) : NaN);
     ctx.gate("hires_mass", mass_drift(hires));
   }

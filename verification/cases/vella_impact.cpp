@@ -111,8 +111,9 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 
 // Critical F by bisection: the bracket's ends are run first (lo must float, hi sink; an end that
 // does not is moved outward by 1.5x, hi at most to F_max), then two runs per round at the
-// bracket's thirds, until the bracket is narrower than `width` (2%, the issue's) of its mid-point. Each round's two runs
-// are separate processes. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
+// bracket's thirds, until the bracket is narrower than `width` (2%, the issue's) of its mid-point.
+// Each round's two runs go side by side on two worker threads. F_max = 12 keeps a run under ~7 min
+// (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
@@ -205,14 +206,11 @@ Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{
 
 FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
   const bool quick = ctx.quick();
-  // Quick tier: a coarse pair far on either side of the boundary (F = 2 floats, F = 10 sinks at
-  // W = 0.36), which a sign error in the body force or the capillary pull turns around.
+  // Quick tier: a pair far on either side of the boundary (F = 2 floats, F = 10 sinks at W = 0.36),
+  // which a sign error in the body force or the capillary pull turns around; in the full tier's
+  // bath (2,000 particles on the symmetry line). The earlier coarse quick bath (2r/dx = 6, 3 x 2.2)
+  // is too near the boundary at F = 10: it only just sinks, depending on the lattice's alignment.
   Impact base;
-  if (quick) {
-    base.two_r_over_dx = 6;
-    base.width = 3.0;
-    base.depth = 2.2;
-  }
   ImpactRun slow, fast;
   slow.in = fast.in = base;
   slow.in.F = 2.0;

@@ -15,10 +15,14 @@ Scene impact_scene(const Impact& c) {
   s.walls.at(1).point_x = -0.5 * c.width;
   s.walls.at(2).point_x = 0.5 * c.width;
   if (c.free_slip_side_walls) s.walls.at(1).kind = s.walls.at(2).kind = "free_slip";
-  if (c.symmetry) {  // the half x > 0: the lattice from x = 0, a mirror line through the axis
-    s.drop.L = 0.5 * c.width;
-    s.drop.centre_x = 0.25 * c.width;
-    s.drop.L_over_dx = static_cast<int>(std::lround(s.drop.L / dx));
+  if (c.symmetry) {
+    // The half x > 0: a mirror line through the axis, the lattice from x = 0 at exactly dx (a whole
+    // number of columns; the half-width rounds to it), the side wall at its edge.
+    const int columns = static_cast<int>(std::lround(0.5 * c.width / dx));
+    s.drop.L = columns * dx;
+    s.drop.L_over_dx = columns;
+    s.drop.centre_x = 0.5 * s.drop.L;
+    s.walls.at(2).point_x = s.drop.L;
     s.walls.erase(s.walls.begin() + 1);  // the left wall
     s.symmetry.enabled = true;
     s.symmetry.x = 0.0;
