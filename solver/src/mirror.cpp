@@ -40,6 +40,14 @@ void extend_with_ghosts(const ParticleState& s, double x0, const std::vector<int
   ext.body = s.body;
 }
 
+void fold_across_mirror(ParticleState& s, double x0) {
+  for (int i = 0; i < s.size(); ++i)
+    if (s.x[i] < x0) {
+      s.x[i] = 2.0 * x0 - s.x[i];
+      s.px[i] = -s.px[i];
+    }
+}
+
 void copy_to_ghosts(std::vector<double>& v, int n, const std::vector<int>& src, double sign) {
   for (std::size_t k = 0; k < src.size(); ++k) v[n + k] = sign * v[src[k]];
 }

@@ -39,19 +39,11 @@ const char* to_string(DtLimiter l) {
   return "?";
 }
 
-namespace {
-std::string solid_or_line(int solid) {
-  return solid == SolidCrossingError::symmetry_line ? std::string("the symmetry line") : fmt::format("solid {}", solid);
-}
-}  // namespace
-
 SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, double distance_)
-    : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached {} (signed distance {:.3g} m): "
+    : std::runtime_error(fmt::format("particle {} at ({:.9g}, {:.9g}) reached solid {} (signed distance {:.3g} m): "
                                      "a particle centre may not cross a wall",
-                                     particle_, x_.x(), x_.y(), solid_or_line(solid_), distance_)),
+                                     particle_, x_.x(), x_.y(), solid_, distance_)),
       particle(particle_), solid(solid_), x(x_), distance(distance_) {}
-
-std::string SolidCrossingError::what_was_reached() const { return solid_or_line(solid); }
 
 // Gravity always runs about a hydrostatic state; without a datum from the caller it is at 0.
 Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
@@ -122,15 +114,22 @@ bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, con
 // only when the neighbour list has to be rebuilt anyway (a real particle moved more than half the
 // skin), so the ghost count and order stay fixed between builds and the list stays valid. A
 // source within band = 2 R_max + skin of the line covers every pair that can form before then.
-const ParticleState& Physics::with_ghosts(const ParticleState& s, StageWork& w) const {
-  const int n = s.size();
+const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& w) const {
+  // A particle that crossed the line within the step is, in the whole scene, its mirror partner
+  // coming the other way (FVPM supports pass through each other): the stage uses its mirror
+  // image, and rates() mirrors its rates back (w.folded).
   const double x0 = cfg_.mirror.x;
-  int first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i)
-    if (!(s.x[i] > x0)) first = std::min(first, i);
-  if (first < n)
-    throw SolidCrossingError(first, SolidCrossingError::symmetry_line, Vec2(s.x[first], s.y[first]), s.x[first] - x0);
+  w.folded.clear();
+  for (int i = 0; i < real.size(); ++i)
+    if (real.x[i] < x0) w.folded.push_back(i);
+  const ParticleState* src = &real;
+  if (!w.folded.empty()) {
+    w.fold = real;
+    fold_across_mirror(w.fold, x0);
+    src = &w.fold;
+  }
+  const ParticleState& s = *src;
+  const int n = s.size();
   const double rmax = max_radius(s), skin = cfg_.skin_over_R * rmax;
   const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghost_src.size() &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
@@ -201,6 +200,10 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
   double t1 = now();
   if (cfg_.cohesion()) add_surface_tension(s, w, r);
   if (!s.body.empty()) body_rates(w, r);
+  for (int i : w.folded) {  // back to the frame of the particle that crossed the line (with_ghosts)
+    r.x[i] = -r.x[i];
+    r.px[i] = -r.px[i];
+  }
   double t2 = now();
   t.fluxes += t1 - t0;
   t.surface_tension += t2 - t1;

@@ -373,9 +373,9 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       // A centre reaching a wall stops the run with the same one-line diagnosis as an instability.
       auto crossed = [&](const SolidCrossingError& e) {
         return InstabilityError(fmt::format(
-            "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached {} "
+            "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached solid {} "
             "(signed distance {:.3g} m), particles may not cross walls",
-            step, t, e.particle, e.x.x(), e.x.y(), e.what_was_reached(), e.distance));
+            step, t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
       };
       // Checkpoints are taken here, before stage 1, where the state is exactly the RunState.
       const bool finished = t >= t_end * (1.0 - 1e-12) || step >= scene.run.max_steps;
@@ -440,6 +440,8 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
       } catch (const SolidCrossingError& e) {
         throw crossed(e);
       }
+      // A particle that crossed the symmetry line continues as its mirror partner (mirror.hpp).
+      if (cfg.mirror.enabled) fold_across_mirror(s, cfg.mirror.x);
       t += dt;
       ++step;
       longest_step = std::max(longest_step, seconds_since(step_start));

@@ -112,7 +112,7 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 // Critical F by bisection: the bracket's ends are run first (lo must float, hi sink; an end that
 // does not is moved outward by 1.5x, hi at most to F_max), then two runs per round at the
 // bracket's thirds, until the bracket is narrower than `width` (2%, the issue's) of its mid-point.
-// Each round's two runs go side by side on two worker threads. F_max = 12 keeps a run under ~7 min
+// Each round's two runs are separate `fvpm run` processes, side by side. F_max = 12 keeps a run under ~7 min
 // (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check

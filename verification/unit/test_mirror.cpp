@@ -2,6 +2,7 @@
 // mirrored whole scene; a free-slip wall takes no tangential momentum.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fvpm/integrator.hpp"
@@ -98,4 +99,57 @@ TEST_CASE("free-slip wall: no shear, so a layer sliding along it keeps its momen
     if (kind == WallKind::free_slip) CHECK(P == Approx(P0).epsilon(1e-12));
     else CHECK(P < 0.99 * P0);
   }
+}
+
+TEST_CASE("symmetry line: a particle that crosses it carries on as its mirror partner", "[mirror]") {
+  // Two columns of three particles at x = -+0.02 m heading for each other at 4 m/s: their supports
+  // (R = 0.125 m) pass through each other and the columns cross within the run. The whole pair
+  // against the right column alone with mirror ghosts, folded after each step as run_simulation
+  // does: the half's particles are the whole's on x > 0.
+  auto pair = [](bool half) {
+    ParticleState s;
+    for (double x : half ? std::vector<double>{0.02} : std::vector<double>{-0.02, 0.02})
+      for (int b = 0; b < 3; ++b) {
+        s.x.push_back(x);
+        s.y.push_back(0.1 * b);
+      }
+    const int n = s.size();
+    s.R.assign(n, 0.125);
+    s.m.assign(n, 0.0);
+    s.px.assign(n, 0.0);
+    s.py.assign(n, 0.0);
+    s.V_evolved.assign(n, 0.0);
+    const SymmetryLine line{half, 0.0};
+    initialise_at_rest(s, Solids{}, 1.0, line);
+    for (int i = 0; i < n; ++i) s.px[i] = (s.x[i] > 0 ? -4.0 : 4.0) * s.m[i];
+    PhysicsConfig cfg;
+    cfg.mu = 0.01;
+    cfg.mirror = line;
+    Physics ph(cfg, Solids{});
+    Integrator integ(2);
+    StageWork w;
+    PhaseTimers t;
+    for (int k = 0; k < 30; ++k) {
+      integ.begin_step(s, ph, w, t);
+      integ.finish_step(s, 1e-3, ph, w, t);
+      if (half) fold_across_mirror(s, 0.0);
+    }
+    std::vector<std::pair<double, double>> right;
+    for (int i = 0; i < n; ++i)
+      if (s.x[i] > 0) right.emplace_back(s.x[i], s.y[i]);
+    std::sort(right.begin(), right.end(), [](const auto& p, const auto& q) { return p.second < q.second; });
+    return std::make_pair(right, s.x[0]);
+  };
+  const auto [h, h_x0] = pair(true);
+  const auto [w, w_x0] = pair(false);
+  REQUIRE(h.size() == 3);
+  REQUIRE(w.size() == 3);
+  double dmax = 0;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    dmax = std::max({dmax, std::abs(h[k].first - w[k].first), std::abs(h[k].second - w[k].second)});
+  CHECK(dmax < 1e-12);
+  // They did cross: the whole scene's particle 0 started at x = -0.02 and ends on x > 0; the half's
+  // particle 0 was folded (it is the mirror partner).
+  CHECK(w_x0 > 0.0);
+  CHECK(h_x0 > 0.0);
 }

@@ -30,6 +30,11 @@ void select_ghost_sources(const ParticleState& s, double x0, double band, std::v
 // x -> 2 x0 - x, p_x -> -p_x; y, m, p_y, R and V_evolved copied; body copied.
 void extend_with_ghosts(const ParticleState& s, double x0, const std::vector<int>& src, ParticleState& ext);
 
+// Replaces every particle of s with x < x0 by its mirror image (x -> 2 x0 - x, p_x -> -p_x). In
+// the whole scene a particle that crosses the line meets its mirror partner, whose supports pass
+// through each other in FVPM: the partner, now on the modelled side, carries on in its place.
+void fold_across_mirror(ParticleState& s, double x0);
+
 // Per-particle values of the ghosts from their sources: v[n + k] = sign * v[src[k]] (sign -1 for
 // the x component of a vector). A ghost's own geometry is incomplete at the outer edge of the
 // band (no ghosts beyond it), so its volume, primitives, gradient and transport velocity are

@@ -67,6 +67,8 @@ struct StageWork {
   ParticleState ext;
   std::vector<int> ghost_src;
   int n_real = 0;
+  std::vector<int> folded;  // real particles that crossed the line this stage (Physics::with_ghosts)
+  ParticleState fold;       // the stage state with those replaced by their mirror images
   NeighbourList nbr;
   std::vector<double> x_built, y_built;  // positions at the last neighbour-list build
   long neighbour_builds = 0;
@@ -137,12 +139,9 @@ struct InstabilityError : std::runtime_error {
 };
 
 // A particle centre reached a solid (Physics::prepare checks before the geometry, which cannot
-// represent it), or the symmetry line (solid = symmetry_line). The run loop turns it into an
-// InstabilityError with the step and time.
+// represent it). The run loop turns it into an InstabilityError with the step and time.
 struct SolidCrossingError : std::runtime_error {
-  static constexpr int symmetry_line = -1;
   SolidCrossingError(int particle, int solid, Vec2 x, double distance);
-  std::string what_was_reached() const;  // "solid 2", "the symmetry line"
   int particle, solid;
   Vec2 x;           // the centre [m]
   double distance;  // signed distance from the solid surface, <= 0 [m]
