@@ -127,7 +127,7 @@ do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
   if (n_scans > 2) {
-    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (2r/Δx = 6, to the float/sink decision)}%s", cfl_default, cfl_ldx, impact_note) font ',13'
+    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (4 × 2.5 l_c bath, 2r/Δx = 8, to the float/sink decision)}%s", cfl_default, cfl_ldx, impact_note) font ',13'
     set ytics ('free drop' 0, 'drop on a wall' 1, 'cylinder impact' 2)
   } else {
     set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
@@ -158,7 +158,7 @@ if (file_ok(dat('impact_F10.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set multiplot layout 1, 2 title "Cylinder impact W = 0.36, F = 10 (3 × 2.2 l_c bath, 2r/Δx = 6): sinks cleanly" font ',13'
+    set multiplot layout 1, 2 title "Cylinder impact W = 0.36, F = 10: sinks cleanly\n{/=11 4 × 2.5 l_c bath (the half x > 0 on the symmetry line), 2r/Δx = 8}" font ',13'
     set title 'Body and nearest particle' font ',11'
     set xlabel 't / sqrt(l_c/g) [-]'
     set xtics 0.1
