@@ -414,6 +414,8 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
           h.body_centre = Vec2(s.body[0], s.body[1]);
           h.body_velocity = Vec2(s.body[2], s.body[3]);
           h.body_force = w.body_force.empty() ? Vec2(0, 0) : w.body_force[0];
+          // On a symmetry line the solver holds the modelled half's force; report the whole body's.
+          if (cfg.mirror.enabled) h.body_force = Vec2(0.0, 2.0 * h.body_force.y());
           h.body_contacts = solid_contacts(w.geo, body_solid, s.size());
         }
         rs.history.push_back(h);
