@@ -250,13 +250,38 @@ if (file_ok(dat('radius_study.dat'))) {
     run_R(k) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $1; exit } }' '%s'", k, dat('radius_study.dat'))))
     run_res(k) = int(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $2; exit } }' '%s'", k, dat('radius_study.dat'))))
     run_sink(k) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $5; exit } }' '%s'", k, dat('radius_study.dat'))))
+    run_graded(k) = int(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print ($12 > 0); exit } }' '%s'", k, dat('radius_study.dat'))))
     R_col(R) = R > 0.15 ? '#D55E00' : (R > 0.075 ? '#0072B2' : '#009E73')
     plot for [k = 1:n_runs] dat('radius_trajectories.dat') index sprintf('R%g_res%d', run_R(k), run_res(k)) using 1:2 \
            with lines lw (run_res(k) == 4 ? 1 : (run_res(k) == 16 ? 6 : 2)) \
            lc rgb (run_res(k) == 16 ? '#a0'.R_col(run_R(k))[2:7] : R_col(run_R(k))) \
-           title sprintf('R = %g, 2r/dx = %d', run_R(k), run_res(k)), \
+           title sprintf('R = %g, 2r/dx = %d%s', run_R(k), run_res(k), run_graded(k) ? ', graded bath' : ''), \
          for [k = 1:n_runs] run_sink(k) with lines dt 3 lw 1.2 lc rgb (R_col(run_R(k))) notitle
     unset multiplot
+    load 'end_fig.gp'
+  }
+}
+
+# ---------------------------------------------------------------- 8. F_c over the model against R (regime tier)
+if (file_ok(dat('small_R.dat'))) {
+  small_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('small_R.dat')."'")
+  fig = 'small_R'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title "Critical Froude number of FVPM over the quasi-static model's, same R\n".small_note noenhanced font ',9'
+    set xlabel 'R = r / l_c [-]'
+    set ylabel 'F_c (FVPM) / F_c (quasi-static model) [-]'
+    set xrange [0:0.22]
+    set yrange [0.8:2.8]
+    set xtics 0.05
+    set key top left font ',9'
+    set label 1 'gate: within 15% of the model (dotted)' at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
+    plot 1 with lines ls REF title 'quasi-static model (method.md 10.4)', \
+         1.15 with lines ls GATE notitle, 0.85 with lines ls GATE notitle, \
+         dat('small_R.dat') using 1:($5 / $6):($3 / $6):($4 / $6) with yerrorbars pt 7 ps psz(1.4) lw 2 \
+           lc rgb '#009E73' title 'FVPM: bisected bracket / model', \
+         dat('small_R.dat') using 1:($4 / $6):(sprintf('%.2f-%.2f x', $3 / $6, $4 / $6)) with labels offset 0,1.2 font ',9' notitle
     load 'end_fig.gp'
   }
 }

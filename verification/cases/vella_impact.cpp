@@ -121,6 +121,7 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
+constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the regime tier's small-R bisection
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -210,14 +211,15 @@ Rows static_force_curve(double R, double theta) {
 // resistance, which the quasi-static model leaves out: the slamming force ~ pi rho U^2 r is pi R F^2
 // in units of sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
 // (reference/README.md "Why the boundary lies above the model"). R = 0.2 at 2r/dx = 8 is the full
-// tier's paper_sink run. R = 0.05 at 2r/dx = 8 (32,000 particles, ~40 min) is out of reach here;
-// 2r/dx = 4 underestimates the depth (measured below at R = 0.2 and 0.1), so at R = 0.05 it can only
-// understate the growth the gate checks.
+// tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3 levels beyond 3 r: 4,175
+// particles, ~14 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1, so the depth
+// chain compares radii only.
 struct StudyPoint {
   double R;
   int two_r_over_dx;
+  int coarsen_levels = 0;
 };
-constexpr StudyPoint radius_study[] = {{0.2, 16}, {0.1, 8}, {0.05, 4}, {0.1, 4}, {0.2, 4}};  // longest first
+constexpr StudyPoint radius_study[] = {{0.05, 8, 3}, {0.2, 16}, {0.1, 8}, {0.1, 4}, {0.2, 4}};  // longest first
 
 // The classifier's sink depth of the centre: the top 2 sin(theta/2) l_c below the surface.
 double sink_centre_depth(const Impact& in) { return 2.0 * std::sin(0.5 * in.theta_deg * pi / 180.0) + in.R; }
@@ -274,6 +276,16 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     runs.push_back(&paper_float);
     runs.push_back(&paper_sink);
   }
+  // Full tier: the paper's sinking run again on a graded bath (2 levels beyond 2 r: a third of the
+  // particles), the check that grading leaves the impact alone (the regime tier's small-R runs use it).
+  ImpactRun paper_sink_graded;
+  if (!quick) {
+    paper_sink_graded.in = paper_sink.in;
+    paper_sink_graded.in.coarsen_levels = 2;
+    paper_sink_graded.in.coarsen_beyond_r = 2.0;
+    paper_sink_graded.tag = "paper_sink_graded";
+    runs.push_back(&paper_sink_graded);
+  }
   // Full tier: the static floating limit, from a body pushed down at 0.1 sqrt(g l_c) in the same
   // bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
   // reference/README.md "static floating").
@@ -306,6 +318,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       Impact in = base;
       in.R = p.R;
       in.two_r_over_dx = p.two_r_over_dx;
+      in.coarsen_levels = p.coarsen_levels;
       ImpactRun r = make_run(in, ctx.reference_value("paper_F_sink"), fmt::format("study_R{}_res{}", p.R, p.two_r_over_dx));
       study.push_back(r);
     }
@@ -337,6 +350,23 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       enlarged = bisect(ctx, big, b.lo, b.hi, fmt::format("bath_x1.5_W{}", b.W), bath_check_width);
       bath_base = &b;
     }
+
+  // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
+  // 3 r; 4,175 particles, ~15 min a run): the test of the slamming explanation (reference/README.md
+  // "Why the boundary lies above the model"). The excess of F_c over the quasi-static model for the
+  // same R must fall with R. The bracket starts at [1.1, 1.3] x the model (hand runs put F_c at
+  // 1.19-1.24 x; bisect() moves an end that is on the wrong side), so three pairs reach 2%.
+  Bisection small_R;
+  if (ctx.regime()) {
+    Impact in = base;
+    in.R = small_R_radius;
+    in.coarsen_levels = 3;
+    const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
+    small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
+  }
+  const Bisection* base_W036 = nullptr;
+  for (const Bisection& b : boundary)
+    if (b.W == small_R_W) base_W036 = &b;
 
   // ---- data for reports/vella_impact.gp ----
   std::vector<ImpactRun*> all{&slow, &fast};
@@ -393,6 +423,21 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   }
   write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
+  if (base_W036 && ctx.regime()) {  // F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R")
+    Rows rows;
+    for (const Bisection* b : {base_W036, static_cast<const Bisection*>(&small_R)}) {
+      const double R = b == &small_R ? small_R_radius : base.R, Fm = critical_froude_fixed_angle(b->W, R, theta);
+      rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
+                      b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
+    }
+    write_table(ctx.data_dir() / "small_R.dat",
+                {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
+                {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} on a graded bath",
+                             small_R_W, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth,
+                             small_R_radius)});
+    std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", small_R_W, small_R_radius,
+                small_R.lo, small_R.hi, critical_froude_fixed_angle(small_R_W, small_R_radius, theta));
+  }
   // The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
   auto study_run = [&](double R, int res) -> const ImpactRun* {
     if (R == base.R && res == base.two_r_over_dx) return &paper_sink;
@@ -410,7 +455,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       rows.push_back({r->in.R, double(r->in.two_r_over_dx), 2.0 * r->in.R / r->in.two_r_over_dx, r->max_depth,
                       sink_centre_depth(r->in),
                       depth_fraction(*r), outcome_is(*r, "floats"), outcome_is(*r, "sinks"), double(r->particles),
-                      double(r->steps), r->wall_seconds});
+                      double(r->steps), r->wall_seconds, double(r->in.coarsen_levels)});
       blocks.push_back(trajectory_block(*r));
       names.push_back(fmt::format("R{}_res{}", r->in.R, r->in.two_r_over_dx));
       std::printf("  vella_impact: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
@@ -420,7 +465,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                                          base.W, paper_sink.in.F, base.theta_deg, base.Re, base.F_ref, base.width, base.depth);
     write_table(ctx.data_dir() / "radius_study.dat",
                 {"R", "two_r_over_dx", "dx", "max_depth", "sink_centre_depth", "depth_fraction", "floats", "sinks", "particles",
-                 "steps", "wall_s"},
+                 "steps", "wall_s", "coarsen_levels"},
                 rows, {note});
     write_blocks(ctx.data_dir() / "radius_trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"}, blocks,
                  {note}, names);
@@ -488,6 +533,9 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (!quick) {
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
+    ctx.gate("graded_bath_depth_change_R0.2", paper_sink.error.empty() && paper_sink_graded.error.empty()
+                                                  ? std::abs(paper_sink_graded.max_depth / paper_sink.max_depth - 1.0)
+                                                  : NAN);
     ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
     for (const ImpactRun& r : releases) {
       const bool light = r.in.W < static_W_max(base.R, theta);
@@ -514,11 +562,17 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
              fine && fine->error.empty() && paper_sink.error.empty() ? std::abs(fine->max_depth / paper_sink.max_depth - 1.0) : NAN);
     // Smaller R, same W, F and Re: less hydrodynamic resistance, so the body must get deeper.
     int growth_violations = 0;
-    const ImpactRun* chain[] = {study_run(0.2, 8), study_run(0.1, 8), study_run(0.05, 4)};
+    const ImpactRun* chain[] = {study_run(0.2, 8), study_run(0.1, 8), study_run(0.05, 8)};
     for (int k = 0; k < 3; ++k)
       if (!chain[k] || !std::isfinite(depth_fraction(*chain[k])) || (k > 0 && !(depth_fraction(*chain[k]) > depth_fraction(*chain[k - 1]))))
         ++growth_violations;
     ctx.gate("sink_run_depth_grows_as_R_falls", growth_violations);
+    const auto excess = [&](const Bisection* b, double R) {
+      return b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
+    };
+    const double excess_small = excess(&small_R, small_R_radius), excess_base = excess(base_W036, base.R);
+    ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", small_R_radius, small_R_W), std::abs(excess_small));
+    ctx.gate("model_excess_falls_with_R", excess_small < excess_base ? 0 : 1);
     if (bath_base)
       std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
                   base.depth, bath_check_W, bath_base->lo, bath_base->hi, 1.5 * base.width, 1.4 * base.depth, enlarged.lo,

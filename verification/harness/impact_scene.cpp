@@ -51,6 +51,10 @@ Scene impact_scene(const Impact& c) {
     s.fluid.mu = impact_release_mu;
     s.fluid.c0 = 12.0;  // the body settles at < 0.6 sqrt(g l_c): Mach <= 1/20
   }
+  if (c.body && c.coarsen_levels > 0) {  // laid out from the body's axis
+    s.drop.coarsen_levels = c.coarsen_levels;
+    s.drop.coarsen_beyond = c.coarsen_beyond_r * r;
+  }
   if (!c.body) {
     s.body = Scene::Body{};
     s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath

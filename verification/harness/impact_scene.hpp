@@ -14,6 +14,12 @@ struct Impact {
   double Re = 220.0;           // rho U_ref 2r / mu, U_ref = F_ref sqrt(g l_c)
   double F_ref = 3.2;          // the paper's boundary at W = 0.36
   int two_r_over_dx = 8;
+  // Graded bath (scene drop.coarsen_*): 0 = uniform; else this many levels of 2x coarsening, level k
+  // beyond coarsen_beyond_r 2^(k-1) r from the axis. It moves the paper's sinking run's depth by
+  // <= 0.3% at 2-6x fewer particles (reference/README.md "Graded resolution"). Impacts only: the
+  // bath alone stays uniform, the one lattice that is exactly at rest.
+  int coarsen_levels = 0;
+  double coarsen_beyond_r = 3.0;
   double width = 4.0, depth = 2.5;  // bath [l_c]
   double t_end = 4.0;
   int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)

@@ -36,3 +36,18 @@ TEST_CASE("impact scene: speed, viscosity and sound speed follow the mode", "[im
   CHECK(pushed.body.velocity_y == Approx(-0.1));
   CHECK(pushed.fluid.mu == impact_push_mu);
 }
+
+TEST_CASE("impact scene: a graded bath is laid out from the body's radius, the bath alone stays uniform",
+          "[impact_scene]") {
+  Impact c;
+  c.R = 0.05;
+  c.coarsen_levels = 3;
+  const Scene graded = impact_scene(c);
+  CHECK(graded.drop.coarsen_levels == 3);
+  CHECK(graded.drop.coarsen_beyond == Approx(3.0 * 0.05));  // 3 r by default
+  CHECK(impact_scene(Impact{}).drop.coarsen_levels == 0);    // uniform unless asked
+
+  Impact bath = c;
+  bath.body = false;
+  CHECK(impact_scene(bath).drop.coarsen_levels == 0);  // no axis to grade from
+}
