@@ -27,7 +27,7 @@ verify: build
 	 exit $$status
 
 # The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0, the bath-size
-# check and the radius / resolution study (~70 min on 2 cores), plus the stability case's slow runs
+# check, the radius / resolution study and the small-R bisection (~2 h on 2 cores), plus the stability case's slow runs
 # (L/dx = 100, the impact's CFL scan; 20.5 min); gates
 # into build/regime/results.json, figures into build/regime-report/.
 regime: build

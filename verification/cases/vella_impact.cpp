@@ -354,8 +354,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
   // 3 r; 4,175 particles, ~15 min a run): the test of the slamming explanation (reference/README.md
   // "Why the boundary lies above the model"). The excess of F_c over the quasi-static model for the
-  // same R must fall with R. The bracket starts at [1.1, 1.3] x the model (hand runs put F_c at
-  // 1.19-1.24 x; bisect() moves an end that is on the wrong side), so three pairs reach 2%.
+  // same R must fall with R. The bracket starts at [1.1, 1.3] x the model (hand runs bisected F_c to
+  // [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the wrong side): three pairs to 2%.
   Bisection small_R;
   if (ctx.regime()) {
     Impact in = base;
