@@ -432,7 +432,9 @@ RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
         ++rs.next_snapshot;
       }
       if (last) {
-        if (watch_body && !decided) watch.finish(body_sample(t));
+        // Only the time limit may decide "held at the end of the run": a run stopped early (signal,
+        // wall time, step, max_steps) leaves the outcome open for its restart to decide.
+        if (watch_body && !decided && !stop && t >= t_end * (1.0 - 1e-12)) watch.finish(body_sample(t));
         res.stop = stop ? *stop : decided ? StopKind::body_decided
                  : step >= scene.run.max_steps ? StopKind::max_steps : StopKind::t_end;
         break;

@@ -150,6 +150,24 @@ TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (cyli
                                                   "body.velocity_y=-2"}));
 }
 
+TEST_CASE("body watch: a run stopped before t_end leaves the float/sink outcome open", "[checkpoint]") {
+  // The body is in contact when the run stops; only the time limit t_end may decide "floats, held
+  // by its menisci at the end of the run": a stop by signal, wall time, step or max_steps may not.
+  const Scene scene = case_scene("vella_impact.toml", {"drop.L=1.6", "drop.L_over_dx=16", "drop.height=0.8",
+                                                       "wall.1.point_x=-0.8", "wall.2.point_x=0.8",
+                                                       "body.centre_y=0.95", "body.velocity_y=-2"});
+  const TempDir dir("fvpm_test_checkpoint_open");
+  const RunResult stopped = run(scene, dir.path / "stopped", N);
+  REQUIRE(stopped.stop == StopKind::at_step);
+  const RunResult limited = run(scene, dir.path / "limited");
+  REQUIRE(limited.stop == StopKind::max_steps);
+  for (const RunResult* r : {&stopped, &limited}) {
+    REQUIRE(r->impact.watched);
+    REQUIRE(r->history.back().body_contacts > 0);  // the menisci are attached: "floats" would be wrong
+    CHECK(r->impact.outcome == "open");
+  }
+}
+
 TEST_CASE("checkpoint: encode and decode are inverse", "[checkpoint]") {
   const RunState rs = sample_state();
   const std::string bytes = encode_checkpoint(rs, 7);
