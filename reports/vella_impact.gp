@@ -241,10 +241,10 @@ if (file_ok(dat('radius_study.dat'))) {
     set xlabel 't (g/l_c)^{1/2} [-]'
     set ylabel 'centre depth / l_c [-]'
     set xrange [0:*]
-    set yrange [-0.3:1.9]
+    set yrange [-0.3:3.1]  # room for the key above the sink depths
     set xtics 0.2
     set ytics 0.5
-    set key bottom right font ',8' spacing 0.9
+    set key top left font ',8' spacing 0.9
     set title "2r/dx = 4 thin, 8 medium, 16 wide pale;\ndotted: each R's sink depth" font ',9' noenhanced
     n_runs = int(system("awk '!/^#/ && NF { n++ } END { print n + 0 }' '".dat('radius_study.dat')."'"))
     run_R(k) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $1; exit } }' '%s'", k, dat('radius_study.dat'))))
@@ -255,7 +255,7 @@ if (file_ok(dat('radius_study.dat'))) {
     plot for [k = 1:n_runs] dat('radius_trajectories.dat') index sprintf('R%g_res%d', run_R(k), run_res(k)) using 1:2 \
            with lines lw (run_res(k) == 4 ? 1 : (run_res(k) == 16 ? 6 : 2)) \
            lc rgb (run_res(k) == 16 ? '#a0'.R_col(run_R(k))[2:7] : R_col(run_R(k))) \
-           title sprintf('R = %g, 2r/dx = %d%s', run_R(k), run_res(k), run_graded(k) ? ', graded bath' : ''), \
+           title sprintf('R = %g, 2r/dx = %d%s', run_R(k), run_res(k), run_graded(k) ? ', graded' : ''), \
          for [k = 1:n_runs] run_sink(k) with lines dt 3 lw 1.2 lc rgb (R_col(run_R(k))) notitle
     unset multiplot
     load 'end_fig.gp'
