@@ -94,6 +94,17 @@ double max_radius(const ParticleState& s) {
   return rmax;
 }
 
+// The smallest support radius, which sets the Verlet skin: on a graded lattice a skin of the largest
+// radius would fill each fine particle's list with ~85 candidates instead of ~13 (4 levels: R_max =
+// 16 R_min), and geometry and fluxes scan every candidate.
+double min_radius(const ParticleState& s) {
+  const int n = s.size();
+  double rmin = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : rmin) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) rmin = std::min(rmin, s.R[i]);
+  return rmin;
+}
+
 // Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
 // last neighbour-list build (&& is exact and order-free).
 bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, const std::vector<double>& yb, int n,
@@ -130,7 +141,7 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
   }
   const ParticleState& s = *src;
   const int n = s.size();
-  const double rmax = max_radius(s), skin = cfg_.skin_over_R * rmax;
+  const double rmax = max_radius(s), skin = cfg_.skin_over_R * min_radius(s);
   const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghost_src.size() &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (!valid) {
@@ -144,7 +155,7 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
   const int n = s.size();
-  const double skin = cfg_.skin_over_R * max_radius(s);
+  const double skin = cfg_.skin_over_R * min_radius(s);
   const bool valid = static_cast<int>(w.x_built.size()) == n && w.nbr.size() == n &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (valid) return;

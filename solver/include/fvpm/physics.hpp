@@ -39,7 +39,7 @@ struct PhysicsConfig {
   double wall_layer = 0.0;
   // Floor of that correction (walls.hpp; physics_config(): 0.25 dx with shifting, else 0) [m].
   double wall_floor = 0.0;
-  // Verlet skin of the neighbour list, as a fraction of the largest support radius: the list is
+  // Verlet skin of the neighbour list, as a fraction of the smallest support radius: the list is
   // rebuilt only when some particle has moved more than half the skin. Results do not depend on it.
   double skin_over_R = 0.2;
   // Speed scale of particle shifting (shifting.hpp) [m/s]; 0 = Lagrangian transport, not computed.
