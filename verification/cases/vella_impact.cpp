@@ -212,7 +212,7 @@ Rows static_force_curve(double R, double theta) {
 // in units of sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
 // (reference/README.md "Why the boundary lies above the model"). R = 0.2 at 2r/dx = 8 is the full
 // tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3 levels beyond 3 r: 4,175
-// particles, ~14 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1, so the depth
+// particles, ~10 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1, so the depth
 // chain compares radii only.
 struct StudyPoint {
   double R;
@@ -352,7 +352,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     }
 
   // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
-  // 3 r; 4,175 particles, ~15 min a run): the test of the slamming explanation (reference/README.md
+  // 3 r; 4,175 particles, ~10 min a run): the test of the slamming explanation (reference/README.md
   // "Why the boundary lies above the model"). The excess of F_c over the quasi-static model for the
   // same R must fall with R. The bracket starts at [1.1, 1.3] x the model (hand runs bisected F_c to
   // [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the wrong side): three pairs to 2%.
