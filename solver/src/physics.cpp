@@ -85,24 +85,22 @@ void Physics::check_centres(const ParticleState& s, const Solids& solids) const 
 
 namespace {
 
-// The largest support radius (max is exact and order-free: the same for any thread count).
-double max_radius(const ParticleState& s) {
+// The smallest and largest support radii (min and max are exact and order-free: the same for any
+// thread count). The largest sets the ghost band; the smallest the Verlet skin, because on a graded
+// lattice a skin of the largest radius would fill each fine particle's list with ~85 candidates
+// instead of ~13 (4 levels: R_max = 16 R_min), and geometry and fluxes scan every candidate.
+struct RadiusRange {
+  double min, max;
+};
+RadiusRange radius_range(const ParticleState& s) {
   const int n = s.size();
-  double rmax = 0;
-#pragma omp parallel for schedule(static) reduction(max : rmax) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) rmax = std::max(rmax, s.R[i]);
-  return rmax;
-}
-
-// The smallest support radius, which sets the Verlet skin: on a graded lattice a skin of the largest
-// radius would fill each fine particle's list with ~85 candidates instead of ~13 (4 levels: R_max =
-// 16 R_min), and geometry and fluxes scan every candidate.
-double min_radius(const ParticleState& s) {
-  const int n = s.size();
-  double rmin = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : rmin) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) rmin = std::min(rmin, s.R[i]);
-  return rmin;
+  double rmin = std::numeric_limits<double>::infinity(), rmax = 0;
+#pragma omp parallel for schedule(static) reduction(min : rmin) reduction(max : rmax) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    rmin = std::min(rmin, s.R[i]);
+    rmax = std::max(rmax, s.R[i]);
+  }
+  return {rmin, rmax};
 }
 
 // Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
@@ -141,7 +139,8 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
   }
   const ParticleState& s = *src;
   const int n = s.size();
-  const double rmax = max_radius(s), skin = cfg_.skin_over_R * min_radius(s);
+  const RadiusRange radii = radius_range(s);
+  const double rmax = radii.max, skin = cfg_.skin_over_R * radii.min;
   const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghost_src.size() &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (!valid) {
@@ -155,7 +154,7 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
   const int n = s.size();
-  const double skin = cfg_.skin_over_R * min_radius(s);
+  const double skin = cfg_.skin_over_R * radius_range(s).min;
   const bool valid = static_cast<int>(w.x_built.size()) == n && w.nbr.size() == n &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (valid) return;
