@@ -20,14 +20,15 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure
 
-# Full verification tier: gates into build/verification/results.json, then the reports.
+# Full verification tier (~65 min on 2 cores, ~32 of them the R = 0.03 paper pair): gates into
+# build/verification/results.json, then the reports.
 verify: build
 	@status=0; $(BUILD)/fvpm_verify --tier full --out $(BUILD)/verification || status=$$?; \
 	 bash reports/make-report $(BUILD)/verification $(BUILD)/reports || status=1; \
 	 exit $$status
 
 # The vella_impact regime diagram: critical F by bisection at W = 0.2, 0.36, 0.6, 1.0, the bath-size
-# check, the radius / resolution study and the small-R bisection (~2 h on 2 cores), plus the stability case's slow runs
+# check, the radius / resolution study and the small-R bisection, with the full tier (~2.5 h on 2 cores), plus the stability case's slow runs
 # (L/dx = 100, the impact's CFL scan; 20.5 min); gates
 # into build/regime/results.json, figures into build/regime-report/.
 regime: build

@@ -45,7 +45,7 @@ do for [ext in FIG_FORMATS] {
   set multiplot layout 2,1 title "Cylinder centre after impact at W = 0.36: F = 2 (floats) and F = 10 (sinks)\n".params noenhanced
   set lmargin 12
   set xlabel 't (g/l_c)^{1/2} [-]'
-  set ylabel 'centre depth / l_c [-]'
+  set ylabel 'depth / l_c [-]'
   set ytics 0.5
   set mytics 5
   set yrange [-0.5:2.5]
@@ -54,7 +54,7 @@ do for [ext in FIG_FORMATS] {
   plot dat('trajectories.dat') index 'slow_float_run' using 1:2 with lines lt 1 title 'F = 2', \
        dat('trajectories.dat') index 'fast_sink_run' using 1:2 with lines lt 2 title 'F = 10', \
        (sink_depth + 0.2) with lines ls GATE notitle
-  set ylabel 'velocity along g / (g l_c)^{1/2} [-]'
+  set ylabel 'downward velocity / (g l_c)^{1/2} [-]'
   unset label 1
   set ytics 2
   set mytics 2
@@ -65,6 +65,43 @@ do for [ext in FIG_FORMATS] {
        0 with lines ls REF notitle
   unset multiplot
   load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 2b. the paper's pair at two radii (full tier)
+if (file_ok(dat('paper_pairs.dat'))) {
+  pair_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('paper_pairs.dat')."'")
+  n_pairs = int(system("awk '!/^#/ && NF { n++ } END { print n + 0 }' '".dat('paper_pairs.dat')."'"))
+  pair_col(k, c) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) print $%d }' '%s'", k, c, dat('paper_pairs.dat'))))
+  # Each run's title: radius, F, outcome (the gate's value), particles (graded or not).
+  pair_title(k) = system(sprintf("awk '!/^#/ && NF { if (++n == %d) printf \"R = %%g, F = %%.3f: %%s (%%d particles%%s)\", $1, $2, ($3 > 0 ? \"floats\" : ($4 > 0 ? \"sinks\" : \"undecided\")), $9, ($12 > 0 ? \", graded\" : \"\") }' '%s'", k, dat('paper_pairs.dat')))
+  pair_block(k) = sprintf('R%g_F%g', pair_col(k, 1), pair_col(k, 2))
+  pair_lc(k) = pair_col(k, 1) > 0.1 ? '#D55E00' : '#0072B2'
+  pair_dt(k) = pair_col(k, 2) < 3.2 ? 1 : 2
+  fig = 'paper_pairs'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot layout 1,2 title "The paper's pair (W = 0.36; in the paper F = 3.075 floats, F = 3.342 sinks) at two cylinder radii\n".pair_note noenhanced font ',10'
+    set tmargin 7
+    set xlabel 't (g/l_c)^{1/2} [-]'
+    set xtics 0.2
+    set ylabel 'centre depth / sink depth [-]'
+    set yrange [-0.2:1.1]
+    set ytics 0.2
+    set key at screen 0.5, screen 0.85 center top maxrows 2 reverse Left font ',8' spacing 1.0 samplen 3 width -8
+    set label 1 "dotted: top 2 l_c sin(θ/2) below the surface;\na run also sinks when its menisci close over it" at graph 0.03, first 0.95 font ',8' tc rgb '#555555'
+    plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 1:3 \
+           with lines lw 2 dt pair_dt(k) lc rgb pair_lc(k) title pair_title(k), \
+         1 with lines ls GATE notitle
+    unset label 1
+    set ylabel 'downward velocity / impact speed U [-]'
+    set yrange [-0.2:1.1]
+    plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 1:4 \
+           with lines lw 2 dt pair_dt(k) lc rgb pair_lc(k) notitle, \
+         0 with lines ls REF notitle
+    unset multiplot
+    load 'end_fig.gp'
+  }
 }
 
 # ---------------------------------------------------------------- 3. snapshots (Fig. 17)

@@ -122,6 +122,7 @@ constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the regime tier's small-R bisection
+constexpr double paper_small_R = 0.03;  // the full tier's second paper pair
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -228,6 +229,34 @@ double depth_fraction(const ImpactRun& r) { return r.error.empty() ? r.max_depth
 
 Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{NAN, NAN, NAN, NAN, NAN}} : r.trajectory; }
 
+// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
+// its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
+// speed, so that radii an order of magnitude apart share the axes.
+void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
+  Rows table;
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  for (const ImpactRun* r : pairs) {
+    table.push_back({r->in.R, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
+                     sink_centre_depth(r->in), depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps),
+                     r->wall_seconds, double(r->in.coarsen_levels)});
+    Rows block;
+    for (const auto& row : r->trajectory)
+      block.push_back({row[0], row[1], row[1] / sink_centre_depth(r->in), row[2] / r->in.F});
+    blocks.push_back(block.empty() ? Rows{{NAN, NAN, NAN, NAN}} : block);
+    names.push_back(fmt::format("R{}_F{}", r->in.R, r->in.F));
+  }
+  const Impact& in = pairs.front()->in;
+  const std::string note = fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c, symmetry line",
+                                       in.W, in.theta_deg, in.Re, in.F_ref, in.two_r_over_dx, in.width, in.depth);
+  write_table(ctx.data_dir() / "paper_pairs.dat",
+              {"R", "F", "floats", "sinks", "max_depth", "sink_centre_depth", "depth_fraction", "t_decided", "particles",
+               "steps", "wall_s", "coarsen_levels"},
+              table, {note});
+  write_blocks(ctx.data_dir() / "paper_pair_trajectories.dat", {"t", "depth", "depth_fraction", "speed_over_U"}, blocks,
+               {note}, names);
+}
+
 }  // namespace
 
 FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
@@ -286,6 +315,23 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     paper_sink_graded.tag = "paper_sink_graded";
     runs.push_back(&paper_sink_graded);
   }
+  // Full tier: the paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r:
+  // 7,623 particles, ~40,000 steps, the longest runs of the tier). The paper leaves R open; at
+  // R = 0.2 its sinking run floats, held by the slamming resistance pi R F^2 sigma that the
+  // quasi-static model lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies
+  // 8-17% above the model (reference/README.md "Small R").
+  ImpactRun small_float, small_sink;
+  if (!quick) {
+    for (ImpactRun* r : {&small_float, &small_sink}) {
+      r->in = base;
+      r->in.R = paper_small_R;
+      r->in.coarsen_levels = 4;
+    }
+    small_float.in.F = paper_float.in.F;
+    small_sink.in.F = paper_sink.in.F;
+    small_float.tag = fmt::format("paper_float_R{}", paper_small_R);
+    small_sink.tag = fmt::format("paper_sink_R{}", paper_small_R);
+  }
   // Full tier: the static floating limit, from a body pushed down at 0.1 sqrt(g l_c) in the same
   // bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
   // reference/README.md "static floating").
@@ -312,6 +358,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       releases.push_back(r);
     }
   for (auto& r : releases) runs.insert(runs.begin() + 1, &r);  // the next longest after the push
+  if (!quick) runs.insert(runs.begin(), {&small_float, &small_sink});  // longer still: first, one per worker
   std::vector<ImpactRun> study;
   if (ctx.regime())
     for (const StudyPoint& p : radius_study) {
@@ -475,6 +522,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                 b.W, b.lo, b.hi, base.R, base.theta_deg, critical_froude_fixed_angle(b.W, base.R, theta),
                 critical_froude_point_load(b.W));
 
+  if (!quick) write_paper_pairs(ctx, {&paper_float, &paper_sink, &small_float, &small_sink});
+
   double bath_max = bath.error.empty() ? 0.0 : NAN;
   for (const auto& row : bath.speeds) bath_max = std::max(bath_max, row[1]);
   write_table(ctx.data_dir() / "bath_at_rest.dat", {"t", "max_speed"}, bath.speeds.empty() ? Rows{{NAN, NAN}} : bath.speeds,
@@ -533,6 +582,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   if (!quick) {
     ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
     ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
+    ctx.gate(fmt::format("paper_floats_R{}", paper_small_R), outcome_is(small_float, "floats"));
+    ctx.gate(fmt::format("paper_sinks_R{}", paper_small_R), outcome_is(small_sink, "sinks"));
     ctx.gate("graded_bath_depth_change_R0.2", paper_sink.error.empty() && paper_sink_graded.error.empty()
                                                   ? std::abs(paper_sink_graded.max_depth / paper_sink.max_depth - 1.0)
                                                   : NAN);
