@@ -70,7 +70,7 @@ target_compile_definitions(fvpm_unit PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR
 file(GLOB FVPM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/bench/*.cpp)
 if(FVPM_BENCH_SOURCES)
   add_executable(fvpm_bench ${FVPM_BENCH_SOURCES})
-  target_link_libraries(fvpm_bench PRIVATE fvpm_core benchmark::benchmark)
+  target_link_libraries(fvpm_bench PRIVATE fvpm_harness benchmark::benchmark)  # the impact scene
 endif()
 
 enable_testing()
