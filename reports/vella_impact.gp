@@ -36,6 +36,37 @@ do for [ext in FIG_FORMATS] {
   load 'end_fig.gp'
 }
 
+# ---------------------------------------------------------------- 1b. regime diagram at R = 0.03 (the gated boundary)
+# Full tier: the paper's pair at R = 0.03; regime tier: also the bisections at four weights, gated
+# within 15% of the model at this R (dotted band).
+if (file_ok(dat('runs_R0.03.dat'))) {
+  params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
+  fig = 'regime_R0.03'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title "Floating and sinking at R = 0.03: impact Froude number against weight\n".params_small noenhanced font ',9'
+    set xlabel 'W = π r^2 ρ_s g / σ [-]'
+    set ylabel 'F = U / (g l_c)^{1/2} [-]'
+    set xrange [0:1.2]
+    set yrange [0:8]
+    set key top right font ',8' spacing 0.85 samplen 2.5
+    set style fill transparent solid 0.18 noborder
+    # The paper's points first, so that FVPM's markers at the same W are drawn over them.
+    plot dat('model.dat') using 1:(0.85 * $7):(1.15 * $7) with filledcurves lc rgb '#0072B2' title 'gate: within 15% of the model', \
+         dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (method.md 10.4)', \
+         dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (method.md 10.3)', \
+         '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
+         '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)', \
+         dat('runs_R0.03.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 7 ps psz(1.3) lc rgb '#56B4E9' title 'FVPM run: floats', \
+         dat('runs_R0.03.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.3) lc rgb '#D55E00' title 'FVPM run: sinks', \
+         dat('runs_R0.03.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
+         dat('boundary_R0.03.dat') using ($1 + 0.03):2:3:4 with yerrorbars pt 7 ps psz(1.0) lc rgb '#009E73' lw 2 \
+           title 'FVPM boundary (bisected bracket, drawn at W + 0.03)'
+    load 'end_fig.gp'
+  }
+}
+
 # ---------------------------------------------------------------- 2. depth and velocity vs time
 sink_depth = real(system("awk '/sink_depth/ { print $3; exit }' '".data_dir."/runs/margin_F2/scene.toml'"))
 fig = 'trajectories'

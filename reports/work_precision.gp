@@ -148,7 +148,7 @@ if (file_ok(f_bis)) {
   fig = 'vella_impact'
   do for [ext in FIG_FORMATS] {
     eval wp_start
-    set title "vella\\_impact: F_c bracket against the time spent bisecting (regime tier)\n".wp_subtitle
+    set title "vella\\_impact: F_c bracket against the time spent bisecting (regime tier, R = 0.03)\n".wp_subtitle
     set xlabel 'cumulative wall time of the bisection [s]'
     set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
     set format y '10^{%L}'

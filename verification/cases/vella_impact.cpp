@@ -14,6 +14,7 @@
 #include <mutex>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -122,7 +123,21 @@ constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the regime tier's small-R bisection
-constexpr double paper_small_R = 0.03;  // the full tier's second paper pair
+constexpr double paper_small_R = 0.03;  // the full tier's second paper pair and the regime boundary's R
+constexpr int paper_small_R_levels = 4;  // its bath: graded 4 levels beyond 3 r (7,485 particles)
+// The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03.
+// W = 0.36 starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x the model).
+struct RegimeStart {
+  double W, lo, hi;
+};
+constexpr RegimeStart regime_start[] = {{0.2, 1.0, 1.3}, {0.36, 1.0, 1.3}, {0.6, 1.0, 1.3}, {1.0, 1.0, 1.3}};
+Impact small_R_impact(const Impact& base, double W) {
+  Impact in = base;
+  in.R = paper_small_R;
+  in.coarsen_levels = paper_small_R_levels;
+  in.W = W;
+  return in;
+}
 struct Bisection {
   double W = 0, lo = NAN, hi = NAN;
   std::vector<ImpactRun> runs;
@@ -147,10 +162,19 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
   r.tag = fmt::format("{}_F{:.4f}", tag, F);
   return r;
 }
+// `ends`: runs already made at lo and hi (the full tier's pair); when they bracket F_c, the bisection
+// starts from them and does not run its ends again.
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
-                 double width = 0.02) {
+                 double width = 0.02, std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
   Bisection b{base.W, lo, std::min(hi, F_max), {}, {}, 0.0};
-  for (int expand = 0; expand < 4; ++expand) {
+  const bool have_ends = ends.first && ends.second && ends.first->outcome == "floats" && ends.second->outcome == "sinks";
+  if (have_ends) {
+    b.lo = ends.first->in.F;
+    b.hi = ends.second->in.F;
+    b.add_pair(*ends.first, *ends.second);
+    b.record();
+  }
+  for (int expand = 0; expand < 4 && !have_ends; ++expand) {
     ImpactRun r1 = make_run(base, b.lo, tag), r2 = make_run(base, b.hi, tag);
     run_all(ctx, {&r1, &r2});
     b.add_pair(r1, r2);
@@ -228,6 +252,35 @@ double sink_centre_depth(const Impact& in) { return 2.0 * std::sin(0.5 * in.thet
 double depth_fraction(const ImpactRun& r) { return r.error.empty() ? r.max_depth / sink_centre_depth(r.in) : NAN; }
 
 Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{NAN, NAN, NAN, NAN, NAN}} : r.trajectory; }
+
+// One line naming the scene of a radius's runs: the header the report pages read.
+std::string scene_note(const Impact& at) {
+  const std::string graded =
+      at.coarsen_levels > 0 ? fmt::format(", graded {} levels beyond {} r", at.coarsen_levels, at.coarsen_beyond_r) : "";
+  return fmt::format("R = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c{}", at.R, at.theta_deg, at.Re,
+                     at.F_ref, at.two_r_over_dx, at.width, at.depth, graded);
+}
+
+// The regime diagram's tables at one radius (reports/vella_impact.gp "regime", "regime_R0.03"):
+// runs<suffix>.dat, every run with its outcome, and boundary<suffix>.dat, the bisected brackets with
+// the models' F_c at that R.
+void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impact& at,
+                         const std::vector<const ImpactRun*>& runs, const std::vector<Bisection>& boundary) {
+  const double theta = at.theta_deg * pi / 180.0;
+  Rows table;
+  for (const ImpactRun* r : runs)
+    table.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth, r->t_decided,
+                     r->wall_seconds, double(r->particles), double(r->steps)});
+  const std::vector<std::string> note{scene_note(at)};
+  write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
+              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
+  Rows bound;
+  for (const Bisection& b : boundary)
+    bound.push_back({b.W, b.Fc(), b.lo, b.hi, critical_froude_fixed_angle(b.W, at.R, theta), critical_froude_point_load(b.W)});
+  if (bound.empty()) bound.push_back({NAN, NAN, NAN, NAN, NAN, NAN});
+  write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix), {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load"},
+              bound, note);
+}
 
 // The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
 // its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
@@ -322,11 +375,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   // 8-17% above the model (reference/README.md "Small R").
   ImpactRun small_float, small_sink;
   if (!quick) {
-    for (ImpactRun* r : {&small_float, &small_sink}) {
-      r->in = base;
-      r->in.R = paper_small_R;
-      r->in.coarsen_levels = 4;
-    }
+    for (ImpactRun* r : {&small_float, &small_sink}) r->in = small_R_impact(base, base.W);
     small_float.in.F = paper_float.in.F;
     small_sink.in.F = paper_sink.in.F;
     small_float.tag = fmt::format("paper_float_R{}", paper_small_R);
@@ -372,23 +421,38 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   for (auto& r : study) runs.push_back(&r);
   run_all(ctx, runs);
 
-  // Regime tier (`make regime`): F_c by bisection at four weights, starting from the bracket
-  // [0.8, 3] x F_c(model) (FVPM adds hydrodynamic resistance the model lacks: reference/README.md).
+  // Regime tier (`make regime`): the regime boundary, F_c by bisection at four weights, at R = 0.03
+  // on the full tier's graded bath, the radius of the gated paper pair. There the liquid's inertia,
+  // which the quasi-static model leaves out, is small (slamming / largest capillary pull ~ pi R F^2 / 2
+  // ~ 0.5 at W = 0.36; reference/README.md "Small R"). W = 0.36 starts from the full tier's pair, the
+  // other weights from regime_start.
   std::vector<Bisection> boundary;
   if (ctx.regime())
-    for (double W : {0.2, 0.36, 0.6, 1.0}) {
+    for (const RegimeStart& p : regime_start) {
+      const Impact in = small_R_impact(base, p.W);
+      const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
+      std::pair<const ImpactRun*, const ImpactRun*> ends{};
+      if (p.W == small_float.in.W) ends = {&small_float, &small_sink};
+      boundary.push_back(bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends));
+    }
+  // Regime tier, R = 0.2: F_c at W = 0.36 (the excess over the model against R, below) and W = 0.6
+  // (the bath-size check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies
+  // 2.5x above the model (reference/README.md "Why the boundary lies above the model").
+  std::vector<Bisection> boundary_R02;
+  if (ctx.regime())
+    for (double W : {small_R_W, bath_check_W}) {
       Impact b = base;
       b.W = W;
       const double Fm = critical_froude_fixed_angle(W, base.R, theta);
-      boundary.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W),
-                                W == bath_check_W ? bath_check_width : 0.02));
+      boundary_R02.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W),
+                                    W == bath_check_W ? bath_check_width : 0.02));
     }
   // Bath-size sensitivity (issue 6): F_c at W = 0.6 bisected again in a 1.5x wider, 1.4x deeper
   // bath, from the base bracket (bisect() widens it if F_c has moved out). Both brackets are
   // narrower than 1% of F_c, so the change of their midpoints resolves the issue's 2%.
   Bisection enlarged;
   const Bisection* bath_base = nullptr;
-  for (const Bisection& b : boundary)
+  for (const Bisection& b : boundary_R02)
     if (b.W == bath_check_W && std::isfinite(b.lo)) {
       Impact big = base;
       big.W = b.W;
@@ -401,8 +465,9 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
   // 3 r; 4,175 particles, ~10 min a run): the test of the slamming explanation (reference/README.md
   // "Why the boundary lies above the model"). The excess of F_c over the quasi-static model for the
-  // same R must fall with R. The bracket starts at [1.1, 1.3] x the model (hand runs bisected F_c to
-  // [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the wrong side): three pairs to 2%.
+  // same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts at [1.1, 1.3] x the model
+  // (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the
+  // wrong side): three pairs to 2%.
   Bisection small_R;
   if (ctx.regime()) {
     Impact in = base;
@@ -411,44 +476,40 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
     small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
   }
-  const Bisection* base_W036 = nullptr;
-  for (const Bisection& b : boundary)
+  const Bisection *base_W036 = nullptr, *regime_W036 = nullptr;
+  for (const Bisection& b : boundary_R02)
     if (b.W == small_R_W) base_W036 = &b;
+  for (const Bisection& b : boundary)
+    if (b.W == small_R_W) regime_W036 = &b;
 
   // ---- data for reports/vella_impact.gp ----
-  std::vector<ImpactRun*> all{&slow, &fast};
+  std::vector<const ImpactRun*> all{&slow, &fast};
   if (!quick) {
     all.push_back(&paper_float);
     all.push_back(&paper_sink);
   }
   for (auto& r : brackets) all.push_back(&r);
-  for (auto& b : boundary)
+  for (auto& b : boundary_R02)
     for (auto& r : b.runs) all.push_back(&r);
   for (auto& r : enlarged.runs) all.push_back(&r);
-  Rows regime;
-  for (const ImpactRun* r : all)
-    regime.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
-                      r->t_decided, r->wall_seconds, double(r->particles), double(r->steps)});
-  const std::vector<std::string> params{
-      fmt::format("R = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c",
-                  base.R, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth)};
-  write_table(ctx.data_dir() / "runs.dat",
-              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, regime, params);
+  write_regime_tables(ctx, "", base, all, boundary_R02);
+  std::vector<const ImpactRun*> all_small;
+  if (!quick) all_small = {&small_float, &small_sink};
+  for (auto& b : boundary)
+    for (auto& r : b.runs)
+      if (r.tag != small_float.tag && r.tag != small_sink.tag) all_small.push_back(&r);
+  if (!quick) write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), small_float.in, all_small, boundary);
+  const std::vector<std::string> params{scene_note(base)};
   Rows model;
   for (double W = 0.1; W <= 1.3001; W += 0.02)
     model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
                      W < 1.3 ? point_load_small_W(W) : NAN, critical_froude_fixed_angle(W, 0.01, theta),
-                     full_pull_froude_bound(W, theta)});
+                     full_pull_froude_bound(W, theta), critical_froude_fixed_angle(W, paper_small_R, theta)});
   // The model at R = 0.01 is the small-R end the R -> 0 bound is compared with (reference/README.md).
   write_table(ctx.data_dir() / "model.dat",
-              {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound"}, model,
-              params);
-  Rows bound;
-  for (const Bisection& b : boundary)
-    bound.push_back({b.W, b.Fc(), b.lo, b.hi, critical_froude_fixed_angle(b.W, base.R, theta),
-                     critical_froude_point_load(b.W)});
-  if (bound.empty()) bound.push_back({NAN, NAN, NAN, NAN, NAN, NAN});
-  write_table(ctx.data_dir() / "boundary.dat", {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load"}, bound, params);
+              {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
+               fmt::format("Fc_fixed_angle_R{}", paper_small_R)},
+              model, params);
   if (!boundary.empty()) {
     // Bracket of F_c against the wall time spent on it (reports/work_precision.gp); regime tier only.
     std::vector<Rows> blocks;
@@ -458,7 +519,9 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       names.push_back(fmt::format("bisection_W{}", b.W));
     }
     write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
-                 {"one row per pair of runs that narrowed the bracket [lo, hi] of F_c; two runs at a time on 2 cores"},
+                 {fmt::format("R = {}: one row per pair of runs that narrowed the bracket [lo, hi] of F_c; two runs at a "
+                              "time on 2 cores (W = {}: the full tier's pair is the first row)",
+                              paper_small_R, small_R_W)},
                  names);
   }
   if (bath_base) {  // bath-size check: F_c bracket per bath (regime tier), for the bath_size page
@@ -470,20 +533,23 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   }
   write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
-  if (base_W036 && ctx.regime()) {  // F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R")
+  // F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
+  const std::vector<std::pair<const Bisection*, double>> excess_chain{
+      {base_W036, base.R}, {&small_R, small_R_radius}, {regime_W036, paper_small_R}};
+  if (ctx.regime()) {
     Rows rows;
-    for (const Bisection* b : {base_W036, static_cast<const Bisection*>(&small_R)}) {
-      const double R = b == &small_R ? small_R_radius : base.R, Fm = critical_froude_fixed_angle(b->W, R, theta);
+    for (const auto& [b, R] : excess_chain) {
+      if (!b) continue;
+      const double Fm = critical_froude_fixed_angle(b->W, R, theta);
       rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
                       b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
+      std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
     }
     write_table(ctx.data_dir() / "small_R.dat",
                 {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
-                {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} on a graded bath",
+                {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} and {} on graded baths",
                              small_R_W, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth,
-                             small_R_radius)});
-    std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", small_R_W, small_R_radius,
-                small_R.lo, small_R.hi, critical_froude_fixed_angle(small_R_W, small_R_radius, theta));
+                             small_R_radius, paper_small_R)});
   }
   // The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
   auto study_run = [&](double R, int res) -> const ImpactRun* {
@@ -517,10 +583,13 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     write_blocks(ctx.data_dir() / "radius_trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"}, blocks,
                  {note}, names);
   }
-  for (const Bisection& b : boundary)
-    std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f\n",
-                b.W, b.lo, b.hi, base.R, base.theta_deg, critical_froude_fixed_angle(b.W, base.R, theta),
-                critical_froude_point_load(b.W));
+  for (const auto* set : {&boundary_R02, &boundary})
+    for (const Bisection& b : *set) {
+      const double R = set == &boundary ? paper_small_R : base.R;
+      std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f\n",
+                  b.W, b.lo, b.hi, R, base.theta_deg, critical_froude_fixed_angle(b.W, R, theta),
+                  critical_froude_point_load(b.W));
+    }
 
   if (!quick) write_paper_pairs(ctx, {&paper_float, &paper_sink, &small_float, &small_sink});
 
@@ -603,7 +672,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     int decreasing_violations = 0;
     for (std::size_t k = 0; k < boundary.size(); ++k) {
       const Bisection& b = boundary[k];
-      ctx.gate(fmt::format("Fc_vs_model_W{}", b.W), std::abs(b.Fc() / critical_froude_fixed_angle(b.W, base.R, theta) - 1.0));
+      ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", paper_small_R, b.W),
+               std::abs(b.Fc() / critical_froude_fixed_angle(b.W, paper_small_R, theta) - 1.0));
       if (k > 0 && !(b.Fc() < boundary[k - 1].Fc())) ++decreasing_violations;
     }
     ctx.gate("boundary_decreasing_in_W", decreasing_violations);
@@ -618,12 +688,16 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       if (!chain[k] || !std::isfinite(depth_fraction(*chain[k])) || (k > 0 && !(depth_fraction(*chain[k]) > depth_fraction(*chain[k - 1]))))
         ++growth_violations;
     ctx.gate("sink_run_depth_grows_as_R_falls", growth_violations);
-    const auto excess = [&](const Bisection* b, double R) {
-      return b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
-    };
-    const double excess_small = excess(&small_R, small_R_radius), excess_base = excess(base_W036, base.R);
-    ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", small_R_radius, small_R_W), std::abs(excess_small));
-    ctx.gate("model_excess_falls_with_R", excess_small < excess_base ? 0 : 1);
+    // The excess over the model must fall from R = 0.2 to 0.05 to 0.03 (count of violations; a
+    // missing bisection counts as one).
+    int excess_violations = 0;
+    double previous = NAN;
+    for (const auto& [b, R] : excess_chain) {
+      const double e = b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
+      if (!std::isfinite(e) || (std::isfinite(previous) && !(e < previous))) ++excess_violations;
+      previous = e;
+    }
+    ctx.gate("model_excess_falls_with_R", excess_violations);
     if (bath_base)
       std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
                   base.depth, bath_check_W, bath_base->lo, bath_base->hi, 1.5 * base.width, 1.4 * base.depth, enlarged.lo,
