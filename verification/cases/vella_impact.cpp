@@ -127,13 +127,13 @@ constexpr double paper_small_R = 0.03;  // the full tier's second paper pair and
 constexpr int paper_small_R_levels = 4;  // its bath: graded 4 levels beyond 3 r (7,485 particles)
 // The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
 // from the tenth session's hand runs (reference/README.md "The regime boundary at R = 0.03"): at
-// W = 0.2, 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.15 x floats. W = 0.36
+// W = 0.2, 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats. W = 0.36
 // starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect() moves an end
 // that is on the wrong side.
 struct RegimeStart {
   double W, lo, hi;
 };
-constexpr RegimeStart regime_start[] = {{0.2, 1.0, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.15, 1.6}};
+constexpr RegimeStart regime_start[] = {{0.2, 1.0, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
 Impact small_R_impact(const Impact& base, double W) {
   Impact in = base;
   in.R = paper_small_R;
