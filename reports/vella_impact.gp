@@ -135,6 +135,48 @@ if (file_ok(dat('paper_pairs.dat'))) {
   }
 }
 
+# ---------------------------------------------------------------- 2c. where the impact energy goes (full tier)
+# The force on the body and the net work G = int (F - W) dZ_c against its centre depth, FVPM against
+# the fixed-angle model at each radius: a body reaches a depth only while 1/2 W F^2 > G there.
+if (file_ok(dat('paper_pair_model.dat'))) {
+  fig = 'energy'
+  W_pair = 0.36
+  model_R(k) = k == 1 ? pair_col(1, 1) : pair_col(n_pairs, 1)
+  model_lc(k) = pair_lc(k == 1 ? 1 : n_pairs)
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot layout 1,2 title "Where the impact energy goes: the paper's pair (W = 0.36) against the quasi-static fixed-angle model\nat the same R (dash-dot; infinite bath, sinks where its curve ends: menisci meet over the body)" noenhanced font ',10'
+    set tmargin 7
+    set xlabel 'centre depth Z_c / l_c [-]'
+    set xrange [-0.25:1.7]
+    set xtics 0.5
+    set ylabel 'force on the body F / σ [-]'
+    set yrange [-1.5:4.5]
+    set ytics 1
+    set key at screen 0.5, screen 0.87 center top maxrows 3 reverse Left font ',8' spacing 1.0 samplen 3 width -8
+    set label 1 "dashed: 2σ, the largest pull of two contact lines\ndotted: weight W\nFVPM: mean over 0.02 (l_c/g)^{1/2}" at first -0.2, first -0.45 font ',8' tc rgb '#555555'
+    plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 2:8 \
+           with lines lw 1.5 dt pair_dt(k) lc rgb pair_lc(k) title pair_title(k), \
+         for [k = 1:2] dat('paper_pair_model.dat') index sprintf('R%g', model_R(k)) using 1:2 \
+           with lines lw 1.5 dt 4 lc rgb model_lc(k) title sprintf('model, R = %g', model_R(k)), \
+         2 with lines ls REF notitle, W_pair with lines ls GATE notitle
+    unset label 1
+    set ylabel 'net work of the liquid G / (σ l_c) [-]'
+    set yrange [-0.5:3]
+    set ytics 0.5
+    set label 2 'dashed / dotted: ½ W F^2 at F = 3.342 / 3.075' at first -0.2, first 2.8 font ',8' tc rgb '#555555'
+    set label 3 "G = ∫ (F - W) dZ_c from the start;\na run reaches a depth only while ½ W F^2 > G" at first -0.2, first 2.55 font ',8' tc rgb '#555555'
+    plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 2:6 \
+           with lines lw 1.5 dt pair_dt(k) lc rgb pair_lc(k) notitle, \
+         for [k = 1:2] dat('paper_pair_model.dat') index sprintf('R%g', model_R(k)) using 1:3 \
+           with lines lw 1.5 dt 4 lc rgb model_lc(k) notitle, \
+         0.5 * W_pair * paper_sink**2 with lines ls REF notitle, 0.5 * W_pair * paper_float**2 with lines ls GATE notitle
+    unset multiplot
+    load 'end_fig.gp'
+  }
+}
+
 # ---------------------------------------------------------------- 3. snapshots (Fig. 17)
 # Three CSV snapshots of each run: the first, the middle and the last before the outcome.
 snaps(run) = system("ls '".data_dir."/runs/".run."/' | grep '^snap_.*\\.csv$' | sort | tr '\\n' ' '")

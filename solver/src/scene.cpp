@@ -73,7 +73,7 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"drop.shape", FVPM_FIELD(Scene, drop.shape), one_of({"square", "circle", "rectangle"}), "", "initial fluid shape: square | circle | rectangle (a bath)"},
       {"drop.L", FVPM_FIELD(Scene, drop.L), gt(0), "m", "side of the square, diameter of the circle, width of the rectangle"},
       {"drop.height", FVPM_FIELD(Scene, drop.height), ge(0), "m", "height of the rectangle; 0 = L"},
-      {"drop.L_over_dx", FVPM_FIELD(Scene, drop.L_over_dx), closed(4, 400), "", "lattice spacings across L"},
+      {"drop.L_over_dx", FVPM_FIELD(Scene, drop.L_over_dx), closed(4, 2000), "", "lattice spacings across L"},
       {"drop.centre_x", FVPM_FIELD(Scene, drop.centre_x), any(), "m", "drop centre, x"},
       {"drop.centre_y", FVPM_FIELD(Scene, drop.centre_y), any(), "m", "drop centre, y"},
       {"drop.jitter", FVPM_FIELD(Scene, drop.jitter), closed(0, 0.45), "", "random lattice displacement per coordinate, fraction of dx"},

@@ -41,7 +41,7 @@ struct ImpactRun {
   double t_decided = -1, max_depth = 0, wall_seconds = 0;
   long steps = 0;
   int particles = 0;
-  Rows trajectory;  // t, depth of the centre below the surface, velocity along g, force, contacts
+  Rows trajectory;  // trajectory_columns: t, centre depth below the surface, velocity along g, force, contacts, liquid KE
   Rows speeds;      // bath alone: t, max particle speed
 };
 
@@ -52,6 +52,10 @@ constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and
 // limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at R = 0.2, theta = 100 deg).
 constexpr double release_fractions[] = {0.9, 1.1};
 constexpr double release_t_end = 10.0;
+
+// Columns of ImpactRun::trajectory and of the trajectory tables; liquid_KE is the whole bath's
+// (the modelled half's doubled), in sigma l_c.
+const std::vector<std::string> trajectory_columns{"t", "depth", "velocity", "force_y", "contacts", "liquid_KE"};
 
 std::mutex print_mutex;
 void report(const ImpactRun& run);
@@ -90,9 +94,10 @@ void run_impact(CaseContext& ctx, ImpactRun& run) {
       run.max_depth = j.at("impact").at("max_depth").get<double>();
     }
     const double datum = -j.at("hydrostatic_datum").get<double>();  // surface height (g along -y)
-    const auto h = load_csv_columns(dir / "history.csv", {"t", "body_y", "body_v", "body_Fy", "body_contacts"});
+    const auto h = load_csv_columns(dir / "history.csv", {"t", "body_y", "body_v", "body_Fy", "body_contacts", "KE"});
+    const double liquid = run.in.symmetry ? 2.0 : 1.0;  // KE of the modelled half -> the whole bath's
     for (std::size_t k = 0; k < h[0].size(); ++k)
-      run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k]});
+      run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k], liquid * h[5][k]});
   } catch (const std::exception& e) {
     run.error = e.what();
   }
@@ -127,13 +132,13 @@ constexpr double paper_small_R = 0.03;  // the full tier's second paper pair and
 constexpr int paper_small_R_levels = 4;  // its bath: graded 4 levels beyond 3 r (7,485 particles)
 // The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
 // from the tenth session's hand runs (reference/README.md "The regime boundary at R = 0.03"): at
-// W = 0.2, 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats. W = 0.36
+// W = 0.2, 1.05 x floats and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats. W = 0.36
 // starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect() moves an end
 // that is on the wrong side.
 struct RegimeStart {
   double W, lo, hi;
 };
-constexpr RegimeStart regime_start[] = {{0.2, 1.0, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
+constexpr RegimeStart regime_start[] = {{0.2, 1.05, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
 Impact small_R_impact(const Impact& base, double W) {
   Impact in = base;
   in.R = paper_small_R;
@@ -204,22 +209,32 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
   return b;
 }
 
+// Centred running mean of column `col` over `window` [sqrt(l_c/g)] (time in column 0), one value a
+// row; windows that reach past either end are cut there (and flagged in `full`).
+std::vector<double> centred_mean(const Rows& rows, std::size_t col, double window, std::vector<bool>* full = nullptr) {
+  std::vector<double> out;
+  std::size_t a = 0, b = 0;
+  double sum = 0;
+  for (const auto& row : rows) {
+    const double t = row[0];
+    while (b < rows.size() && rows[b][0] <= t + 0.5 * window) sum += rows[b++][col];
+    while (rows[a][0] < t - 0.5 * window) sum -= rows[a++][col];
+    out.push_back(sum / double(b - a));
+    if (full) full->push_back(t - 0.5 * window >= rows.front()[0] && t + 0.5 * window <= rows.back()[0]);
+  }
+  return out;
+}
+
 // Static floating (method.md 10.5) measured quasi-statically: the body is pushed down slowly and
 // the largest vertical force the liquid exerts on it is the largest weight it can carry. The
 // force is averaged over `window` [sqrt(l_c/g)] (centred, full windows only) to remove the
 // acoustic ringing of the weakly compressible liquid: rows {t, centre depth, mean force}.
 Rows window_mean_force(const Rows& trajectory, double window) {
+  std::vector<bool> full;
+  const std::vector<double> mean = centred_mean(trajectory, 3, window, &full);
   Rows out;
-  if (trajectory.empty()) return out;
-  std::size_t a = 0, b = 0;
-  double sum = 0;
-  for (const auto& row : trajectory) {
-    const double t = row[0];
-    while (b < trajectory.size() && trajectory[b][0] <= t + 0.5 * window) sum += trajectory[b++][3];
-    while (trajectory[a][0] < t - 0.5 * window) sum -= trajectory[a++][3];
-    if (t - 0.5 * window >= trajectory.front()[0] && t + 0.5 * window <= trajectory.back()[0])
-      out.push_back({t, row[1], sum / double(b - a)});
-  }
+  for (std::size_t k = 0; k < trajectory.size(); ++k)
+    if (full[k]) out.push_back({trajectory[k][0], trajectory[k][1], mean[k]});
   return out;
 }
 
@@ -254,7 +269,9 @@ double sink_centre_depth(const Impact& in) { return 2.0 * std::sin(0.5 * in.thet
 // The deepest centre depth as a fraction of it.
 double depth_fraction(const ImpactRun& r) { return r.error.empty() ? r.max_depth / sink_centre_depth(r.in) : NAN; }
 
-Rows trajectory_block(const ImpactRun& r) { return r.trajectory.empty() ? Rows{{NAN, NAN, NAN, NAN, NAN}} : r.trajectory; }
+Rows trajectory_block(const ImpactRun& r) {
+  return r.trajectory.empty() ? Rows{std::vector<double>(trajectory_columns.size(), NAN)} : r.trajectory;
+}
 
 // One line naming the scene of a radius's runs: the header the report pages read.
 std::string scene_note(const Impact& at) {
@@ -285,11 +302,45 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
               bound, note);
 }
 
+// Net work the liquid has done against the body, G = int (F - W) dZ_c, along a run's trajectory (one
+// value a row, trapezoidal in the recorded depth) and along the fixed-angle model's path. The body
+// reaches a depth only while 1/2 W F^2 > G there, so the two curves say where FVPM spends the impact
+// energy that the quasi-static model says it spends on the static meniscus.
+std::vector<double> net_work(const ImpactRun& r) {
+  std::vector<double> G;
+  const Rows& tr = r.trajectory;
+  for (std::size_t k = 0; k < tr.size(); ++k)
+    G.push_back(k == 0 ? 0.0 : G.back() + (0.5 * (tr[k][3] + tr[k - 1][3]) - r.in.W) * (tr[k][1] - tr[k - 1][1]));
+  return G;
+}
+
+// The energy budget of a run up to its deepest point (the decision, for a sinking run): the impact
+// energy 1/2 W F^2 against the body's remaining kinetic energy, the work of gravity, the liquid's
+// work on it (FVPM, and the fixed-angle model to the same depth) and the liquid's kinetic energy.
+// The residual of the body's own balance checks the sampled force against its equation of motion.
+std::vector<double> energy_row(const ImpactRun& r) {
+  const Rows& tr = r.trajectory;
+  const double theta = r.in.theta_deg * pi / 180.0, E0 = 0.5 * r.in.W * r.in.F * r.in.F;
+  if (tr.empty() || !r.error.empty()) return {r.in.R, r.in.F, E0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+  std::size_t deep = 0;
+  for (std::size_t k = 0; k < tr.size(); ++k)
+    if (tr[k][1] > tr[deep][1]) deep = k;
+  const std::vector<double> G = net_work(r);
+  double ke_peak = 0;
+  for (std::size_t k = 0; k <= deep; ++k) ke_peak = std::max(ke_peak, tr[k][5]);
+  const double z = tr[deep][1], ke_body = 0.5 * r.in.W * tr[deep][2] * tr[deep][2];
+  const double gravity = r.in.W * (z - tr[0][1]), work = G[deep] + gravity;
+  const double work_model = fixed_angle_work(std::min(z, fixed_angle_centre_depth(pi, r.in.R, theta)), r.in.R, theta);
+  return {r.in.R, r.in.F, E0, z, ke_body, gravity, work, work_model, E0 - ke_body + gravity - work, ke_peak, tr[deep][5]};
+}
+
+constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~10 acoustic periods 2r/c0 at R = 0.03
+
 // The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
 // its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
 // speed, so that radii an order of magnitude apart share the axes.
 void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
-  Rows table;
+  Rows table, energy;
   std::vector<Rows> blocks;
   std::vector<std::string> names;
   for (const ImpactRun* r : pairs) {
@@ -297,9 +348,17 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
                      sink_centre_depth(r->in), depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps),
                      r->wall_seconds, double(r->in.coarsen_levels)});
     Rows block;
-    for (const auto& row : r->trajectory)
-      block.push_back({row[0], row[1], row[1] / sink_centre_depth(r->in), row[2] / r->in.F});
-    blocks.push_back(block.empty() ? Rows{{NAN, NAN, NAN, NAN}} : block);
+    const std::vector<double> G = net_work(*r), F_mean = centred_mean(r->trajectory, 3, pair_force_window);
+    for (std::size_t k = 0; k < r->trajectory.size(); ++k) {
+      const auto& row = r->trajectory[k];
+      block.push_back({row[0], row[1], row[1] / sink_centre_depth(r->in), row[2] / r->in.F, row[3], G[k], row[5], F_mean[k]});
+    }
+    blocks.push_back(block.empty() ? Rows{std::vector<double>(8, NAN)} : block);
+    energy.push_back(energy_row(*r));
+    const auto& e = energy.back();
+    std::printf("  vella_impact: %s energy to the deepest point %.4f l_c: 1/2 W F^2 = %.4f; liquid's work %.4f (model %.4f), "
+                "gravity %.4f, body KE left %.4f, residual %.2e; liquid KE peak %.4f, at that point %.4f\n",
+                r->tag.c_str(), e[3], e[2], e[6], e[7], e[5], e[4], e[8], e[9], e[10]);
     names.push_back(fmt::format("R{}_F{}", r->in.R, r->in.F));
   }
   const Impact& in = pairs.front()->in;
@@ -309,8 +368,30 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
               {"R", "F", "floats", "sinks", "max_depth", "sink_centre_depth", "depth_fraction", "t_decided", "particles",
                "steps", "wall_s", "coarsen_levels"},
               table, {note});
-  write_blocks(ctx.data_dir() / "paper_pair_trajectories.dat", {"t", "depth", "depth_fraction", "speed_over_U"}, blocks,
-               {note}, names);
+  write_blocks(ctx.data_dir() / "paper_pair_trajectories.dat",
+               {"t", "depth", "depth_fraction", "speed_over_U", "force_y", "net_work", "liquid_KE", "force_y_mean"}, blocks,
+               {note, fmt::format("force_y_mean: centred mean over {} sqrt(l_c/g) (the acoustic ringing)", pair_force_window)},
+               names);
+  write_table(ctx.data_dir() / "paper_pair_energy.dat",
+              {"R", "F", "impact_energy", "depth", "body_KE", "gravity_work", "liquid_work", "liquid_work_model",
+               "residual", "liquid_KE_peak", "liquid_KE"},
+              energy, {note, "energies in sigma l_c up to the deepest centre depth; depths below the initial surface"});
+  // The fixed-angle model's force and net work along its path, per radius (infinite bath).
+  std::vector<Rows> model_blocks;
+  std::vector<std::string> model_names;
+  for (const ImpactRun* r : pairs) {
+    const std::string name = fmt::format("R{}", r->in.R);
+    if (std::find(model_names.begin(), model_names.end(), name) != model_names.end()) continue;
+    const double theta = in.theta_deg * pi / 180.0;
+    Rows rows;
+    for (const auto& c : static_force_curve(r->in.R, theta))  // from the flat-interface state on
+      rows.push_back({c[1], c[2], fixed_angle_work(c[1], r->in.R, theta) - in.W * (c[1] + r->in.R)});
+    model_blocks.push_back(rows);
+    model_names.push_back(name);
+  }
+  write_blocks(ctx.data_dir() / "paper_pair_model.dat", {"centre_depth", "force_y", "net_work"}, model_blocks,
+               {fmt::format("fixed-angle model, theta = {} deg, W = {}, infinite bath, from first touch", in.theta_deg, in.W)},
+               model_names);
 }
 
 }  // namespace
@@ -534,7 +615,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                  {1.5 * base.width, 1.4 * base.depth, enlarged.lo, enlarged.hi, enlarged.Fc(), particles(enlarged)}},
                 {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, params[0])});
   }
-  write_blocks(ctx.data_dir() / "trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
+  write_blocks(ctx.data_dir() / "trajectories.dat", trajectory_columns,
                {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
   // F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
   const std::vector<std::pair<const Bisection*, double>> excess_chain{
@@ -583,7 +664,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                 {"R", "two_r_over_dx", "dx", "max_depth", "sink_centre_depth", "depth_fraction", "floats", "sinks", "particles",
                  "steps", "wall_s", "coarsen_levels"},
                 rows, {note});
-    write_blocks(ctx.data_dir() / "radius_trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"}, blocks,
+    write_blocks(ctx.data_dir() / "radius_trajectories.dat", trajectory_columns, blocks,
                  {note}, names);
   }
   for (const auto* set : {&boundary_R02, &boundary})
@@ -610,7 +691,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       if (!(row[2] <= static_F_max)) static_F_max = row[2], at_depth = row[1];
     const double F_max = static_F_max;
     if (mean.empty()) mean.push_back({NAN, NAN, NAN});
-    write_blocks(ctx.data_dir() / "static_push.dat", {"t", "depth", "velocity", "force_y", "contacts"},
+    write_blocks(ctx.data_dir() / "static_push.dat", trajectory_columns,
                  {trajectory_block(push)},
                  {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
                               "centre depth {:.4f}; model W_max {:.4f}",
@@ -643,7 +724,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                 {"W_over_Wmax", "W", "floats", "sinks", "max_depth", "t_decided", "wall_s", "steps", "push_max_depth",
                  "sink_centre_depth"},
                 table, {note});
-    write_blocks(ctx.data_dir() / "static_release_trajectories.dat", {"t", "depth", "velocity", "force_y", "contacts"},
+    write_blocks(ctx.data_dir() / "static_release_trajectories.dat", trajectory_columns,
                  blocks, {note}, names);
   }
 
@@ -659,6 +740,13 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     ctx.gate("graded_bath_depth_change_R0.2", paper_sink.error.empty() && paper_sink_graded.error.empty()
                                                   ? std::abs(paper_sink_graded.max_depth / paper_sink.max_depth - 1.0)
                                                   : NAN);
+    double balance = 0;  // NaN (a failed run) makes the gate fail
+    for (const ImpactRun* r : {&paper_float, &paper_sink, &small_float, &small_sink}) {
+      const std::vector<double> e = energy_row(*r);
+      balance = std::max(balance, std::abs(e[8]) / e[2]);
+      if (std::isnan(e[8])) balance = NAN;
+    }
+    ctx.gate("body_energy_balance", balance);
     ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
     for (const ImpactRun& r : releases) {
       const bool light = r.in.W < static_W_max(base.R, theta);

@@ -237,6 +237,17 @@ double fixed_angle_force(double beta, double R, double theta_rad) {
   return 2.0 * std::sin(a) + 2.0 * R * std::sin(beta) * Zcl + R * R * (beta - std::sin(beta) * std::cos(beta));
 }
 
+double fixed_angle_work(double Z_c, double R, double theta_rad) {
+  if (!(R > 0) || !(theta_rad > 0) || theta_rad > kPi) throw std::invalid_argument("fixed_angle_work: need R > 0, 0 < theta <= pi");
+  if (Z_c <= -R) return 0.0;
+  if (Z_c > fixed_angle_centre_depth(kPi, R, theta_rad))
+    throw std::invalid_argument("fixed_angle_work: depth below the menisci-meet state");
+  GslHandlerOff off;
+  const double b0 = first_touch_beta(R, theta_rad);
+  const double b1 = brent_root([&](double b) { return fixed_angle_centre_depth(b, R, theta_rad) - Z_c; }, b0, kPi);
+  return integrate([&](double b) { return fixed_angle_force(b, R, theta_rad) * centre_depth_rate(b, R, theta_rad); }, b0, b1);
+}
+
 // Criterion. Along the quasi-static path the kinetic energy is
 //   1/2 W V^2 = 1/2 W F^2 - G,   G(Z_c) = int_{-R}^{Z_c} (F - W) dZ_c,
 // G = net work done against the body since first touch (resisting force minus gravity). The body

@@ -73,6 +73,12 @@ PointLoadTrajectory integrate_point_load(double W, double F, const PointLoadOpti
 double fixed_angle_centre_depth(double beta, double R, double theta_rad);
 double fixed_angle_force(double beta, double R, double theta_rad);
 
+// Work the liquid does on the body along the fixed-angle path from first touch (Z_c = -R) to centre
+// depth Z_c: int F dZ_c. 0 above first touch; Z_c must not lie below the menisci-meet state
+// (beta = pi). Compared with the FVPM runs' own int F dZ_c (reference/README.md vella_impact, "Where
+// the impact energy goes"): the model's energy budget is 1/2 W F^2 = this - W (Z_c + R) + 1/2 W V^2.
+double fixed_angle_work(double Z_c, double R, double theta_rad);
+
 // How the body gets from first touch (Z_c = -R, cylinder bottom at the undisturbed level) onto the
 // fixed-angle path. Both start with kinetic energy 1/2 W F^2 at Z_c = -R.
 enum class ImpactStart {

@@ -177,7 +177,7 @@ TEST_CASE("scene: wrong types are errors", "[scene]") {
   const auto e1 = error_of("[fluid]\nmu = \"abc\"\n");
   CHECK(e1 == "scene.toml:2: key 'fluid.mu' = \"abc\": must be a number >= 0 [Pa s]");
   const auto e2 = error_of("[drop]\nL_over_dx = 50.0\n");
-  CHECK(e2 == "scene.toml:2: key 'drop.L_over_dx' = 50.0: must be an integer in [4, 400]");
+  CHECK(e2 == "scene.toml:2: key 'drop.L_over_dx' = 50.0: must be an integer in [4, 2000]");
   const auto e3 = error_of("[output]\nprogress = 1\n");
   CHECK(e3 == "scene.toml:2: key 'output.progress' = 1: must be true or false");
   const auto e4 = error_of("[run]\nname = 3\n");
@@ -255,7 +255,7 @@ TEST_CASE("scene: --set overrides numbers, bools, strings and walls", "[scene]")
 TEST_CASE("scene: --set errors name --set and are validated like the file", "[scene]") {
   CHECK(error_of("", {"fluid.mu=-1"}) == "--set: key 'fluid.mu' = -1: must be >= 0 [Pa s]");
   CHECK(error_of("", {"fluid.mu=abc"}) == "--set: key 'fluid.mu' = abc: must be a number >= 0 [Pa s]");
-  CHECK(error_of("", {"drop.L_over_dx=2.5"}) == "--set: key 'drop.L_over_dx' = 2.5: must be an integer in [4, 400]");
+  CHECK(error_of("", {"drop.L_over_dx=2.5"}) == "--set: key 'drop.L_over_dx' = 2.5: must be an integer in [4, 2000]");
   CHECK(error_of("", {"output.progress=yes"}) == "--set: key 'output.progress' = yes: must be true or false");
   CHECK(error_of("", {"fluid.muu=1"}).rfind("--set: unknown key 'fluid.muu'", 0) == 0);
   CHECK(error_of("", {"nothere.mu=1"}).rfind("--set: unknown section", 0) == 0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "harness/vella_model.hpp"
@@ -178,6 +179,30 @@ TEST_CASE("full-pull bound: above every quasi-static model in the point-body lim
       CHECK(critical_froude_fixed_angle(W, 1e-3, deg(theta)) < full_pull_froude_bound(W, deg(theta)));
     }
   for (double W : {0.1, 0.36, 1.0}) CHECK(critical_froude_point_load(W) < full_pull_froude_bound(W, kPi));
+}
+
+TEST_CASE("fixed-angle work: the energy integral the critical Froude number is built from", "[vella]") {
+  const double theta = deg(100);
+  for (double R : {0.03, 0.2}) {
+    INFO("R = " << R);
+    CHECK(fixed_angle_work(-R, R, theta) == 0.0);
+    CHECK(fixed_angle_work(-2.0, R, theta) == 0.0);
+    // Its slope is the force at that depth.
+    for (double beta : {1.6, 2.2, 2.8}) {
+      const double Z = fixed_angle_centre_depth(beta, R, theta), h = 1e-4;
+      const double slope = (fixed_angle_work(Z + h, R, theta) - fixed_angle_work(Z - h, R, theta)) / (2 * h);
+      CHECK(slope == Approx(fixed_angle_force(beta, R, theta)).epsilon(1e-6));
+    }
+    // F > W from low on the path up to beta = pi for these weights, so the barrier
+    // 1/2 W F_c^2 is the net work at the menisci-meet state.
+    const double Z_meet = fixed_angle_centre_depth(kPi, R, theta);
+    for (double W : {0.2, 0.36, 0.6, 1.0}) {
+      INFO("W = " << W);
+      const double Fc = critical_froude_fixed_angle(W, R, theta);
+      CHECK(0.5 * W * Fc * Fc == Approx(fixed_angle_work(Z_meet, R, theta) - W * (Z_meet + R)).epsilon(1e-9));
+    }
+    CHECK_THROWS_AS(fixed_angle_work(Z_meet + 1e-3, R, theta), std::invalid_argument);
+  }
 }
 
 TEST_CASE("static floating: method.md 10.5 table and the R -> 0 limits", "[vella]") {
