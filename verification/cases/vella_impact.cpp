@@ -23,6 +23,7 @@
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/scene.hpp"
 #include "harness/case.hpp"
+#include "harness/impact_energy.hpp"
 #include "harness/impact_scene.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
@@ -52,10 +53,6 @@ constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and
 // limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at R = 0.2, theta = 100 deg).
 constexpr double release_fractions[] = {0.9, 1.1};
 constexpr double release_t_end = 10.0;
-
-// Columns of ImpactRun::trajectory and of the trajectory tables; liquid_KE is the whole bath's
-// (the modelled half's doubled), in sigma l_c.
-const std::vector<std::string> trajectory_columns{"t", "depth", "velocity", "force_y", "contacts", "liquid_KE"};
 
 std::mutex print_mutex;
 void report(const ImpactRun& run);
@@ -209,29 +206,13 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
   return b;
 }
 
-// Centred running mean of column `col` over `window` [sqrt(l_c/g)] (time in column 0), one value a
-// row; windows that reach past either end are cut there (and flagged in `full`).
-std::vector<double> centred_mean(const Rows& rows, std::size_t col, double window, std::vector<bool>* full = nullptr) {
-  std::vector<double> out;
-  std::size_t a = 0, b = 0;
-  double sum = 0;
-  for (const auto& row : rows) {
-    const double t = row[0];
-    while (b < rows.size() && rows[b][0] <= t + 0.5 * window) sum += rows[b++][col];
-    while (rows[a][0] < t - 0.5 * window) sum -= rows[a++][col];
-    out.push_back(sum / double(b - a));
-    if (full) full->push_back(t - 0.5 * window >= rows.front()[0] && t + 0.5 * window <= rows.back()[0]);
-  }
-  return out;
-}
-
 // Static floating (method.md 10.5) measured quasi-statically: the body is pushed down slowly and
 // the largest vertical force the liquid exerts on it is the largest weight it can carry. The
 // force is averaged over `window` [sqrt(l_c/g)] (centred, full windows only) to remove the
 // acoustic ringing of the weakly compressible liquid: rows {t, centre depth, mean force}.
 Rows window_mean_force(const Rows& trajectory, double window) {
   std::vector<bool> full;
-  const std::vector<double> mean = centred_mean(trajectory, 3, window, &full);
+  const std::vector<double> mean = centred_mean(trajectory, kForce, window, &full);
   Rows out;
   for (std::size_t k = 0; k < trajectory.size(); ++k)
     if (full[k]) out.push_back({trajectory[k][0], trajectory[k][1], mean[k]});
@@ -302,36 +283,14 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
               bound, note);
 }
 
-// Net work the liquid has done against the body, G = int (F - W) dZ_c, along a run's trajectory (one
-// value a row, trapezoidal in the recorded depth) and along the fixed-angle model's path. The body
-// reaches a depth only while 1/2 W F^2 > G there, so the two curves say where FVPM spends the impact
-// energy that the quasi-static model says it spends on the static meniscus.
-std::vector<double> net_work(const ImpactRun& r) {
-  std::vector<double> G;
-  const Rows& tr = r.trajectory;
-  for (std::size_t k = 0; k < tr.size(); ++k)
-    G.push_back(k == 0 ? 0.0 : G.back() + (0.5 * (tr[k][3] + tr[k - 1][3]) - r.in.W) * (tr[k][1] - tr[k - 1][1]));
-  return G;
-}
-
-// The energy budget of a run up to its deepest point (the decision, for a sinking run): the impact
-// energy 1/2 W F^2 against the body's remaining kinetic energy, the work of gravity, the liquid's
-// work on it (FVPM, and the fixed-angle model to the same depth) and the liquid's kinetic energy.
-// The residual of the body's own balance checks the sampled force against its equation of motion.
+// A run's energy budget (harness/impact_energy.hpp) as a row of paper_pair_energy.dat: R, F, then
+// the ImpactEnergy fields in order; NaN after 1/2 W F^2 for a run that failed.
 std::vector<double> energy_row(const ImpactRun& r) {
-  const Rows& tr = r.trajectory;
-  const double theta = r.in.theta_deg * pi / 180.0, E0 = 0.5 * r.in.W * r.in.F * r.in.F;
-  if (tr.empty() || !r.error.empty()) return {r.in.R, r.in.F, E0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
-  std::size_t deep = 0;
-  for (std::size_t k = 0; k < tr.size(); ++k)
-    if (tr[k][1] > tr[deep][1]) deep = k;
-  const std::vector<double> G = net_work(r);
-  double ke_peak = 0;
-  for (std::size_t k = 0; k <= deep; ++k) ke_peak = std::max(ke_peak, tr[k][5]);
-  const double z = tr[deep][1], ke_body = 0.5 * r.in.W * tr[deep][2] * tr[deep][2];
-  const double gravity = r.in.W * (z - tr[0][1]), work = G[deep] + gravity;
-  const double work_model = fixed_angle_work(std::min(z, fixed_angle_centre_depth(pi, r.in.R, theta)), r.in.R, theta);
-  return {r.in.R, r.in.F, E0, z, ke_body, gravity, work, work_model, E0 - ke_body + gravity - work, ke_peak, tr[deep][5]};
+  const double E0 = 0.5 * r.in.W * r.in.F * r.in.F;
+  if (r.trajectory.empty() || !r.error.empty()) return {r.in.R, r.in.F, E0, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+  const ImpactEnergy e = impact_energy(r.trajectory, r.in.W, r.in.F, r.in.R, r.in.theta_deg * pi / 180.0);
+  return {r.in.R,         r.in.F,        e.impact_energy, e.depth,          e.body_KE,  e.gravity_work,
+          e.liquid_work,  e.liquid_work_model, e.residual, e.liquid_KE_peak, e.liquid_KE};
 }
 
 constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~10 acoustic periods 2r/c0 at R = 0.03
@@ -348,7 +307,7 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
                      sink_centre_depth(r->in), depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps),
                      r->wall_seconds, double(r->in.coarsen_levels)});
     Rows block;
-    const std::vector<double> G = net_work(*r), F_mean = centred_mean(r->trajectory, 3, pair_force_window);
+    const std::vector<double> G = net_work(r->trajectory, r->in.W), F_mean = centred_mean(r->trajectory, kForce, pair_force_window);
     for (std::size_t k = 0; k < r->trajectory.size(); ++k) {
       const auto& row = r->trajectory[k];
       block.push_back({row[0], row[1], row[1] / sink_centre_depth(r->in), row[2] / r->in.F, row[3], G[k], row[5], F_mean[k]});
@@ -740,11 +699,14 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     ctx.gate("graded_bath_depth_change_R0.2", paper_sink.error.empty() && paper_sink_graded.error.empty()
                                                   ? std::abs(paper_sink_graded.max_depth / paper_sink.max_depth - 1.0)
                                                   : NAN);
-    double balance = 0;  // NaN (a failed run) makes the gate fail
+    double balance = 0;
     for (const ImpactRun* r : {&paper_float, &paper_sink, &small_float, &small_sink}) {
-      const std::vector<double> e = energy_row(*r);
-      balance = std::max(balance, std::abs(e[8]) / e[2]);
-      if (std::isnan(e[8])) balance = NAN;
+      if (r->trajectory.empty() || !r->error.empty()) {
+        balance = NAN;  // a failed run fails the gate
+        break;
+      }
+      const ImpactEnergy e = impact_energy(r->trajectory, r->in.W, r->in.F, r->in.R, theta);
+      balance = std::max(balance, std::abs(e.residual) / e.impact_energy);
     }
     ctx.gate("body_energy_balance", balance);
     ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
