@@ -275,12 +275,18 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
   const std::vector<std::string> note{scene_note(at)};
   write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
               {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
+  // The barrier FVPM's boundary implies beyond the model's, W (F_c^2 - F_c,model^2) / 2 [sigma l_c], at
+  // both ends of the bracket: roughly the same at every W at R = 0.03 (reference/README.md vella_impact,
+  // "Where the impact energy goes").
   Rows bound;
-  for (const Bisection& b : boundary)
-    bound.push_back({b.W, b.Fc(), b.lo, b.hi, critical_froude_fixed_angle(b.W, at.R, theta), critical_froude_point_load(b.W)});
-  if (bound.empty()) bound.push_back({NAN, NAN, NAN, NAN, NAN, NAN});
-  write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix), {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load"},
-              bound, note);
+  for (const Bisection& b : boundary) {
+    const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
+    auto excess = [&](double F) { return 0.5 * b.W * (F * F - Fm * Fm); };
+    bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi)});
+  }
+  if (bound.empty()) bound.push_back(std::vector<double>(8, NAN));
+  write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix),
+              {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi"}, bound, note);
 }
 
 // A run's energy budget (harness/impact_energy.hpp) as a row of paper_pair_energy.dat: R, F, then
@@ -629,9 +635,11 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   for (const auto* set : {&boundary_R02, &boundary})
     for (const Bisection& b : *set) {
       const double R = set == &boundary ? paper_small_R : base.R;
-      std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f\n",
-                  b.W, b.lo, b.hi, R, base.theta_deg, critical_froude_fixed_angle(b.W, R, theta),
-                  critical_froude_point_load(b.W));
+      const double Fm = critical_froude_fixed_angle(b.W, R, theta);
+      std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
+                  "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
+                  b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
+                  0.5 * b.W * (b.hi * b.hi - Fm * Fm));
     }
 
   if (!quick) write_paper_pairs(ctx, {&paper_float, &paper_sink, &small_float, &small_sink});
