@@ -299,7 +299,7 @@ std::vector<double> energy_row(const ImpactRun& r) {
           e.liquid_work,  e.liquid_work_model, e.residual, e.liquid_KE_peak, e.liquid_KE};
 }
 
-constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~10 acoustic periods 2r/c0 at R = 0.03
+constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~13 acoustic periods 2r/c0 at R = 0.03
 
 // The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
 // its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
@@ -320,10 +320,13 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
     }
     blocks.push_back(block.empty() ? Rows{std::vector<double>(8, NAN)} : block);
     energy.push_back(energy_row(*r));
-    const auto& e = energy.back();
-    std::printf("  vella_impact: %s energy to the deepest point %.4f l_c: 1/2 W F^2 = %.4f; liquid's work %.4f (model %.4f), "
-                "gravity %.4f, body KE left %.4f, residual %.2e; liquid KE peak %.4f, at that point %.4f\n",
-                r->tag.c_str(), e[3], e[2], e[6], e[7], e[5], e[4], e[8], e[9], e[10]);
+    if (!r->trajectory.empty() && r->error.empty()) {
+      const ImpactEnergy e = impact_energy(r->trajectory, r->in.W, r->in.F, r->in.R, r->in.theta_deg * pi / 180.0);
+      std::printf("  vella_impact: %s energy to the deepest point %.4f l_c: 1/2 W F^2 = %.4f; liquid's work %.4f (model %.4f), "
+                  "gravity %.4f, body KE left %.4f, residual %.2e; liquid KE peak %.4f, at that point %.4f\n",
+                  r->tag.c_str(), e.depth, e.impact_energy, e.liquid_work, e.liquid_work_model, e.gravity_work, e.body_KE,
+                  e.residual, e.liquid_KE_peak, e.liquid_KE);
+    }
     names.push_back(fmt::format("R{}_F{}", r->in.R, r->in.F));
   }
   const Impact& in = pairs.front()->in;
