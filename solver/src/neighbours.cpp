@@ -59,6 +59,65 @@ inline bool near(const std::vector<double>& x, const std::vector<double>& y,
   return supports_overlap(x[j] - x[i], y[j] - y[i], R[i] + skin, R[j]);
 }
 
+// One cell list per size class of particles. On a graded cloud (radii over a factor 2^L) a
+// single list with cells of the largest support diameter puts thousands of fine particles in
+// each cell near the body; here class c holds the particles with 2 R + skin <= h0 2^c
+// (h0 = 2 R_min + skin) in cells of that size, and a particle scans, in every class, only the
+// rings of cells that reach R_i + R_max(class) + skin: 3 x 3 cells in its own class and in the
+// coarser ones, more rings only when it is itself coarser than the class.
+struct CellGrid {
+  double x0 = 0, y0 = 0, h = 0, rmax = 0;
+  int nx = 1, ny = 1;
+  std::vector<int> start, members;  // counting sort of the class's particles by cell
+};
+
+CellGrid cell_grid(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                   const std::vector<int>& ids, double h) {
+  CellGrid g;
+  double xmax = x[ids[0]], ymax = y[ids[0]];
+  g.x0 = xmax; g.y0 = ymax;
+  for (int i : ids) {
+    g.x0 = std::min(g.x0, x[i]); xmax = std::max(xmax, x[i]);
+    g.y0 = std::min(g.y0, y[i]); ymax = std::max(ymax, y[i]);
+    g.rmax = std::max(g.rmax, R[i]);
+  }
+  const double m = static_cast<double>(ids.size());
+  // Cells enlarged if the box would need far more cells than the class has particles.
+  while ((std::floor((xmax - g.x0) / h) + 1) * (std::floor((ymax - g.y0) / h) + 1) > 4.0 * m + 16) h *= 2.0;
+  g.h = h;
+  g.nx = static_cast<int>((xmax - g.x0) / h) + 1;
+  g.ny = static_cast<int>((ymax - g.y0) / h) + 1;
+  std::vector<int> cell_of(ids.size());
+  g.start.assign(static_cast<size_t>(g.nx) * g.ny + 1, 0);
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const int cx = std::min(g.nx - 1, static_cast<int>((x[ids[k]] - g.x0) / h));
+    const int cy = std::min(g.ny - 1, static_cast<int>((y[ids[k]] - g.y0) / h));
+    cell_of[k] = cy * g.nx + cx;
+    ++g.start[cell_of[k] + 1];
+  }
+  for (size_t c = 0; c + 1 < g.start.size(); ++c) g.start[c + 1] += g.start[c];
+  g.members.resize(ids.size());
+  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  for (size_t k = 0; k < ids.size(); ++k) g.members[fill[cell_of[k]]++] = ids[k];  // deterministic
+  return g;
+}
+
+std::vector<CellGrid> size_class_grids(const std::vector<double>& x, const std::vector<double>& y,
+                                       const std::vector<double>& R, double skin) {
+  const double h0 = 2.0 * *std::min_element(R.begin(), R.end()) + skin;
+  std::vector<std::vector<int>> ids;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    size_t c = 0;
+    for (double h = h0; h < 2.0 * R[i] + skin && c < 60; h *= 2.0) ++c;
+    if (ids.size() <= c) ids.resize(c + 1);
+    ids[c].push_back(i);
+  }
+  std::vector<CellGrid> grids;
+  for (size_t c = 0; c < ids.size(); ++c)
+    if (!ids[c].empty()) grids.push_back(cell_grid(x, y, R, ids[c], std::ldexp(h0, static_cast<int>(c))));
+  return grids;
+}
+
 }  // namespace
 
 void build_neighbours_brute(const std::vector<double>& x, const std::vector<double>& y,
@@ -77,40 +136,24 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
     if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !(R[i] > 0.0) || !std::isfinite(R[i]))
       throw std::runtime_error("neighbour search: particle " + std::to_string(i) +
                                " has a non-finite position or a non-positive radius");
-  double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0], rmax = R[0];
-  for (int i = 1; i < n; ++i) {
-    xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);
-    ymin = std::min(ymin, y[i]); ymax = std::max(ymax, y[i]);
-    rmax = std::max(rmax, R[i]);
-  }
-  if (!(rmax > 0.0) || !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin))
-    throw std::runtime_error("neighbour search: non-finite positions or non-positive radii");
-  // Cell size = support diameter, enlarged if the box would need far more cells than particles.
-  double h = 2.0 * rmax + skin;
-  while ((std::floor((xmax - xmin) / h) + 1) * (std::floor((ymax - ymin) / h) + 1) > 4.0 * n + 16) h *= 2.0;
-  const int nx = static_cast<int>((xmax - xmin) / h) + 1, ny = static_cast<int>((ymax - ymin) / h) + 1;
-  std::vector<int> cell_of(n), start(static_cast<size_t>(nx) * ny + 1, 0), members(n);
-  for (int i = 0; i < n; ++i) {
-    const int cx = std::min(nx - 1, static_cast<int>((x[i] - xmin) / h));
-    const int cy = std::min(ny - 1, static_cast<int>((y[i] - ymin) / h));
-    cell_of[i] = cy * nx + cx;
-    ++start[cell_of[i] + 1];
-  }
-  for (size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int i = 0; i < n; ++i) members[fill[cell_of[i]]++] = i;  // counting sort: deterministic
-  }
+  const std::vector<CellGrid> grids = size_class_grids(x, y, R, skin);
   fill_csr(n, [&](int i, auto&& emit) {
-    const int cx = cell_of[i] % nx, cy = cell_of[i] / nx;
-    for (int qy = std::max(0, cy - 1); qy <= std::min(ny - 1, cy + 1); ++qy)
-      for (int qx = std::max(0, cx - 1); qx <= std::min(nx - 1, cx + 1); ++qx) {
-        const int c = qy * nx + qx;
-        for (int m = start[c]; m < start[c + 1]; ++m) {
-          const int j = members[m];
-          if (j != i && near(x, y, R, i, j, skin)) emit(j);
+    for (const CellGrid& g : grids) {
+      // j of this grid can overlap i only within reach; k rings of cells cover that distance
+      const double reach = R[i] + g.rmax + skin;
+      const double k = std::floor(reach / g.h) + 1.0;
+      const double cx = std::floor((x[i] - g.x0) / g.h), cy = std::floor((y[i] - g.y0) / g.h);
+      const int xlo = static_cast<int>(std::max(0.0, cx - k)), xhi = static_cast<int>(std::min(g.nx - 1.0, cx + k));
+      const int ylo = static_cast<int>(std::max(0.0, cy - k)), yhi = static_cast<int>(std::min(g.ny - 1.0, cy + k));
+      for (int qy = ylo; qy <= yhi; ++qy)
+        for (int qx = xlo; qx <= xhi; ++qx) {
+          const int c = qy * g.nx + qx;
+          for (int m = g.start[c]; m < g.start[c + 1]; ++m) {
+            const int j = g.members[m];
+            if (j != i && near(x, y, R, i, j, skin)) emit(j);
+          }
         }
-      }
+    }
   }, out);
 }
 

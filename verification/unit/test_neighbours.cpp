@@ -94,6 +94,24 @@ TEST_CASE("cell list equals brute force on random clouds", "[neighbours]") {
     c.x.push_back(1e4); c.y.push_back(-1e4); c.R.push_back(0.05);
     check_cloud(c);
   }
+  SECTION("graded lattice: radii over a factor 32 (five size classes), fine patch in a coarse bath") {
+    // the impact scenes' layout: spacing and radius double level by level away from a corner
+    Cloud c;
+    const double dx = 0.005;
+    for (int level = 0; level <= 5; ++level) {
+      const double h = dx * (1 << level), lo = level == 0 ? 0.0 : 0.25 * (1 << (level - 1)), hi = 0.25 * (1 << level);
+      for (double px = 0.5 * h; px < 6.0; px += h)
+        for (double py = 0.5 * h; py < 6.0; py += h) {
+          const double d = std::max(px, py);
+          if (d < lo || (d >= hi && level < 5)) continue;
+          c.x.push_back(px + 0.3 * h * (uni(g) - 0.5));
+          c.y.push_back(py + 0.3 * h * (uni(g) - 0.5));
+          c.R.push_back(1.5 * h * (1.0 + 1e-3 * uni(g)));
+        }
+    }
+    REQUIRE(c.x.size() > 8000);
+    check_cloud(c);
+  }
   SECTION("all on one line, lattice with tangent pairs") {
     Cloud c;
     for (int k = 0; k < 300; ++k) { c.x.push_back(0.125 * k); c.y.push_back(2.0); c.R.push_back(0.125); }

@@ -16,7 +16,8 @@ struct NeighbourList {
   int count(int i) const { return offset[i + 1] - offset[i]; }
 };
 
-// O(N) cell list with cell size 2 max R. Deterministic for any thread count.
+// O(N) cell lists, one per size class of radii (cells of 2 R + skin of the class, so a graded
+// cloud costs about what a uniform one does). Deterministic for any thread count.
 void build_neighbours(const std::vector<double>& x, const std::vector<double>& y,
                       const std::vector<double>& R, NeighbourList& out, double skin = 0.0);
 
