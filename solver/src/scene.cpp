@@ -476,7 +476,13 @@ std::string Scene::to_toml() const {
   return out;
 }
 
-std::uint64_t Scene::scene_hash() const { return fnv1a64(to_toml()); }
+// The thread count is hashed as its default: it changes no number (every reduction has a fixed
+// order), so a checkpoint can continue on another number of cores.
+std::uint64_t Scene::scene_hash() const {
+  Scene hashed = *this;
+  hashed.run.threads = Scene{}.run.threads;
+  return fnv1a64(hashed.to_toml());
+}
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && transport == o.transport && ausm == o.ausm &&

@@ -127,6 +127,10 @@ TEST_CASE("scene: to_toml parses back to an identical scene", "[scene]") {
   Scene f = a;
   f.source = "elsewhere.toml";
   CHECK(f.scene_hash() == a.scene_hash());
+  // Nor is the thread count (runs are bit-identical on any number of threads).
+  Scene g = a;
+  g.run.threads = a.run.threads + 3;
+  CHECK(g.scene_hash() == a.scene_hash());
 }
 
 TEST_CASE("scene: to_toml carries a units comment on every key", "[scene]") {

@@ -139,7 +139,8 @@ struct Scene {
   // The resolved scene as TOML, every key with a "# help [units]" comment. Parses back to an
   // identical Scene. Does not contain `source`, so the same scene hashes the same from anywhere.
   std::string to_toml() const;
-  // FNV-1a 64 of to_toml(): identifies the resolved scene in output provenance.
+  // FNV-1a 64 of to_toml() with run.threads at its default: identifies the resolved scene (all that
+  // sets the numbers) in output provenance and checkpoints.
   std::uint64_t scene_hash() const;
 
   // Compares the scene itself; `source` (where it was read from) is ignored.
