@@ -52,6 +52,8 @@ if (file_ok(dat('runs_R0.03.dat'))) {
     set yrange [0:8]
     set key top right font ',8' spacing 0.85 samplen 2.5
     set style fill transparent solid 0.18 noborder
+    # Regime tier: the paper's pair again at 2r/dx = 16 (pair_resolution.dat), drawn at W - 0.03.
+    res16 = file_ok(dat('pair_resolution.dat')) ? dat('pair_resolution.dat') : '/dev/null'
     # The paper's points first, so that FVPM's markers at the same W are drawn over them.
     plot dat('model.dat') using 1:(0.85 * $7):(1.15 * $7) with filledcurves lc rgb '#0072B2' title 'gate: within 15% of the model', \
          dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (method.md 10.4)', \
@@ -62,7 +64,11 @@ if (file_ok(dat('runs_R0.03.dat'))) {
          dat('runs_R0.03.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.3) lc rgb '#D55E00' title 'FVPM run: sinks', \
          dat('runs_R0.03.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
          dat('boundary_R0.03.dat') using ($1 + 0.03):2:3:4 with yerrorbars pt 7 ps psz(1.0) lc rgb '#009E73' lw 2 \
-           title 'FVPM boundary (bisected bracket, drawn at W + 0.03)'
+           title 'FVPM boundary (bisected bracket, drawn at W + 0.03)', \
+         res16 using (0.33):($1 == 16 && $3 > 0 ? $2 : 1/0) with points pt 6 ps psz(1.5) lw 2 lc rgb '#56B4E9' \
+           title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: floats (drawn at W - 0.03)'), \
+         res16 using (0.33):($1 == 16 && $4 > 0 ? $2 : 1/0) with points pt 8 ps psz(1.5) lw 2 lc rgb '#D55E00' \
+           title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: sinks (drawn at W - 0.03)')
     load 'end_fig.gp'
   }
 }

@@ -304,6 +304,22 @@ constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact
 // The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
 // its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
 // speed, so that radii an order of magnitude apart share the axes.
+// The R = 0.03 pair at 2r/dx = 8 (full tier) and 16 (regime tier): pair_resolution.dat.
+void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs) {
+  Rows table;
+  for (const ImpactRun* r : runs) {
+    table.push_back({double(r->in.two_r_over_dx), r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
+                     depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps), r->wall_seconds,
+                     double(r->in.coarsen_levels)});
+    std::printf("  vella_impact: R = %g, F = %g, 2r/dx = %d: %s, deepest centre %.4f l_c, decided at t = %.4f (%ld steps, %.0f s)\n",
+                r->in.R, r->in.F, r->in.two_r_over_dx, r->outcome.c_str(), r->max_depth, r->t_decided, r->steps, r->wall_seconds);
+  }
+  write_table(ctx.data_dir() / "pair_resolution.dat",
+              {"two_r_over_dx", "F", "floats", "sinks", "max_depth", "depth_fraction", "t_decided", "particles", "steps",
+               "wall_s", "coarsen_levels"},
+              table, {scene_note(runs.front()->in) + "; 2r/dx = 16 graded one level more"});
+}
+
 void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
   Rows table, energy;
   std::vector<Rows> blocks;
@@ -460,6 +476,22 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     }
   for (auto& r : releases) runs.insert(runs.begin() + 1, &r);  // the next longest after the push
   if (!quick) runs.insert(runs.begin(), {&small_float, &small_sink});  // longer still: first, one per worker
+  // Regime tier: the same pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
+  // more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
+  // the longest runs of any tier, so they start first).
+  ImpactRun fine_float, fine_sink;
+  if (ctx.regime()) {
+    for (ImpactRun* r : {&fine_float, &fine_sink}) {
+      r->in = small_R_impact(base, base.W);
+      r->in.two_r_over_dx = 2 * base.two_r_over_dx;
+      r->in.coarsen_levels = paper_small_R_levels + 1;
+    }
+    fine_float.in.F = paper_float.in.F;
+    fine_sink.in.F = paper_sink.in.F;
+    fine_float.tag = fmt::format("paper_float_R{}_res{}", paper_small_R, fine_float.in.two_r_over_dx);
+    fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, fine_sink.in.two_r_over_dx);
+    runs.insert(runs.begin(), {&fine_float, &fine_sink});
+  }
   std::vector<ImpactRun> study;
   if (ctx.regime())
     for (const StudyPoint& p : radius_study) {
@@ -646,6 +678,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     }
 
   if (!quick) write_paper_pairs(ctx, {&paper_float, &paper_sink, &small_float, &small_sink});
+  if (ctx.regime()) write_pair_resolution(ctx, {&small_float, &small_sink, &fine_float, &fine_sink});
 
   double bath_max = bath.error.empty() ? 0.0 : NAN;
   for (const auto& row : bath.speeds) bath_max = std::max(bath_max, row[1]);
@@ -733,6 +766,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     }
   }
   if (ctx.regime()) {
+    ctx.gate(fmt::format("paper_floats_R{}_res16", paper_small_R), outcome_is(fine_float, "floats"));
+    ctx.gate(fmt::format("paper_sinks_R{}_res16", paper_small_R), outcome_is(fine_sink, "sinks"));
     int decreasing_violations = 0;
     for (std::size_t k = 0; k < boundary.size(); ++k) {
       const Bisection& b = boundary[k];

@@ -39,6 +39,9 @@ Scene impact_scene(const Impact& c) {
   s.run.threads = 1;  // two runs at a time on two cores: OpenMP threads on top would oversubscribe
   s.output.snapshots = c.snapshots;
   s.output.snapshot_format = "csv";
+  // A history row every 20 steps at 2r/dx <= 8, and at the same interval in time when finer (the
+  // step falls with dx). Output only: the classifier watches every step.
+  s.output.history_every = 20 * std::max(1, c.two_r_over_dx / 8);
   if (c.push_speed > 0) {
     s.body.density = 0.0;  // prescribed motion
     s.body.velocity_y = -c.push_speed;
