@@ -143,10 +143,11 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
       const double reach = R[i] + g.rmax + skin;
       const double k = std::floor(reach / g.h) + 1.0;
       const double cx = std::floor((x[i] - g.x0) / g.h), cy = std::floor((y[i] - g.y0) / g.h);
-      const int xlo = static_cast<int>(std::max(0.0, cx - k)), xhi = static_cast<int>(std::min(g.nx - 1.0, cx + k));
-      const int ylo = static_cast<int>(std::max(0.0, cy - k)), yhi = static_cast<int>(std::min(g.ny - 1.0, cy + k));
-      for (int qy = ylo; qy <= yhi; ++qy)
-        for (int qx = xlo; qx <= xhi; ++qx) {
+      const double xlo = std::max(0.0, cx - k), xhi = std::min(g.nx - 1.0, cx + k);
+      const double ylo = std::max(0.0, cy - k), yhi = std::min(g.ny - 1.0, cy + k);
+      if (xlo > xhi || ylo > yhi) continue;  // the class's box is out of reach (and no int overflows)
+      for (int qy = static_cast<int>(ylo); qy <= static_cast<int>(yhi); ++qy)
+        for (int qx = static_cast<int>(xlo); qx <= static_cast<int>(xhi); ++qx) {
           const int c = qy * g.nx + qx;
           for (int m = g.start[c]; m < g.start[c + 1]; ++m) {
             const int j = g.members[m];
