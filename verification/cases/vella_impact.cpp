@@ -301,9 +301,6 @@ std::vector<double> energy_row(const ImpactRun& r) {
 
 constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~13 acoustic periods 2r/c0 at R = 0.03
 
-// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
-// its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
-// speed, so that radii an order of magnitude apart share the axes.
 // The R = 0.03 pair at 2r/dx = 8 (full tier) and 16 (regime tier): pair_resolution.dat.
 void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs) {
   Rows table;
@@ -320,6 +317,9 @@ void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>
               table, {scene_note(runs.front()->in) + "; 2r/dx = 16 graded one level more"});
 }
 
+// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
+// its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
+// speed, so that radii an order of magnitude apart share the axes.
 void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
   Rows table, energy;
   std::vector<Rows> blocks;
@@ -766,8 +766,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     }
   }
   if (ctx.regime()) {
-    ctx.gate(fmt::format("paper_floats_R{}_res16", paper_small_R), outcome_is(fine_float, "floats"));
-    ctx.gate(fmt::format("paper_sinks_R{}_res16", paper_small_R), outcome_is(fine_sink, "sinks"));
+    ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, fine_float.in.two_r_over_dx), outcome_is(fine_float, "floats"));
+    ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, fine_sink.in.two_r_over_dx), outcome_is(fine_sink, "sinks"));
     int decreasing_violations = 0;
     for (std::size_t k = 0; k < boundary.size(); ++k) {
       const Bisection& b = boundary[k];
