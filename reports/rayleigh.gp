@@ -12,7 +12,8 @@ tag_inv = sprintf('inv_Ldx%d', n_main)
 tag_A = 'viscA_Ldx25'
 tag_B = sprintf('viscB_Ldx%d', n_main)
 hist(t) = dat('hist_'.t.'.dat')
-# A run's history file, or an empty one when this tier did not run it (gnuplot skips it with a warning).
+# A run's history file, or an empty one when this tier did not run it (gnuplot skips it; make-report
+# counts the warning).
 hist_or_none(t) = file_ok(hist(t)) ? hist(t) : '/dev/null'
 GATE_T = 0.02
 GATE_T_QUICK = 0.02 * 25.0 / 12.0
