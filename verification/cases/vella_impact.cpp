@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <mutex>
 #include <numbers>
@@ -152,9 +153,12 @@ void report(const ImpactRun& run) {
   std::fflush(stdout);
 }
 
-// Two processes at a time (the machine has two cores; each run is serial at these sizes).
+// At most two `fvpm run` processes at once, whoever asks (the machine has two cores; each run is
+// serial at these sizes): the regime tier's bisections run side by side and share them, so a core
+// one bisection's shorter run leaves idle goes to another's.
+Slots solver_processes{2};
 void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) {
-  run_on_workers(runs, 2, [&](ImpactRun& r) { run_impact(ctx, r); });
+  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, r); });
 }
 
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
@@ -543,41 +547,46 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   // which the quasi-static model leaves out, is small (slamming / largest capillary pull ~ pi R F^2 / 2
   // ~ 0.5 at W = 0.36; reference/README.md "Small R"). W = 0.36 starts from the full tier's pair, the
   // other weights from regime_start.
-  std::vector<Bisection> boundary;
-  if (ctx.regime())
-    for (const RegimeStart& p : regime_start) {
+  // The bisections below are independent and run side by side (run_concurrently), sharing the two
+  // solver processes; each one's runs, and so its bracket, are the same as when run alone.
+  std::vector<std::function<void()>> bisections;
+  std::vector<Bisection> boundary(ctx.regime() ? std::size(regime_start) : 0);
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+    bisections.push_back([&, k] {
+      const RegimeStart& p = regime_start[k];
       const Impact in = small_R_impact(base, p.W);
       const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
       std::pair<const ImpactRun*, const ImpactRun*> ends{};
       if (p.W == small_float.in.W) ends = {&small_float, &small_sink};
-      boundary.push_back(bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends));
-    }
+      boundary[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
+    });
+  // The heaviest weight's runs are the longest (58 min by hand, against 30 at W = 0.2): first in line.
+  std::reverse(bisections.begin(), bisections.end());
   // Regime tier, R = 0.2: F_c at W = 0.36 (the excess over the model against R, below) and W = 0.6
   // (the bath-size check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies
   // 2.5x above the model (reference/README.md "Why the boundary lies above the model").
-  std::vector<Bisection> boundary_R02;
-  if (ctx.regime())
-    for (double W : {small_R_W, bath_check_W}) {
+  // Bath-size sensitivity (issue 6): F_c at W = 0.6 then bisected again in a 1.5x wider, 1.4x deeper
+  // bath, from the base bracket (bisect() widens it if F_c has moved out). Both brackets are
+  // narrower than 1% of F_c, so the change of their midpoints resolves the issue's 2%.
+  const double weights_R02[] = {small_R_W, bath_check_W};
+  std::vector<Bisection> boundary_R02(ctx.regime() ? std::size(weights_R02) : 0);
+  Bisection enlarged;
+  const Bisection* bath_base = nullptr;
+  for (std::size_t k = 0; k < boundary_R02.size(); ++k)
+    bisections.push_back([&, k] {
+      const double W = weights_R02[k];
       Impact b = base;
       b.W = W;
       const double Fm = critical_froude_fixed_angle(W, base.R, theta);
-      boundary_R02.push_back(bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W),
-                                    W == bath_check_W ? bath_check_width : 0.02));
-    }
-  // Bath-size sensitivity (issue 6): F_c at W = 0.6 bisected again in a 1.5x wider, 1.4x deeper
-  // bath, from the base bracket (bisect() widens it if F_c has moved out). Both brackets are
-  // narrower than 1% of F_c, so the change of their midpoints resolves the issue's 2%.
-  Bisection enlarged;
-  const Bisection* bath_base = nullptr;
-  for (const Bisection& b : boundary_R02)
-    if (b.W == bath_check_W && std::isfinite(b.lo)) {
-      Impact big = base;
-      big.W = b.W;
+      Bisection& res = boundary_R02[k];
+      res = bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W), W == bath_check_W ? bath_check_width : 0.02);
+      if (W != bath_check_W || !std::isfinite(res.lo)) return;
+      Impact big = b;
       big.width = 1.5 * base.width;
       big.depth = 1.4 * base.depth;
-      enlarged = bisect(ctx, big, b.lo, b.hi, fmt::format("bath_x1.5_W{}", b.W), bath_check_width);
-      bath_base = &b;
-    }
+      enlarged = bisect(ctx, big, res.lo, res.hi, fmt::format("bath_x1.5_W{}", W), bath_check_width);
+      bath_base = &res;
+    });
 
   // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
   // 3 r; 4,175 particles, ~10 min a run): the test of the slamming explanation (reference/README.md
@@ -586,13 +595,15 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   // (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the
   // wrong side): three pairs to 2%.
   Bisection small_R;
-  if (ctx.regime()) {
-    Impact in = base;
-    in.R = small_R_radius;
-    in.coarsen_levels = 3;
-    const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
-    small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
-  }
+  if (ctx.regime())
+    bisections.push_back([&] {
+      Impact in = base;
+      in.R = small_R_radius;
+      in.coarsen_levels = 3;
+      const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
+      small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
+    });
+  run_concurrently(bisections);
   const Bisection *base_W036 = nullptr, *regime_W036 = nullptr;
   for (const Bisection& b : boundary_R02)
     if (b.W == small_R_W) base_W036 = &b;

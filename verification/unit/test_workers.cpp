@@ -1,0 +1,82 @@
+// The job limits of verification/harness/workers.hpp: the impact case's bisections run side by
+// side and must never start more than two solver processes, nor lose or repeat a run.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "harness/workers.hpp"
+
+using namespace fvpm::verify;
+
+namespace {
+
+// Counts the jobs running at once; each job holds its slot for a moment so others overlap it.
+struct Occupancy {
+  std::atomic<int> running{0}, most{0};
+  std::mutex m;
+  std::vector<int> started;
+  void run(int id) {
+    const int now = ++running;
+    int seen = most.load();
+    while (now > seen && !most.compare_exchange_weak(seen, now)) {
+    }
+    {
+      std::lock_guard<std::mutex> lock(m);
+      started.push_back(id);
+    }
+    std::this_thread::yield();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    --running;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Slots: callers that share slots never run more jobs at once than there are slots", "[workers]") {
+  Slots slots(2);
+  Occupancy occ;
+  std::vector<std::vector<int>> batches(6);
+  for (int b = 0; b < 6; ++b) batches[b] = {2 * b, 2 * b + 1};
+  std::vector<std::function<void()>> callers;
+  for (auto& batch : batches)
+    callers.push_back([&] {
+      std::vector<int*> jobs;
+      for (int& id : batch) jobs.push_back(&id);
+      for (int round = 0; round < 3; ++round) run_on_slots(jobs, slots, [&](int& id) { occ.run(id); });
+    });
+  run_concurrently(callers);
+  CHECK(occ.most.load() <= 2);
+  CHECK(occ.running.load() == 0);
+  REQUIRE(occ.started.size() == 36);  // 6 callers x 3 rounds x 2 jobs: none lost, none repeated
+  std::vector<int> count(12, 0);
+  for (int id : occ.started) ++count[id];
+  CHECK(std::all_of(count.begin(), count.end(), [](int c) { return c == 3; }));
+}
+
+TEST_CASE("Slots: one slot runs a batch's jobs one at a time in the order given", "[workers]") {
+  Slots slots(1);
+  Occupancy occ;
+  std::vector<int> ids{4, 0, 3, 1, 2};
+  std::vector<int*> jobs;
+  for (int& id : ids) jobs.push_back(&id);
+  run_on_slots(jobs, slots, [&](int& id) { occ.run(id); });
+  CHECK(occ.most.load() == 1);
+  CHECK(occ.started == ids);
+}
+
+TEST_CASE("Slots: as many slots as jobs lets them all run", "[workers]") {
+  Slots slots(3);
+  Occupancy occ;
+  std::vector<int> ids{0, 1, 2};
+  std::vector<int*> jobs;
+  for (int& id : ids) jobs.push_back(&id);
+  run_on_slots(jobs, slots, [&](int& id) { occ.run(id); });
+  CHECK(occ.started.size() == 3);
+  CHECK(occ.most.load() >= 1);
+  CHECK(occ.most.load() <= 3);
+}
