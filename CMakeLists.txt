@@ -88,3 +88,8 @@ set_tests_properties(verify_quick PROPERTIES TIMEOUT 1200 FIXTURES_SETUP quick_d
 add_test(NAME report_quick COMMAND bash ${CMAKE_SOURCE_DIR}/reports/make-report
          ${CMAKE_BINARY_DIR}/verification-quick ${CMAKE_BINARY_DIR}/reports-quick)
 set_tests_properties(report_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED quick_data)
+# The regime tier's bisections, tables, gates and pages on a stand-in solver with a known boundary
+# (verification/stand_in/), in seconds: the tier itself takes ~16 h and does not run in CI.
+add_test(NAME regime_logic COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_in/regime_logic.sh
+         $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR})
+set_tests_properties(regime_logic PROPERTIES TIMEOUT 300)

@@ -196,6 +196,9 @@ snap_plot = "f every ::1 using 1:($10 == 0 ? $2 : 1/0) with points pt 7 ps psz(p
             "f every ::1 using 1:($10 > 0 ? $2 : 1/0) with points pt 7 ps psz(ps_fs) lc rgb FS_RED, " . \
             "f every ::1 using (-$1):($10 == 0 ? $2 : 1/0) with points pt 6 ps psz(ps_in) lc rgb INNER_C, " . \
             "f every ::1 using (-$1):($10 > 0 ? $2 : 1/0) with points pt 6 ps psz(ps_fs) lc rgb FS_RED"
+# A run that failed has no snapshots: its page is left out, the rest of the report is still made.
+margin_runs = "margin_F2 margin_F10"
+if (words(snaps(word(margin_runs, 1))) > 0 && words(snaps(word(margin_runs, 2))) > 0) {
 fig = 'snapshots'
 do for [ext in FIG_FORMATS] {
   reset
@@ -212,7 +215,7 @@ do for [ext in FIG_FORMATS] {
   set ylabel 'y / l_c [-]' offset 1,0
   ps_in = 0.25
   ps_fs = 0.35
-  do for [run in "margin_F2 margin_F10"] {
+  do for [run in margin_runs] {
     list = snaps(run)
     n = words(list)
     do for [k in "1 2 3"] {
@@ -226,6 +229,9 @@ do for [ext in FIG_FORMATS] {
   }
   unset multiplot
   load 'end_fig.gp'
+}
+} else {
+  print 'vella_impact.gp: no snapshots of margin_F2 or margin_F10 (a failed run?): snapshots page left out'
 }
 
 # ---------------------------------------------------------------- 3b. the paper's pair at R = 0.03 (Fig. 17)
@@ -354,7 +360,8 @@ do for [ext in FIG_FORMATS] {
 
 # ---------------------------------------------------------------- 6. bath-size sensitivity (regime tier)
 if (file_ok(dat('bath_size.dat'))) {
-  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('bath_size.dat')."'")
+  # the scene note is longer than the page: one line per clause
+  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('bath_size.dat')."'")
   fig = 'bath_size'
   do for [ext in FIG_FORMATS] {
     reset
@@ -431,7 +438,7 @@ if (file_ok(dat('radius_study.dat'))) {
 
 # ---------------------------------------------------------------- 8. F_c over the model against R (regime tier)
 if (file_ok(dat('small_R.dat'))) {
-  small_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('small_R.dat')."'")
+  small_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('small_R.dat')."'")
   fig = 'small_R'
   do for [ext in FIG_FORMATS] {
     reset
@@ -439,9 +446,10 @@ if (file_ok(dat('small_R.dat'))) {
     set title "Critical Froude number of FVPM over the quasi-static model's, same R\n".small_note noenhanced font ',9'
     set xlabel 'R = r / l_c [-]'
     set ylabel 'F_c (FVPM) / F_c (quasi-static model) [-]'
-    set xrange [0:0.22]
+    set logscale x  # R = 0.03 and 0.05 apart enough for their labels
+    set xrange [0.02:0.3]
     set yrange [0.8:2.8]
-    set xtics 0.05
+    set xtics (0.02, 0.03, 0.05, 0.1, 0.2, 0.3)
     set key top left font ',9'
     set label 1 'gate: within 15% of the model (dotted)' at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
     plot 1 with lines ls REF title 'quasi-static model (method.md 10.4)', \

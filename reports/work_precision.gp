@@ -21,7 +21,9 @@ psz(k) = k * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE)
 
 # ---------------------------------------------------------------- 1. phase breakdown per run
 f_ph = dat('phases.dat')
-if (file_ok(f_ph)) {
+# Its header is written even when no run reported phase timers.
+has_rows(f) = file_ok(f) && system("awk '!/^#/ && NF { n++ } END { print n + 0 }' '".f."'") + 0 > 0
+if (has_rows(f_ph)) {
   stats f_ph using 6 nooutput
   n_runs = STATS_records
   stats f_ph using 14 nooutput
@@ -149,7 +151,8 @@ if (file_ok(f_bis)) {
   fig = 'vella_impact'
   do for [ext in FIG_FORMATS] {
     eval wp_start
-    set title "vella\\_impact: F_c bracket against the time spent bisecting (regime tier, R = 0.03)\n".wp_subtitle
+    set title "vella\\_impact, regime tier: the F_c bracket against bisection cost (R = 0.03)\n".\
+        "{/=10 wall time: each round costs its longest run; the bisections share the 2 cores}"
     set xlabel 'cumulative wall time of the bisection [s]'
     set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
     set format y '10^{%L}'

@@ -81,12 +81,28 @@ void stop_if_interrupted(int code, const std::filesystem::path& dir) {
   std::_Exit(code);
 }
 
+// The solver the runs use: this build's fvpm, or the program FVPM_VERIFY_SOLVER names, a stand-in
+// that tests this case's logic (bisections, tables, gates, report pages) in seconds rather than the
+// regime tier's hours (verification/stand_in/). A stand-in is named in every run's resume key, so
+// --resume never takes its runs for the solver's.
+const std::string& solver_executable() {
+  static const std::string exe = [] {
+    const char* s = std::getenv("FVPM_VERIFY_SOLVER");
+    return std::string(s && *s ? s : FVPM_EXE);
+  }();
+  return exe;
+}
+bool stand_in_solver() { return solver_executable() != FVPM_EXE; }
+std::string run_key(const Scene& s) {
+  return resume_key(s) + (stand_in_solver() ? fmt::format("stand_in_solver: {}\n", solver_executable()) : "");
+}
+
 // One `fvpm run` of the scene in `dir` (fresh or from its checkpoint); its exit code.
 int run_process(const std::filesystem::path& dir, const std::string& key, ResumeAction action) {
   mark_run_started(dir, key, action);
   const bool restart = action == ResumeAction::restart;
   const std::string cmd = fmt::format(
-      "'{}' run '{}' --out '{}' --quiet --checkpoint-every {}{} {} '{}' 2>&1", FVPM_EXE, (dir / "scene.toml").string(),
+      "'{}' run '{}' --out '{}' --quiet --checkpoint-every {}{} {} '{}' 2>&1", solver_executable(), (dir / "scene.toml").string(),
       dir.string(), checkpoint_every, restart ? fmt::format(" --restart '{}'", (dir / "checkpoint.bin").string()) : "",
       restart ? ">>" : ">", (dir / "log.txt").string());
   const int rc = exit_code(std::system(cmd.c_str()));
@@ -103,7 +119,7 @@ void run_impact(CaseContext& ctx, ImpactRun& run) {
   std::filesystem::create_directories(dir);
   const Scene s = impact_scene(run.in);
   write_file_atomic(dir / "scene.toml", s.to_toml());
-  const std::string key = resume_key(s);
+  const std::string key = run_key(s);
   const ResumeAction action = ctx.resume() ? resume_action(dir, key) : ResumeAction::fresh;
   int rc = action == ResumeAction::reuse ? 0 : run_process(dir, key, action);
   run.resumed = action == ResumeAction::reuse ? "reused" : action == ResumeAction::restart ? "continued" : "";
@@ -416,6 +432,9 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
 
 FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
   const bool quick = ctx.quick();
+  if (stand_in_solver())
+    std::printf("  vella_impact: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
+                solver_executable().c_str());
   // Quick tier: a pair far on either side of the boundary (F = 2 floats, F = 10 sinks at W = 0.36),
   // which a sign error in the body force or the capillary pull turns around; in the full tier's
   // bath (2,000 particles on the symmetry line). The earlier coarse quick bath (2r/dx = 6, 3 x 2.2)
@@ -560,8 +579,6 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       if (p.W == small_float.in.W) ends = {&small_float, &small_sink};
       boundary[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
     });
-  // The heaviest weight's runs are the longest (58 min by hand, against 30 at W = 0.2): first in line.
-  std::reverse(bisections.begin(), bisections.end());
   // Regime tier, R = 0.2: F_c at W = 0.36 (the excess over the model against R, below) and W = 0.6
   // (the bath-size check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies
   // 2.5x above the model (reference/README.md "Why the boundary lies above the model").

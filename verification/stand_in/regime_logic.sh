@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The regime tier's logic in seconds (`make regime` takes ~16 h and has never run in CI): fvpm_verify
+# --tier regime --case vella_impact with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose
+# float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
+# its width, that the side-by-side bisections never run more than two solver processes and never
+# a run twice, that every regime gate is reported, that --resume never reuses a stand-in run for
+# the solver's, and that make-report makes the regime tier's pages. The gate values are the
+# stand-in's and are not checked.
+# Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
+set -u
+verify=$1 src=$2
+stand_in=$src/verification/stand_in/fvpm
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+out=$tmp/regime
+pass=0 fail=0
+check() {  # check NAME -- command...: passes when the command succeeds
+  local name=$1; shift 2
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $name"; fi
+}
+
+FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$tmp/events "$verify" --tier regime --case vella_impact --out "$out" \
+  > "$tmp/log" 2>&1
+rc=$?
+# 0 or 1 (gates fail on the stand-in's numbers); anything else is a crash or a refused option.
+check tier_completes -- test "$rc" -le 1
+check stand_in_named -- grep -q "the runs use the stand-in $stand_in" "$tmp/log"
+
+# brackets FILE LO HI WIDTH W R BATH: every row's [lo, hi] contains F_syn (to 1e-4: a scene's
+# half-width is a lattice row short of half the bath) and is at most WIDTH of its midpoint wide.
+# LO and HI are column numbers; W, R and BATH (the bath's width) a column "$k" or a number.
+brackets() {
+  local file=$1 width=$4 n=0 W R half lo hi Fs
+  [ -s "$file" ] || { echo "  $file: missing or empty"; return 1; }
+  while read -r W R half lo hi; do
+    n=$((n + 1))
+    Fs=$("$stand_in" synthetic-Fc "$W" "$R" "$half")
+    awk -v F="$Fs" -v lo="$lo" -v hi="$hi" -v w="$width" \
+      'BEGIN { exit !(lo <= F * (1 + 1e-4) && hi >= F * (1 - 1e-4) && hi - lo <= w * (lo + hi) / 2) }' ||
+      { echo "  $file: bracket [$lo, $hi] at W = $W, R = $R misses F_syn = $Fs or is wider than $width"; return 1; }
+  done < <(awk -v cl="$2" -v ch="$3" -v cw="$5" -v cr="$6" -v cb="$7" '
+    function val(spec) { return spec ~ /^\$/ ? $(substr(spec, 2)) : spec }
+    !/^#/ && NF { printf "%.17g %.17g %.17g %.17g %.17g\n", val(cw), val(cr), val(cb) / 2, $cl, $ch }' "$file")
+  [ "$n" -gt 0 ]
+}
+d=$out/vella_impact
+check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 4
+check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
+check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
+check bath_size -- brackets "$d/bath_size.dat" 3 4 0.01 0.6 0.2 '$1'
+check four_weights -- test "$(grep -vc '^#' "$d/boundary_R0.03.dat")" -ge 4
+
+# Side by side, never more than two at once; no run started twice.
+check two_at_once -- test "$(sort -n "$tmp/events" | awk '{ n += ($2 == "start") ? 1 : -1; if (n > m) m = n } END { print m }')" -eq 2
+check no_run_twice -- test -z "$(awk '$2 == "start" { print $3 }' "$tmp/events" | sort | uniq -d)"
+check all_runs_ended -- test "$(grep -c ' start ' "$tmp/events")" -eq "$(grep -c ' end ' "$tmp/events")"
+
+# Every regime gate is in results.json with a number.
+gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
+for g in Fc_vs_model_R0.03_W0.2 Fc_vs_model_R0.03_W0.36 Fc_vs_model_R0.03_W0.6 Fc_vs_model_R0.03_W1 \
+         boundary_decreasing_in_W bath_Fc_change_W0.6 model_excess_falls_with_R paper_floats_R0.03_res16 \
+         paper_sinks_R0.03_res16 sink_run_depth_resolution_R0.2 sink_run_depth_grows_as_R_falls; do
+  check "gate_$g" -- grep -qw -- "$g" <<< "$gates"
+done
+
+# A stand-in run's key names the stand-in, so fvpm_verify --resume with the solver runs it again.
+check key_names_stand_in -- grep -q "^stand_in_solver: $stand_in\$" "$d/runs/paper_sink_R0.03_res16/resume.key"
+
+# The regime tier's report pages.
+bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
+check report_ok -- test $? -eq 0
+for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size vella_impact_small_R \
+            vella_impact_radius_study work_precision_vella_impact; do
+  check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
+done
+
+echo "regime_logic: $pass passed, $fail failed"
+[ "$fail" -eq 0 ] || { echo "--- fvpm_verify:"; tail -40 "$tmp/log"; echo "--- make-report:"; cat "$tmp/report.log"; }
+[ "$fail" -eq 0 ]
