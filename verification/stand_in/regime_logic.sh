@@ -73,6 +73,26 @@ for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
 
+# A bisection whose runs fail (the W = 1 one here) costs that gate only: the tier still completes,
+# the gate fails with no value, the monotonicity gate counts the gap, the other brackets stand,
+# and the pages are still made.
+bad=$tmp/regime_failing
+FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_FAIL=bisect_R0.03_W1_ "$verify" --tier regime --case vella_impact \
+  --out "$bad" > "$tmp/log_failing" 2>&1
+check failing_run_tier_completes -- test $? -eq 1
+gate_of() {  # gate_of NAME: "value pass" of a gate in $bad/results.json (value "null" when it has none)
+  perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>);
+    for (@$j) { print((defined $_->{value} ? $_->{value} : "null"), " ", ($_->{pass} ? 1 : 0), "\n") if $_->{gate} eq $ARGV[0] }' "$1" \
+    < "$bad/results.json"
+}
+check failing_run_gate_fails -- test "$(gate_of Fc_vs_model_R0.03_W1)" = "null 0"
+check failing_run_counted -- test "$(gate_of boundary_decreasing_in_W)" = "1 0"
+awk '!/^#/ && NF && $3 != "nan"' "$bad/vella_impact/boundary_R0.03.dat" > "$tmp/found.dat"
+check failing_run_others_stand -- test "$(wc -l < "$tmp/found.dat")" -eq 3
+check failing_run_others_bracket -- brackets "$tmp/found.dat" 3 4 0.02 '$1' 0.03 4
+bash "$src/reports/make-report" "$bad" "$tmp/report_failing" > "$tmp/report_failing.log" 2>&1
+check failing_run_report_ok -- test $? -eq 0 -a -s "$tmp/report_failing/vella_impact_regime_R0.03.png"
+
 echo "regime_logic: $pass passed, $fail failed"
 [ "$fail" -eq 0 ] || { echo "--- fvpm_verify:"; tail -40 "$tmp/log"; echo "--- make-report:"; cat "$tmp/report.log"; }
 [ "$fail" -eq 0 ]
