@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify regime report bench fuzz debug-compare clean
+.PHONY: all deps configure build test verify regime regime-status report bench fuzz debug-compare clean
 
 all: build
 
@@ -38,6 +38,10 @@ regime: build
 	@status=0; $(BUILD)/fvpm_verify --tier regime --resume --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
 	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
 	 exit $$status
+
+# Where a running or stopped `make regime` stands: one line per solver run (verification/run-status).
+regime-status:
+	@bash verification/run-status $(BUILD)/regime $(BUILD)/fvpm
 
 report:
 	@bash reports/make-report $(BUILD)/verification $(BUILD)/reports

@@ -4,7 +4,7 @@
 # float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
 # its width, that the side-by-side bisections never run more than two solver processes and never
 # a run twice, that every regime gate is reported, that --resume never reuses a stand-in run for
-# the solver's, and that make-report makes the regime tier's pages. The gate values are the
+# the solver's, that run-status sees every run, and that make-report makes the regime tier's pages. The gate values are the
 # stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
 set -u
@@ -65,6 +65,11 @@ done
 # A stand-in run's key names the stand-in, so fvpm_verify --resume with the solver runs it again.
 check key_names_stand_in -- grep -q "^stand_in_solver: $stand_in\$" "$d/runs/paper_sink_R0.03_res16/resume.key"
 
+# run-status: every run of the tier finished.
+bash "$src/verification/run-status" "$out" "$stand_in" > "$tmp/status"
+check status_all_finished -- test "$(awk 'NR > 1 && $2 != "finished"' "$tmp/status" | wc -l)" -eq 0 -a \
+  "$(awk 'NR > 1' "$tmp/status" | wc -l)" -eq "$(ls -d "$out"/vella_impact/runs/*/ | wc -l)"
+
 # The regime tier's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
 check report_ok -- test $? -eq 0
@@ -90,6 +95,8 @@ check failing_run_counted -- test "$(gate_of boundary_decreasing_in_W)" = "1 0"
 awk '!/^#/ && NF && $3 != "nan"' "$bad/vella_impact/boundary_R0.03.dat" > "$tmp/found.dat"
 check failing_run_others_stand -- test "$(wc -l < "$tmp/found.dat")" -eq 3
 check failing_run_others_bracket -- brackets "$tmp/found.dat" 3 4 0.02 '$1' 0.03 4
+check status_shows_failed -- test "$(bash "$src/verification/run-status" "$bad" "$stand_in" |
+  awk '$1 ~ /^bisect_R0.03_W1_/ && $2 == "failed" { n++ } END { print n + 0 }')" -eq 2
 bash "$src/reports/make-report" "$bad" "$tmp/report_failing" > "$tmp/report_failing.log" 2>&1
 check failing_run_report_ok -- test $? -eq 0 -a -s "$tmp/report_failing/vella_impact_regime_R0.03.png"
 
