@@ -23,16 +23,17 @@ do for [ext in FIG_FORMATS] {
   set xrange [0:1.2]
   set yrange [0:15]  # the W = 0.2 pair reaches 3 x 4.78
   set key top right font ',8' spacing 0.85 samplen 2.5
+  # The paper's points before FVPM's, so that FVPM's markers at the same W are drawn over them.
   plot dat('model.dat') using 1:2 with lines lt 1 title 'quasi-static model, same R, θ (method.md 10.4)', \
        dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (method.md 10.3)', \
        dat('model.dat') using 1:($6 > 0 ? $6 : 1/0) with lines lt 1 dt 4 lw 1.5 lc rgb '#777777' \
            title 'R → 0 bound: pull 2σ from first touch', \
+       '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
+       '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)', \
        dat('runs.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 6 ps psz(1.6) lc rgb '#0072B2' title 'FVPM run: floats', \
        dat('runs.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.6) lc rgb '#D55E00' title 'FVPM run: sinks', \
        dat('runs.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
-       dat('boundary.dat') using 1:2:3:4 with yerrorbars pt 7 ps psz(1.2) lc rgb '#009E73' lw 2 title 'FVPM boundary (bisected bracket)', \
-       '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
-       '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)'
+       dat('boundary.dat') using 1:2:3:4 with yerrorbars pt 7 ps psz(1.2) lc rgb '#009E73' lw 2 title 'FVPM boundary (bisected bracket)'
   load 'end_fig.gp'
 }
 

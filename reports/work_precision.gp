@@ -158,9 +158,11 @@ if (file_ok(f_bis)) {
     set format y '10^{%L}'
     set key top right opaque box
     w_names = system("awk '/^# bisection_W/ { printf \"%s \", $2 }' '".f_bis."'")
+    # the 2% line across the whole frame (a plotted constant would span only the data's x range)
+    set arrow 1 from graph 0, first 0.02 to graph 1, first 0.02 nohead ls GATE
     plot for [k = 1:words(w_names)] f_bis index word(w_names, k) using 1:(($3 - $2) / (0.5 * ($2 + $3))) \
          with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:], \
-         0.02 with lines ls GATE title 'issue: 2% of F_c'
+         NaN with lines ls GATE title 'issue: 2% of F_c'
     load 'end_fig.gp'
   }
 }
