@@ -664,8 +664,8 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
       names.push_back(fmt::format("bisection_W{}", b.W));
     }
     write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
-                 {fmt::format("R = {}: one row per pair of runs that narrowed the bracket [lo, hi] of F_c; two runs at a "
-                              "time on 2 cores (W = {}: the full tier's pair is the first row)",
+                 {fmt::format("R = {}: one row per round of runs that narrowed the bracket [lo, hi] of F_c; a round "
+                              "costs its longest run (W = {}: the full tier's pair is the first row)",
                               paper_small_R, small_R_W)},
                  names);
   }
