@@ -2,10 +2,10 @@
 # The regime tier's logic in seconds (`make regime` takes ~16 h and has never run in CI): fvpm_verify
 # --tier regime --case vella_impact with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose
 # float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
-# its width, that the side-by-side bisections never run more than two solver processes and never
-# a run twice, that every regime gate is reported, that --resume never reuses a stand-in run for
-# the solver's, that run-status sees every run, and that make-report makes the regime tier's pages. The gate values are the
-# stand-in's and are not checked.
+# its width; that the side-by-side bisections never run more than two solver processes, nor a run
+# twice; that every regime gate is reported; that --resume never reuses a stand-in run for the
+# solver's; that run-status sees every run; and that make-report makes the regime tier's pages.
+# The gate values are the stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
 set -u
 verify=$1 src=$2
@@ -47,7 +47,7 @@ check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 4
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
 check bath_size -- brackets "$d/bath_size.dat" 3 4 0.01 0.6 0.2 '$1'
-check four_weights -- test "$(grep -vc '^#' "$d/boundary_R0.03.dat")" -ge 4
+check four_weights -- test "$(awk '!/^#/ && NF' "$d/boundary_R0.03.dat" | wc -l)" -eq 4
 
 # Side by side, never more than two at once; no run started twice.
 check two_at_once -- test "$(sort -n "$tmp/events" | awk '{ n += ($2 == "start") ? 1 : -1; if (n > m) m = n } END { print m }')" -eq 2
