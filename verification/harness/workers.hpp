@@ -12,28 +12,6 @@
 
 namespace fvpm::verify {
 
-// Runs `jobs` on `workers` threads, taking them in order from a shared queue.
-template <class Job, class Fn>
-void run_on_workers(const std::vector<Job*>& jobs, int workers, Fn&& fn) {
-  std::mutex m;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      Job* job;
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (next >= jobs.size()) return;
-        job = jobs[next++];
-      }
-      fn(*job);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < workers; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-}
-
 // A limit on how many jobs run at once, shared by callers that do not know of each other: the
 // impact case's independent bisections each submit their rounds, and at most two solver processes
 // (the machine's two cores) run at any time, so a core left idle by one bisection's short run goes
@@ -86,6 +64,13 @@ void run_on_slots(const std::vector<Job*>& jobs, Slots& slots, Fn&& fn) {
     });
   }
   for (auto& t : threads) t.join();
+}
+
+// Runs `jobs` at most `workers` at a time, starting them in the order given.
+template <class Job, class Fn>
+void run_on_workers(const std::vector<Job*>& jobs, int workers, Fn&& fn) {
+  Slots slots(workers);
+  run_on_slots(jobs, slots, fn);
 }
 
 // Runs each task in its own thread and waits for all (tasks that share Slots for their heavy work).

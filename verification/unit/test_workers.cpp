@@ -80,3 +80,15 @@ TEST_CASE("Slots: as many slots as jobs lets them all run", "[workers]") {
   CHECK(occ.most.load() >= 1);
   CHECK(occ.most.load() <= 3);
 }
+
+TEST_CASE("run_on_workers: a fixed number of workers, every job once, in the order given", "[workers]") {
+  Occupancy occ;
+  std::vector<int> ids{5, 4, 3, 2, 1, 0};
+  std::vector<int*> jobs;
+  for (int& id : ids) jobs.push_back(&id);
+  run_on_workers(jobs, 1, [&](int& id) { occ.run(id); });
+  CHECK(occ.started == ids);
+  run_on_workers(jobs, 2, [&](int& id) { occ.run(id); });
+  CHECK(occ.most.load() <= 2);
+  CHECK(occ.started.size() == 12);
+}
