@@ -3,34 +3,27 @@
 // on either side of a wide margin, the paper's pair at W = 0.36, and the critical Froude number
 // by bisection against the quasi-static models of harness/vella_model.hpp.
 // Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact.toml).
-// Every run is a separate `fvpm run` process (two at a time); gates: reference/vella_impact.toml;
-// how and why: reference/README.md "vella_impact".
-#include <sys/wait.h>
-
+// Every run is a separate `fvpm run` process, two at a time (harness/impact_run.hpp); gates:
+// reference/vella_impact.toml; how and why: reference/README.md "vella_impact".
+// The case body: plan the tier's runs, run them, bisect (regime tier), write the report's tables,
+// gate.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <functional>
-#include <fstream>
-#include <mutex>
 #include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
-#include "fvpm/cloud_io.hpp"
-#include "fvpm/output.hpp"
-#include "fvpm/scene.hpp"
 #include "harness/bisection.hpp"
 #include "harness/case.hpp"
 #include "harness/impact_energy.hpp"
+#include "harness/impact_run.hpp"
 #include "harness/impact_scene.hpp"
-#include "harness/run_resume.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 #include "harness/workers.hpp"
@@ -42,17 +35,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-struct ImpactRun {
-  Impact in;
-  std::string tag, outcome = "error", evidence, error;
-  std::string resumed;  // --resume: "reused" or "continued" (harness/run_resume.hpp); empty: run whole
-  double t_decided = -1, max_depth = 0, wall_seconds = 0;
-  long steps = 0;
-  int particles = 0;
-  Rows trajectory;  // trajectory_columns: t, centre depth below the surface, velocity along g, force, contacts, liquid KE
-  Rows speeds;      // bath alone: t, max particle speed
-};
-
 // The static push (full tier): speed and duration.
 constexpr double push_speed = 0.1;   // [sqrt(g l_c)]
 constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
@@ -61,123 +43,19 @@ constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and
 constexpr double release_fractions[] = {0.9, 1.1};
 constexpr double release_t_end = 10.0;
 
-std::mutex print_mutex;
-void report(const ImpactRun& run);
 
-// Every impact run writes a checkpoint this often [steps], so an interrupted tier loses at most a
-// few minutes of each run on --resume (a checkpoint is 0.1-2 MB, milliseconds to write).
-constexpr int checkpoint_every = 2000;
-
-// The exit code of a std::system call; a process killed by a signal counts as 128 + signal.
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
-
-// A run stopped by SIGINT or SIGTERM (exit 130 / 143, its checkpoint written) stops the whole tier:
-// the user asked to stop, and fvpm_verify --resume continues from there.
-void stop_if_interrupted(int code, const std::filesystem::path& dir) {
-  if (code != 130 && code != 143) return;
-  std::lock_guard<std::mutex> lock(print_mutex);
-  std::printf("  vella_impact: interrupted (exit %d in %s); rerun with --resume to continue\n", code, dir.c_str());
-  std::fflush(stdout);
-  std::_Exit(code);
-}
-
-// The solver the runs use: this build's fvpm, or the program FVPM_VERIFY_SOLVER names, a stand-in
-// that tests this case's logic (bisections, tables, gates, report pages) in seconds rather than the
-// regime tier's hours (verification/stand_in/). A stand-in is named in every run's resume key, so
-// --resume never takes its runs for the solver's.
-const std::string& solver_executable() {
-  static const std::string exe = [] {
+// This build's fvpm, or the program FVPM_VERIFY_SOLVER names: a stand-in that tests this case's
+// logic (bisections, tables, gates, report pages) in seconds rather than the regime tier's hours
+// (verification/stand_in/).
+const SolverProgram& solver() {
+  static const SolverProgram program = [] {
     const char* s = std::getenv("FVPM_VERIFY_SOLVER");
-    return std::string(s && *s ? s : FVPM_EXE);
+    const std::string path = s && *s ? s : FVPM_EXE;
+    return SolverProgram{path, path != FVPM_EXE};
   }();
-  return exe;
+  return program;
 }
-bool stand_in_solver() { return solver_executable() != FVPM_EXE; }
-std::string run_key(const Scene& s) {
-  return resume_key(s) + (stand_in_solver() ? fmt::format("stand_in_solver: {}\n", solver_executable()) : "");
-}
-
-// One `fvpm run` of the scene in `dir` (fresh or from its checkpoint); its exit code.
-int run_process(const std::filesystem::path& dir, const std::string& key, ResumeAction action) {
-  mark_run_started(dir, key, action);
-  const bool restart = action == ResumeAction::restart;
-  const std::string cmd = fmt::format(
-      "'{}' run '{}' --out '{}' --quiet --checkpoint-every {}{} {} '{}' 2>&1", solver_executable(), (dir / "scene.toml").string(),
-      dir.string(), checkpoint_every, restart ? fmt::format(" --restart '{}'", (dir / "checkpoint.bin").string()) : "",
-      restart ? ">>" : ">", (dir / "log.txt").string());
-  const int rc = exit_code(std::system(cmd.c_str()));
-  stop_if_interrupted(rc, dir);
-  mark_run_ended(dir, rc);
-  return rc;
-}
-
-// Runs one impact as its own `fvpm run` process and reads back summary.json and history.csv. With
-// --resume, a finished run of the same scene and build is read back as it stands and an
-// interrupted one continues from its checkpoint (harness/run_resume.hpp).
-void run_impact(CaseContext& ctx, ImpactRun& run) {
-  const auto dir = ctx.data_dir() / "runs" / run.tag;
-  std::filesystem::create_directories(dir);
-  const Scene s = impact_scene(run.in);
-  write_file_atomic(dir / "scene.toml", s.to_toml());
-  const std::string key = run_key(s);
-  const ResumeAction action = ctx.resume() ? resume_action(dir, key) : ResumeAction::fresh;
-  int rc = action == ResumeAction::reuse ? 0 : run_process(dir, key, action);
-  run.resumed = action == ResumeAction::reuse ? "reused" : action == ResumeAction::restart ? "continued" : "";
-  // A checkpoint fvpm refuses (exit 2: damaged, say) would be refused on every resume: start afresh.
-  if (action == ResumeAction::restart && rc == 2) {
-    rc = run_process(dir, key, ResumeAction::fresh);
-    run.resumed = "its checkpoint refused, run afresh";
-  }
-  try {
-    if (rc != 0) throw std::runtime_error(fmt::format("fvpm run exited with status {} (see {})", rc, (dir / "log.txt").string()));
-    std::ifstream in(dir / "summary.json");
-    const auto j = nlohmann::json::parse(in);
-    run.wall_seconds = j.at("wall_seconds_total").get<double>();  // a resumed run's sessions together
-    run.steps = j.at("steps").get<long>();
-    run.particles = j.at("particles").get<int>();
-    if (!run.in.body) {
-      const auto h = load_csv_columns(dir / "history.csv", {"t", "max_speed"});
-      for (std::size_t k = 0; k < h[0].size(); ++k) run.speeds.push_back({h[0][k], h[1][k]});
-      run.outcome = "at rest";
-      return report(run);
-    }
-    if (run.in.push_speed > 0) {
-      run.outcome = "pushed";  // prescribed motion, no classifier: the force is the result
-    } else {
-      run.outcome = j.at("impact").at("outcome").get<std::string>();
-      run.evidence = j.at("impact").at("evidence").get<std::string>();
-      run.t_decided = j.at("impact").at("t_decided").get<double>();
-      run.max_depth = j.at("impact").at("max_depth").get<double>();
-    }
-    const double datum = -j.at("hydrostatic_datum").get<double>();  // surface height (g along -y)
-    const auto h = load_csv_columns(dir / "history.csv", {"t", "body_y", "body_v", "body_Fy", "body_contacts", "KE"});
-    const double liquid = run.in.symmetry ? 2.0 : 1.0;  // KE of the modelled half -> the whole bath's
-    for (std::size_t k = 0; k < h[0].size(); ++k)
-      run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k], liquid * h[5][k]});
-  } catch (const std::exception& e) {
-    run.error = e.what();
-  }
-  report(run);
-}
-
-void report(const ImpactRun& run) {
-  std::lock_guard<std::mutex> lock(print_mutex);
-  std::printf("  vella_impact: %s: W = %g, F = %g: %s%s (%d particles, %ld steps, %.1f s%s%s)\n", run.tag.c_str(),
-              run.in.W, run.in.F, run.error.empty() ? run.outcome.c_str() : "ERROR ",
-              run.error.empty() ? "" : run.error.c_str(), run.particles, run.steps, run.wall_seconds,
-              run.resumed.empty() ? "" : ", ", run.resumed.c_str());
-  std::fflush(stdout);
-}
-
-// At most two `fvpm run` processes at once, whoever asks (the machine has two cores; each run is
-// serial at these sizes): the regime tier's bisections run side by side and share them, so a core
-// one bisection's shorter run leaves idle goes to another's.
-Slots solver_processes{2};
-void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) {
-  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, r); });
-}
-
-double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
+void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs) { run_impacts(ctx, solver(), runs); }
 
 // Critical F by bisection (harness/bisection.hpp): the bracket's ends are run first (lo must float,
 // hi sink; an end on the wrong side becomes the other end, and the moved end goes 1.5x outward, hi
@@ -188,6 +66,7 @@ constexpr double F_max = 12.0;
 constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the regime tier's small-R bisection
+constexpr double weights_R02[] = {small_R_W, bath_check_W};  // the regime tier's bisections at R = 0.2
 constexpr double paper_small_R = 0.03;  // the full tier's second paper pair and the regime boundary's R
 constexpr int paper_small_R_levels = 4;  // its bath: graded 4 levels beyond 3 r (7,485 particles)
 // The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
@@ -215,13 +94,6 @@ struct Bisection {
   double wall = 0;
   double Fc() const { return 0.5 * (lo + hi); }
 };
-ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
-  ImpactRun r;
-  r.in = base;
-  r.in.F = F;
-  r.tag = fmt::format("{}_F{:.4f}", tag, F);
-  return r;
-}
 Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome : "error", r.wall_seconds}; }
 // `ends`: runs already made at lo and hi (the full tier's pair); when they bracket F_c, the bisection
 // starts from them and does not run its ends again.
@@ -428,223 +300,237 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
                model_names);
 }
 
-}  // namespace
 
-FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
-  const bool quick = ctx.quick();
-  if (stand_in_solver())
-    std::printf("  vella_impact: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
-                solver_executable().c_str());
-  // Quick tier: a pair far on either side of the boundary (F = 2 floats, F = 10 sinks at W = 0.36),
-  // which a sign error in the body force or the capillary pull turns around; in the full tier's
-  // bath (2,000 particles on the symmetry line). The earlier coarse quick bath (2r/dx = 6, 3 x 2.2)
-  // is too near the boundary at F = 10: it only just sinks, depending on the lattice's alignment.
-  Impact base;
-  ImpactRun slow, fast;
-  slow.in = fast.in = base;
-  slow.in.F = 2.0;
-  fast.in.F = 10.0;
-  slow.in.snapshots = fast.in.snapshots = 80;  // every 0.05 sqrt(l_c/g) until the outcome
-  slow.tag = fmt::format("margin_F{}", slow.in.F);
-  fast.tag = fmt::format("margin_F{}", fast.in.F);
+// ---- the tier's runs ----
+
+// Every run a tier makes besides the bisections, by role. Held in place while they run (the run
+// list points into it).
+struct TierRuns {
+  ImpactRun bath, slow, fast;                                                 // every tier
+  ImpactRun paper_float, paper_sink, paper_sink_graded, small_float, small_sink, push;  // full tier
+  std::vector<ImpactRun> brackets, releases;                                  // full tier
+  ImpactRun fine_float, fine_sink;                                            // regime tier
+  std::vector<ImpactRun> study;                                               // regime tier
+};
+
+// Every tier: the bath alone and a pair far on either side of the boundary (F = 2 floats, F = 10
+// sinks at W = 0.36), which a sign error in the body force or the capillary pull turns around; in
+// the full tier's bath (2,000 particles on the symmetry line). The earlier coarse quick bath
+// (2r/dx = 6, 3 x 2.2) is too near the boundary at F = 10: it only just sinks, depending on the
+// lattice's alignment.
+void plan_margins(TierRuns& t, const Impact& base) {
+  t.slow.in = t.fast.in = base;
+  t.slow.in.F = 2.0;
+  t.fast.in.F = 10.0;
+  t.slow.in.snapshots = t.fast.in.snapshots = 80;  // every 0.05 sqrt(l_c/g) until the outcome
+  t.slow.tag = fmt::format("margin_F{}", t.slow.in.F);
+  t.fast.tag = fmt::format("margin_F{}", t.fast.in.F);
   // The bath alone for 10 sqrt(l_c/g) at dx = 0.1 l_c (the split balances a lattice bath exactly
   // at any resolution; a finer bath costs 16 min for the same round-off result).
-  ImpactRun bath;
-  bath.in = base;
-  bath.in.body = false;
-  bath.in.t_end = 10.0;
-  bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
-  bath.tag = "bath_at_rest";
-  std::vector<ImpactRun*> runs{&bath, &slow, &fast};
-  // Full tier: two more weights, each a pair on either side of the quasi-static F_c by a wide
-  // margin (0.8x and 3x: the FVPM boundary lies above the model, reference/README.md).
+  t.bath.in = base;
+  t.bath.in.body = false;
+  t.bath.in.t_end = 10.0;
+  t.bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
+  t.bath.tag = "bath_at_rest";
+}
+
+// Full tier, part 1: the paper's pair, and two more weights, each a pair on either side of the
+// quasi-static F_c by a wide margin (0.8x and 3x: the FVPM boundary lies above the model,
+// reference/README.md).
+void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   const double theta = base.theta_deg * pi / 180.0;
-  std::vector<ImpactRun> brackets;
-  if (!quick)
-    for (double W : {0.2, 0.6})
-      for (double f : {0.8, 3.0}) {
-        Impact b = base;
-        b.W = W;
-        brackets.push_back(make_run(b, f * critical_froude_fixed_angle(W, base.R, theta), fmt::format("pair_W{}", W)));
-      }
-  for (auto& r : brackets) runs.push_back(&r);
+  for (double W : {0.2, 0.6})
+    for (double f : {0.8, 3.0}) {
+      Impact b = base;
+      b.W = W;
+      t.brackets.push_back(make_run(b, f * critical_froude_fixed_angle(W, base.R, theta), fmt::format("pair_W{}", W)));
+    }
+  t.paper_float.in = t.paper_sink.in = base;
+  t.paper_float.in.F = ctx.reference_value("paper_F_float");
+  t.paper_sink.in.F = ctx.reference_value("paper_F_sink");
+  t.paper_float.tag = "paper_float";
+  t.paper_sink.tag = "paper_sink";
+  // The paper's sinking run again on a graded bath (2 levels beyond 2 r: a third of the particles),
+  // the check that grading leaves the impact alone (the regime tier's small-R runs use it).
+  t.paper_sink_graded.in = t.paper_sink.in;
+  t.paper_sink_graded.in.coarsen_levels = 2;
+  t.paper_sink_graded.in.coarsen_beyond_r = 2.0;
+  t.paper_sink_graded.tag = "paper_sink_graded";
+  // The paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r: 7,623
+  // particles, ~40,000 steps, the longest runs of the tier). The paper leaves R open; at R = 0.2 its
+  // sinking run floats, held by the slamming resistance pi R F^2 sigma that the quasi-static model
+  // lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 8-17% above the
+  // model (reference/README.md "Small R").
+  for (ImpactRun* r : {&t.small_float, &t.small_sink}) r->in = small_R_impact(base, base.W);
+  t.small_float.in.F = t.paper_float.in.F;
+  t.small_sink.in.F = t.paper_sink.in.F;
+  t.small_float.tag = fmt::format("paper_float_R{}", paper_small_R);
+  t.small_sink.tag = fmt::format("paper_sink_R{}", paper_small_R);
+  // Every 0.05 sqrt(l_c/g) until the outcome (~1 MB each, 12-15 a run): the report's page of the
+  // pair, like the paper's Fig. 17.
+  t.small_float.in.snapshots = t.small_sink.in.snapshots = 80;
+}
 
-  ImpactRun paper_float, paper_sink;
-  if (!quick) {
-    paper_float.in = paper_sink.in = base;
-    paper_float.in.F = ctx.reference_value("paper_F_float");
-    paper_sink.in.F = ctx.reference_value("paper_F_sink");
-    paper_float.tag = "paper_float";
-    paper_sink.tag = "paper_sink";
-    runs.push_back(&paper_float);
-    runs.push_back(&paper_sink);
+// Full tier, part 2: static floating. The limit from a body pushed down at 0.1 sqrt(g l_c) in the
+// same bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
+// reference/README.md "static floating"); and as the issue states it, a body placed at rest on the
+// surface with 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the
+// statics).
+void plan_full_statics(TierRuns& t, const Impact& base) {
+  const double theta = base.theta_deg * pi / 180.0;
+  t.push.in = base;
+  t.push.in.push_speed = push_speed;
+  t.push.in.t_end = push_t_end;
+  t.push.tag = "static_push";
+  for (double f : release_fractions) {
+    ImpactRun r;
+    r.in = base;
+    r.in.static_release = true;
+    r.in.F = 0.0;
+    r.in.W = f * static_W_max(base.R, theta);
+    r.in.t_end = release_t_end;
+    r.tag = fmt::format("static_release_{}Wmax", f);
+    t.releases.push_back(r);
   }
-  // Full tier: the paper's sinking run again on a graded bath (2 levels beyond 2 r: a third of the
-  // particles), the check that grading leaves the impact alone (the regime tier's small-R runs use it).
-  ImpactRun paper_sink_graded;
-  if (!quick) {
-    paper_sink_graded.in = paper_sink.in;
-    paper_sink_graded.in.coarsen_levels = 2;
-    paper_sink_graded.in.coarsen_beyond_r = 2.0;
-    paper_sink_graded.tag = "paper_sink_graded";
-    runs.push_back(&paper_sink_graded);
-  }
-  // Full tier: the paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r:
-  // 7,623 particles, ~40,000 steps, the longest runs of the tier). The paper leaves R open; at
-  // R = 0.2 its sinking run floats, held by the slamming resistance pi R F^2 sigma that the
-  // quasi-static model lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies
-  // 8-17% above the model (reference/README.md "Small R").
-  ImpactRun small_float, small_sink;
-  if (!quick) {
-    for (ImpactRun* r : {&small_float, &small_sink}) r->in = small_R_impact(base, base.W);
-    small_float.in.F = paper_float.in.F;
-    small_sink.in.F = paper_sink.in.F;
-    small_float.tag = fmt::format("paper_float_R{}", paper_small_R);
-    small_sink.tag = fmt::format("paper_sink_R{}", paper_small_R);
-    // Every 0.05 sqrt(l_c/g) until the outcome (~1 MB each, 12-15 a run): the report's page of
-    // the pair, like the paper's Fig. 17.
-    small_float.in.snapshots = small_sink.in.snapshots = 80;
-  }
-  // Full tier: the static floating limit, from a body pushed down at 0.1 sqrt(g l_c) in the same
-  // bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
-  // reference/README.md "static floating").
-  ImpactRun push;
-  if (!quick) {
-    push.in = base;
-    push.in.push_speed = push_speed;
-    push.in.t_end = push_t_end;
-    push.tag = "static_push";
-    runs.insert(runs.begin(), &push);  // the longest run first: the two workers finish together
-  }
-  // Full tier: static floating as the issue states it, a body placed at rest on the surface with
-  // 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the statics).
-  std::vector<ImpactRun> releases;
-  if (!quick)
-    for (double f : release_fractions) {
-      ImpactRun r;
-      r.in = base;
-      r.in.static_release = true;
-      r.in.F = 0.0;
-      r.in.W = f * static_W_max(base.R, theta);
-      r.in.t_end = release_t_end;
-      r.tag = fmt::format("static_release_{}Wmax", f);
-      releases.push_back(r);
-    }
-  for (auto& r : releases) runs.insert(runs.begin() + 1, &r);  // the next longest after the push
-  if (!quick) runs.insert(runs.begin(), {&small_float, &small_sink});  // longer still: first, one per worker
-  // Regime tier: the same pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
-  // more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
-  // the longest runs of any tier, so they start first).
-  ImpactRun fine_float, fine_sink;
-  if (ctx.regime()) {
-    for (ImpactRun* r : {&fine_float, &fine_sink}) {
-      r->in = small_R_impact(base, base.W);
-      r->in.two_r_over_dx = 2 * base.two_r_over_dx;
-      r->in.coarsen_levels = paper_small_R_levels + 1;
-    }
-    fine_float.in.F = paper_float.in.F;
-    fine_sink.in.F = paper_sink.in.F;
-    fine_float.tag = fmt::format("paper_float_R{}_res{}", paper_small_R, fine_float.in.two_r_over_dx);
-    fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, fine_sink.in.two_r_over_dx);
-    runs.insert(runs.begin(), {&fine_float, &fine_sink});
-  }
-  std::vector<ImpactRun> study;
-  if (ctx.regime())
-    for (const StudyPoint& p : radius_study) {
-      Impact in = base;
-      in.R = p.R;
-      in.two_r_over_dx = p.two_r_over_dx;
-      in.coarsen_levels = p.coarsen_levels;
-      ImpactRun r = make_run(in, ctx.reference_value("paper_F_sink"), fmt::format("study_R{}_res{}", p.R, p.two_r_over_dx));
-      study.push_back(r);
-    }
-  for (auto& r : study) runs.push_back(&r);
-  run_all(ctx, runs);
+}
 
-  // Regime tier (`make regime`): the regime boundary, F_c by bisection at four weights, at R = 0.03
-  // on the full tier's graded bath, the radius of the gated paper pair. There the liquid's inertia,
-  // which the quasi-static model leaves out, is small (slamming / largest capillary pull ~ pi R F^2 / 2
-  // ~ 0.5 at W = 0.36; reference/README.md "Small R"). W = 0.36 starts from the full tier's pair, the
-  // other weights from regime_start.
-  // The bisections below are independent and run side by side (run_concurrently), sharing the two
-  // solver processes; each one's runs, and so its bracket, are the same as when run alone.
+// Regime tier: the R = 0.03 pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
+// more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
+// the longest runs of any tier), and the paper's sinking run at other resolutions and radii.
+void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
+  for (ImpactRun* r : {&t.fine_float, &t.fine_sink}) {
+    r->in = small_R_impact(base, base.W);
+    r->in.two_r_over_dx = 2 * base.two_r_over_dx;
+    r->in.coarsen_levels = paper_small_R_levels + 1;
+  }
+  t.fine_float.in.F = t.paper_float.in.F;
+  t.fine_sink.in.F = t.paper_sink.in.F;
+  t.fine_float.tag = fmt::format("paper_float_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx);
+  t.fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx);
+  for (const StudyPoint& p : radius_study) {
+    Impact in = base;
+    in.R = p.R;
+    in.two_r_over_dx = p.two_r_over_dx;
+    in.coarsen_levels = p.coarsen_levels;
+    t.study.push_back(make_run(in, ctx.reference_value("paper_F_sink"), fmt::format("study_R{}_res{}", p.R, p.two_r_over_dx)));
+  }
+}
+
+// The tier's runs, longest first, so the two solver processes finish together: the 2r/dx = 16 pair,
+// the R = 0.03 pair, the push, the releases, then the rest; the radius study last.
+std::vector<ImpactRun*> run_order(TierRuns& t, const CaseContext& ctx) {
+  std::vector<ImpactRun*> runs;
+  if (ctx.regime()) runs = {&t.fine_float, &t.fine_sink};
+  if (!ctx.quick()) {
+    runs.insert(runs.end(), {&t.small_float, &t.small_sink, &t.push});
+    for (auto r = t.releases.rbegin(); r != t.releases.rend(); ++r) runs.push_back(&*r);
+  }
+  runs.insert(runs.end(), {&t.bath, &t.slow, &t.fast});
+  for (auto& r : t.brackets) runs.push_back(&r);
+  if (!ctx.quick()) runs.insert(runs.end(), {&t.paper_float, &t.paper_sink, &t.paper_sink_graded});
+  for (auto& r : t.study) runs.push_back(&r);
+  return runs;
+}
+
+// ---- the regime tier's bisections ----
+
+// The boundaries the regime tier bisects; empty outside it.
+struct Boundaries {
+  std::vector<Bisection> at_R003;  // the regime boundary at R = 0.03, one per regime_start weight
+  std::vector<Bisection> at_R02;   // R = 0.2: W = 0.36 and the bath-size check's W = 0.6
+  Bisection enlarged;              // W = 0.6 again in the enlarged bath
+  const Bisection* bath_base = nullptr;  // its base-bath bisection, once both have run
+  Bisection small_R;               // W = 0.36 at R = 0.05
+  // W = 0.36 at the three radii: the excess over the model against R.
+  std::vector<std::pair<const Bisection*, double>> excess_chain(const Impact& base) const;
+};
+
+// The bath-size weight's bisection, then the same in a 1.5x wider, 1.4x deeper bath, from the base
+// bracket (bisect() widens it if F_c has moved out). Both brackets are narrower than 1% of F_c, so
+// the change of their midpoints resolves the issue's 2% (issue 6: bath-size sensitivity).
+void bisect_with_bath_check(CaseContext& ctx, const Impact& base, double W, Boundaries& out, Bisection& res) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Impact b = base;
+  b.W = W;
+  const double Fm = critical_froude_fixed_angle(W, base.R, theta);
+  res = bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W), W == bath_check_W ? bath_check_width : 0.02);
+  if (W != bath_check_W || !std::isfinite(res.lo)) return;
+  Impact big = b;
+  big.width = 1.5 * base.width;
+  big.depth = 1.4 * base.depth;
+  out.enlarged = bisect(ctx, big, res.lo, res.hi, fmt::format("bath_x1.5_W{}", W), bath_check_width);
+  out.bath_base = &res;
+}
+
+// Regime tier: every bisection, side by side (run_concurrently), sharing the two solver processes;
+// each one's runs, and so its bracket, are the same as when run alone.
+// - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
+//   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
+//   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36; reference/README.md
+//   "Small R"). W = 0.36 starts from the full tier's pair, the other weights from regime_start.
+// - R = 0.2: F_c at W = 0.36 (the excess over the model against R) and W = 0.6 (the bath-size
+//   check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies 2.5x above the
+//   model (reference/README.md "Why the boundary lies above the model").
+// - F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond 3 r; 4,175
+//   particles, ~10 min a run): the test of the slamming explanation. The excess of F_c over the
+//   quasi-static model for the same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts
+//   at [1.1, 1.3] x the model (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect()
+//   moves an end that is on the wrong side): three pairs to 2%.
+void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, Boundaries& out) {
+  const double theta = base.theta_deg * pi / 180.0;
   std::vector<std::function<void()>> bisections;
-  std::vector<Bisection> boundary(ctx.regime() ? std::size(regime_start) : 0);
-  for (std::size_t k = 0; k < boundary.size(); ++k)
+  out.at_R003.resize(std::size(regime_start));
+  for (std::size_t k = 0; k < out.at_R003.size(); ++k)
     bisections.push_back([&, k] {
       const RegimeStart& p = regime_start[k];
       const Impact in = small_R_impact(base, p.W);
       const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
       std::pair<const ImpactRun*, const ImpactRun*> ends{};
-      if (p.W == small_float.in.W) ends = {&small_float, &small_sink};
-      boundary[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
+      if (p.W == t.small_float.in.W) ends = {&t.small_float, &t.small_sink};
+      out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
     });
-  // Regime tier, R = 0.2: F_c at W = 0.36 (the excess over the model against R, below) and W = 0.6
-  // (the bath-size check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies
-  // 2.5x above the model (reference/README.md "Why the boundary lies above the model").
-  // Bath-size sensitivity (issue 6): F_c at W = 0.6 then bisected again in a 1.5x wider, 1.4x deeper
-  // bath, from the base bracket (bisect() widens it if F_c has moved out). Both brackets are
-  // narrower than 1% of F_c, so the change of their midpoints resolves the issue's 2%.
-  const double weights_R02[] = {small_R_W, bath_check_W};
-  std::vector<Bisection> boundary_R02(ctx.regime() ? std::size(weights_R02) : 0);
-  Bisection enlarged;
-  const Bisection* bath_base = nullptr;
-  for (std::size_t k = 0; k < boundary_R02.size(); ++k)
-    bisections.push_back([&, k] {
-      const double W = weights_R02[k];
-      Impact b = base;
-      b.W = W;
-      const double Fm = critical_froude_fixed_angle(W, base.R, theta);
-      Bisection& res = boundary_R02[k];
-      res = bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W), W == bath_check_W ? bath_check_width : 0.02);
-      if (W != bath_check_W || !std::isfinite(res.lo)) return;
-      Impact big = b;
-      big.width = 1.5 * base.width;
-      big.depth = 1.4 * base.depth;
-      enlarged = bisect(ctx, big, res.lo, res.hi, fmt::format("bath_x1.5_W{}", W), bath_check_width);
-      bath_base = &res;
-    });
-
-  // Regime tier: F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond
-  // 3 r; 4,175 particles, ~10 min a run): the test of the slamming explanation (reference/README.md
-  // "Why the boundary lies above the model"). The excess of F_c over the quasi-static model for the
-  // same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts at [1.1, 1.3] x the model
-  // (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect() moves an end that is on the
-  // wrong side): three pairs to 2%.
-  Bisection small_R;
-  if (ctx.regime())
-    bisections.push_back([&] {
-      Impact in = base;
-      in.R = small_R_radius;
-      in.coarsen_levels = 3;
-      const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
-      small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
-    });
+  out.at_R02.resize(std::size(weights_R02));
+  for (std::size_t k = 0; k < out.at_R02.size(); ++k)
+    bisections.push_back([&, k] { bisect_with_bath_check(ctx, base, weights_R02[k], out, out.at_R02[k]); });
+  bisections.push_back([&] {
+    Impact in = base;
+    in.R = small_R_radius;
+    in.coarsen_levels = 3;
+    const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
+    out.small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
+  });
   run_concurrently(bisections);
-  const Bisection *base_W036 = nullptr, *regime_W036 = nullptr;
-  for (const Bisection& b : boundary_R02)
-    if (b.W == small_R_W) base_W036 = &b;
-  for (const Bisection& b : boundary)
-    if (b.W == small_R_W) regime_W036 = &b;
+}
 
-  // ---- data for reports/vella_impact.gp ----
-  std::vector<const ImpactRun*> all{&slow, &fast};
-  if (!quick) {
-    all.push_back(&paper_float);
-    all.push_back(&paper_sink);
-  }
-  for (auto& r : brackets) all.push_back(&r);
-  for (auto& b : boundary_R02)
+std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const Impact& base) const {
+  const Bisection *at_02 = nullptr, *at_003 = nullptr;
+  for (const Bisection& b : at_R02)
+    if (b.W == small_R_W) at_02 = &b;
+  for (const Bisection& b : at_R003)
+    if (b.W == small_R_W) at_003 = &b;
+  return {{at_02, base.R}, {&small_R, small_R_radius}, {at_003, paper_small_R}};
+}
+
+// ---- tables for reports/vella_impact.gp ----
+
+// The regime diagrams (runs, bisected brackets, models), the bisections' cost and the bath-size
+// check. Quick and full tiers write the runs they have; the bisection tables are the regime tier's.
+void write_regime_data(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  std::vector<const ImpactRun*> all{&t.slow, &t.fast};
+  if (!ctx.quick()) all.insert(all.end(), {&t.paper_float, &t.paper_sink});
+  for (auto& r : t.brackets) all.push_back(&r);
+  for (auto& b : bounds.at_R02)
     for (auto& r : b.runs) all.push_back(&r);
-  for (auto& r : enlarged.runs) all.push_back(&r);
-  write_regime_tables(ctx, "", base, all, boundary_R02);
-  std::vector<const ImpactRun*> all_small;
-  if (!quick) all_small = {&small_float, &small_sink};
-  for (auto& b : boundary)
-    for (auto& r : b.runs)
-      if (r.tag != small_float.tag && r.tag != small_sink.tag) all_small.push_back(&r);
-  if (!quick) write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), small_float.in, all_small, boundary);
-  const std::vector<std::string> params{scene_note(base)};
+  for (auto& r : bounds.enlarged.runs) all.push_back(&r);
+  write_regime_tables(ctx, "", base, all, bounds.at_R02);
+  if (!ctx.quick()) {
+    std::vector<const ImpactRun*> all_small{&t.small_float, &t.small_sink};
+    for (auto& b : bounds.at_R003)
+      for (auto& r : b.runs)
+        if (r.tag != t.small_float.tag && r.tag != t.small_sink.tag) all_small.push_back(&r);
+    write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), t.small_float.in, all_small, bounds.at_R003);
+  }
   Rows model;
   for (double W = 0.1; W <= 1.3001; W += 0.02)
     model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
@@ -654,12 +540,12 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   write_table(ctx.data_dir() / "model.dat",
               {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
                fmt::format("Fc_fixed_angle_R{}", paper_small_R)},
-              model, params);
-  if (!boundary.empty()) {
+              model, {scene_note(base)});
+  if (!bounds.at_R003.empty()) {
     // Bracket of F_c against the wall time spent on it (reports/work_precision.gp); regime tier only.
     std::vector<Rows> blocks;
     std::vector<std::string> names;
-    for (const Bisection& b : boundary) {
+    for (const Bisection& b : bounds.at_R003) {
       blocks.push_back(b.progress.empty() ? Rows{{NAN, NAN, NAN}} : b.progress);
       names.push_back(fmt::format("bisection_W{}", b.W));
     }
@@ -669,198 +555,254 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
                               paper_small_R, small_R_W)},
                  names);
   }
-  if (bath_base) {  // bath-size check: F_c bracket per bath (regime tier), for the bath_size page
+  if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
+    const Bisection& b1 = bounds.enlarged;
     auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
     write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-                {{base.width, base.depth, bath_base->lo, bath_base->hi, bath_base->Fc(), particles(*bath_base)},
-                 {1.5 * base.width, 1.4 * base.depth, enlarged.lo, enlarged.hi, enlarged.Fc(), particles(enlarged)}},
-                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, params[0])});
+                {{base.width, base.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
+                 {1.5 * base.width, 1.4 * base.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
+                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(base))});
   }
-  write_blocks(ctx.data_dir() / "trajectories.dat", trajectory_columns,
-               {trajectory_block(slow), trajectory_block(fast)}, params, {"slow_float_run", "fast_sink_run"});
-  // F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
-  const std::vector<std::pair<const Bisection*, double>> excess_chain{
-      {base_W036, base.R}, {&small_R, small_R_radius}, {regime_W036, paper_small_R}};
-  if (ctx.regime()) {
-    Rows rows;
-    for (const auto& [b, R] : excess_chain) {
-      if (!b) continue;
-      const double Fm = critical_froude_fixed_angle(b->W, R, theta);
-      rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
-                      b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
-      std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
-    }
-    write_table(ctx.data_dir() / "small_R.dat",
-                {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
-                {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} and {} on graded baths",
-                             small_R_W, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth,
-                             small_R_radius, paper_small_R)});
+}
+
+// F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
+void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Rows rows;
+  for (const auto& [b, R] : bounds.excess_chain(base)) {
+    if (!b) continue;
+    const double Fm = critical_froude_fixed_angle(b->W, R, theta);
+    rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
+                    b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
+    std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
   }
-  // The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
-  auto study_run = [&](double R, int res) -> const ImpactRun* {
-    if (R == base.R && res == base.two_r_over_dx) return &paper_sink;
-    for (const ImpactRun& r : study)
-      if (r.in.R == R && r.in.two_r_over_dx == res) return &r;
-    return nullptr;
-  };
-  if (!study.empty()) {
-    Rows rows;
-    std::vector<Rows> blocks;
-    std::vector<std::string> names;
-    std::vector<const ImpactRun*> points{&paper_sink};
-    for (const ImpactRun& r : study) points.push_back(&r);
-    for (const ImpactRun* r : points) {
-      rows.push_back({r->in.R, double(r->in.two_r_over_dx), 2.0 * r->in.R / r->in.two_r_over_dx, r->max_depth,
-                      sink_centre_depth(r->in),
-                      depth_fraction(*r), outcome_is(*r, "floats"), outcome_is(*r, "sinks"), double(r->particles),
-                      double(r->steps), r->wall_seconds, double(r->in.coarsen_levels)});
-      blocks.push_back(trajectory_block(*r));
-      names.push_back(fmt::format("R{}_res{}", r->in.R, r->in.two_r_over_dx));
-      std::printf("  vella_impact: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
-                  r->in.W, r->in.F, r->in.R, r->in.two_r_over_dx, r->max_depth, depth_fraction(*r), r->outcome.c_str());
-    }
-    const std::string note = fmt::format("W = {}, F = {}, theta = {} deg, Re = {} at F = {}, bath {} x {} l_c, symmetry line",
-                                         base.W, paper_sink.in.F, base.theta_deg, base.Re, base.F_ref, base.width, base.depth);
-    write_table(ctx.data_dir() / "radius_study.dat",
-                {"R", "two_r_over_dx", "dx", "max_depth", "sink_centre_depth", "depth_fraction", "floats", "sinks", "particles",
-                 "steps", "wall_s", "coarsen_levels"},
-                rows, {note});
-    write_blocks(ctx.data_dir() / "radius_trajectories.dat", trajectory_columns, blocks,
-                 {note}, names);
+  write_table(ctx.data_dir() / "small_R.dat",
+              {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
+              {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} and {} on graded baths",
+                           small_R_W, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth,
+                           small_R_radius, paper_small_R)});
+}
+
+// The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: the full
+// tier's paper_sink run), or none.
+const ImpactRun* study_run(const TierRuns& t, const Impact& base, double R, int res) {
+  if (R == base.R && res == base.two_r_over_dx) return &t.paper_sink;
+  for (const ImpactRun& r : t.study)
+    if (r.in.R == R && r.in.two_r_over_dx == res) return &r;
+  return nullptr;
+}
+
+// The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
+void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t) {
+  Rows rows;
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  std::vector<const ImpactRun*> points{&t.paper_sink};
+  for (const ImpactRun& r : t.study) points.push_back(&r);
+  for (const ImpactRun* r : points) {
+    rows.push_back({r->in.R, double(r->in.two_r_over_dx), 2.0 * r->in.R / r->in.two_r_over_dx, r->max_depth,
+                    sink_centre_depth(r->in), depth_fraction(*r), outcome_is(*r, "floats"), outcome_is(*r, "sinks"),
+                    double(r->particles), double(r->steps), r->wall_seconds, double(r->in.coarsen_levels)});
+    blocks.push_back(trajectory_block(*r));
+    names.push_back(fmt::format("R{}_res{}", r->in.R, r->in.two_r_over_dx));
+    std::printf("  vella_impact: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
+                r->in.W, r->in.F, r->in.R, r->in.two_r_over_dx, r->max_depth, depth_fraction(*r), r->outcome.c_str());
   }
-  for (const auto* set : {&boundary_R02, &boundary})
+  const std::string note = fmt::format("W = {}, F = {}, theta = {} deg, Re = {} at F = {}, bath {} x {} l_c, symmetry line",
+                                       base.W, t.paper_sink.in.F, base.theta_deg, base.Re, base.F_ref, base.width, base.depth);
+  write_table(ctx.data_dir() / "radius_study.dat",
+              {"R", "two_r_over_dx", "dx", "max_depth", "sink_centre_depth", "depth_fraction", "floats", "sinks", "particles",
+               "steps", "wall_s", "coarsen_levels"},
+              rows, {note});
+  write_blocks(ctx.data_dir() / "radius_trajectories.dat", trajectory_columns, blocks, {note}, names);
+}
+
+void print_boundaries(const Impact& base, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  for (const auto* set : {&bounds.at_R02, &bounds.at_R003})
     for (const Bisection& b : *set) {
-      const double R = set == &boundary ? paper_small_R : base.R;
+      const double R = set == &bounds.at_R003 ? paper_small_R : base.R;
       const double Fm = critical_froude_fixed_angle(b.W, R, theta);
       std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
                   "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
                   b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
                   0.5 * b.W * (b.hi * b.hi - Fm * Fm));
     }
+  if (bounds.bath_base)
+    std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
+                base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width, 1.4 * base.depth,
+                bounds.enlarged.lo, bounds.enlarged.hi);
+}
 
-  if (!quick) write_paper_pairs(ctx, {&paper_float, &paper_sink, &small_float, &small_sink});
-  if (ctx.regime()) write_pair_resolution(ctx, {&small_float, &small_sink, &fine_float, &fine_sink});
-
+// The bath alone: its speed history; returns the largest speed (NaN if the run failed).
+double write_bath(CaseContext& ctx, const Impact& base, const ImpactRun& bath) {
   double bath_max = bath.error.empty() ? 0.0 : NAN;
   for (const auto& row : bath.speeds) bath_max = std::max(bath_max, row[1]);
   write_table(ctx.data_dir() / "bath_at_rest.dat", {"t", "max_speed"}, bath.speeds.empty() ? Rows{{NAN, NAN}} : bath.speeds,
               {fmt::format("bath {} x {} l_c, dx = {} l_c, c0 = 20 sqrt(g l_c)", base.width, base.depth,
                            2.0 * base.R / bath.in.two_r_over_dx)});
+  return bath_max;
+}
 
-  double static_F_max = NAN, static_F_max_depth = NAN;
-  if (!quick) {
-    Rows mean = window_mean_force(push.trajectory, 1.0);
-    double& at_depth = static_F_max_depth;
-    for (const auto& row : mean)
-      if (!(row[2] <= static_F_max)) static_F_max = row[2], at_depth = row[1];
-    const double F_max = static_F_max;
-    if (mean.empty()) mean.push_back({NAN, NAN, NAN});
-    write_blocks(ctx.data_dir() / "static_push.dat", trajectory_columns,
-                 {trajectory_block(push)},
-                 {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
-                              "centre depth {:.4f}; model W_max {:.4f}",
-                              push_speed, impact_push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
-                              static_W_max(base.R, theta))},
-                 {"pushed_run"});
-    write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
-                {"force averaged over 1 sqrt(l_c/g), centred"});
-    write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y"}, static_force_curve(base.R, theta),
-                {fmt::format("fixed-angle model, R = {}, theta = {} deg, infinite bath", base.R, base.theta_deg)});
-    std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f\n",
-                F_max, at_depth, static_W_max(base.R, theta));
-  }
-  if (!releases.empty()) {
-    Rows table;
-    std::vector<Rows> blocks;
-    std::vector<std::string> names;
-    for (const ImpactRun& r : releases) {
-      const double fraction = r.in.W / static_W_max(base.R, theta);
-      table.push_back({fraction, r.in.W, outcome_is(r, "floats"), outcome_is(r, "sinks"), r.max_depth, r.t_decided,
-                       r.wall_seconds, double(r.steps), static_F_max_depth, sink_centre_depth(r.in)});
-      blocks.push_back(trajectory_block(r));
-      names.push_back(fmt::format("release_{}Wmax", fraction));
-    }
-    const std::string note = fmt::format("at rest at first touch, mu = {} (impacts: {:.4f}), c0 = 12, bath {} x {} l_c, 2r/dx = {}; "
-                                         "model W_max = {:.4f}",
-                                         impact_release_mu, impact_scene(base).fluid.mu, base.width, base.depth,
-                                         base.two_r_over_dx, static_W_max(base.R, theta));
-    write_table(ctx.data_dir() / "static_release.dat",
-                {"W_over_Wmax", "W", "floats", "sinks", "max_depth", "t_decided", "wall_s", "steps", "push_max_depth",
-                 "sink_centre_depth"},
-                table, {note});
-    write_blocks(ctx.data_dir() / "static_release_trajectories.dat", trajectory_columns,
-                 blocks, {note}, names);
-  }
+// The push's force, raw and window-averaged, and the model's force curve; returns the largest mean
+// force and the centre depth where it occurs (NaN if the run failed).
+std::pair<double, double> write_static_push(CaseContext& ctx, const Impact& base, const ImpactRun& push) {
+  const double theta = base.theta_deg * pi / 180.0;
+  double F_max = NAN, at_depth = NAN;
+  Rows mean = window_mean_force(push.trajectory, 1.0);
+  for (const auto& row : mean)
+    if (!(row[2] <= F_max)) F_max = row[2], at_depth = row[1];
+  if (mean.empty()) mean.push_back({NAN, NAN, NAN});
+  write_blocks(ctx.data_dir() / "static_push.dat", trajectory_columns, {trajectory_block(push)},
+               {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
+                            "centre depth {:.4f}; model W_max {:.4f}",
+                            push_speed, impact_push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
+                            static_W_max(base.R, theta))},
+               {"pushed_run"});
+  write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
+              {"force averaged over 1 sqrt(l_c/g), centred"});
+  write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y"}, static_force_curve(base.R, theta),
+              {fmt::format("fixed-angle model, R = {}, theta = {} deg, infinite bath", base.R, base.theta_deg)});
+  std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f\n", F_max,
+              at_depth, static_W_max(base.R, theta));
+  return {F_max, at_depth};
+}
 
-  // ---- gates ----
-  ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
-  ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(slow, "floats"));
-  ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(fast, "sinks"));
-  if (!quick) {
-    ctx.gate("paper_floats", outcome_is(paper_float, "floats"));
-    ctx.gate("paper_sinks", outcome_is(paper_sink, "sinks"));
-    ctx.gate(fmt::format("paper_floats_R{}", paper_small_R), outcome_is(small_float, "floats"));
-    ctx.gate(fmt::format("paper_sinks_R{}", paper_small_R), outcome_is(small_sink, "sinks"));
-    ctx.gate("graded_bath_depth_change_R0.2", paper_sink.error.empty() && paper_sink_graded.error.empty()
-                                                  ? std::abs(paper_sink_graded.max_depth / paper_sink.max_depth - 1.0)
-                                                  : NAN);
-    double balance = 0;
-    for (const ImpactRun* r : {&paper_float, &paper_sink, &small_float, &small_sink}) {
-      if (r->trajectory.empty() || !r->error.empty()) {
-        balance = NAN;  // a failed run fails the gate
-        break;
-      }
-      const ImpactEnergy e = impact_energy(r->trajectory, r->in.W, r->in.F, r->in.R, theta);
-      balance = std::max(balance, std::abs(e.residual) / e.impact_energy);
-    }
-    ctx.gate("body_energy_balance", balance);
-    ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
-    for (const ImpactRun& r : releases) {
-      const bool light = r.in.W < static_W_max(base.R, theta);
-      ctx.gate(fmt::format("static_release_{}_{}Wmax", light ? "floats" : "sinks", light ? "0.9" : "1.1"),
-               outcome_is(r, light ? "floats" : "sinks"));
-    }
-    for (const ImpactRun& r : brackets) {
-      const bool below = r.in.F < critical_froude_fixed_angle(r.in.W, base.R, theta);
-      ctx.gate(fmt::format("{}_W{}_{}Fmodel", below ? "floats" : "sinks", r.in.W, below ? "0.8" : "3"),
-               outcome_is(r, below ? "floats" : "sinks"));
-    }
+// The static releases' outcomes and trajectories, with the push's depth of the force maximum.
+void write_static_releases(CaseContext& ctx, const Impact& base, const std::vector<ImpactRun>& releases, double push_max_depth) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Rows table;
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  for (const ImpactRun& r : releases) {
+    const double fraction = r.in.W / static_W_max(base.R, theta);
+    table.push_back({fraction, r.in.W, outcome_is(r, "floats"), outcome_is(r, "sinks"), r.max_depth, r.t_decided,
+                     r.wall_seconds, double(r.steps), push_max_depth, sink_centre_depth(r.in)});
+    blocks.push_back(trajectory_block(r));
+    names.push_back(fmt::format("release_{}Wmax", fraction));
   }
+  const std::string note = fmt::format("at rest at first touch, mu = {} (impacts: {:.4f}), c0 = 12, bath {} x {} l_c, 2r/dx = {}; "
+                                       "model W_max = {:.4f}",
+                                       impact_release_mu, impact_scene(base).fluid.mu, base.width, base.depth,
+                                       base.two_r_over_dx, static_W_max(base.R, theta));
+  write_table(ctx.data_dir() / "static_release.dat",
+              {"W_over_Wmax", "W", "floats", "sinks", "max_depth", "t_decided", "wall_s", "steps", "push_max_depth",
+               "sink_centre_depth"},
+              table, {note});
+  write_blocks(ctx.data_dir() / "static_release_trajectories.dat", trajectory_columns, blocks, {note}, names);
+}
+
+// ---- gates (reference/vella_impact.toml) ----
+
+void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double static_F_max) {
+  const double theta = base.theta_deg * pi / 180.0;
+  ctx.gate("paper_floats", outcome_is(t.paper_float, "floats"));
+  ctx.gate("paper_sinks", outcome_is(t.paper_sink, "sinks"));
+  ctx.gate(fmt::format("paper_floats_R{}", paper_small_R), outcome_is(t.small_float, "floats"));
+  ctx.gate(fmt::format("paper_sinks_R{}", paper_small_R), outcome_is(t.small_sink, "sinks"));
+  ctx.gate("graded_bath_depth_change_R0.2", t.paper_sink.error.empty() && t.paper_sink_graded.error.empty()
+                                                ? std::abs(t.paper_sink_graded.max_depth / t.paper_sink.max_depth - 1.0)
+                                                : NAN);
+  double balance = 0;
+  for (const ImpactRun* r : {&t.paper_float, &t.paper_sink, &t.small_float, &t.small_sink}) {
+    if (r->trajectory.empty() || !r->error.empty()) {
+      balance = NAN;  // a failed run fails the gate
+      break;
+    }
+    const ImpactEnergy e = impact_energy(r->trajectory, r->in.W, r->in.F, r->in.R, theta);
+    balance = std::max(balance, std::abs(e.residual) / e.impact_energy);
+  }
+  ctx.gate("body_energy_balance", balance);
+  ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
+  for (const ImpactRun& r : t.releases) {
+    const bool light = r.in.W < static_W_max(base.R, theta);
+    ctx.gate(fmt::format("static_release_{}_{}Wmax", light ? "floats" : "sinks", light ? "0.9" : "1.1"),
+             outcome_is(r, light ? "floats" : "sinks"));
+  }
+  for (const ImpactRun& r : t.brackets) {
+    const bool below = r.in.F < critical_froude_fixed_angle(r.in.W, base.R, theta);
+    ctx.gate(fmt::format("{}_W{}_{}Fmodel", below ? "floats" : "sinks", r.in.W, below ? "0.8" : "3"),
+             outcome_is(r, below ? "floats" : "sinks"));
+  }
+}
+
+void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx), outcome_is(t.fine_float, "floats"));
+  ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx), outcome_is(t.fine_sink, "sinks"));
+  int decreasing_violations = 0;
+  for (std::size_t k = 0; k < bounds.at_R003.size(); ++k) {
+    const Bisection& b = bounds.at_R003[k];
+    ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", paper_small_R, b.W),
+             std::abs(b.Fc() / critical_froude_fixed_angle(b.W, paper_small_R, theta) - 1.0));
+    if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
+  }
+  ctx.gate("boundary_decreasing_in_W", decreasing_violations);
+  ctx.gate("bath_Fc_change_W0.6", bounds.bath_base ? std::abs(bounds.enlarged.Fc() / bounds.bath_base->Fc() - 1.0) : NAN);
+  const ImpactRun* fine = study_run(t, base, base.R, 16);
+  ctx.gate("sink_run_depth_resolution_R0.2", fine && fine->error.empty() && t.paper_sink.error.empty()
+                                                 ? std::abs(fine->max_depth / t.paper_sink.max_depth - 1.0)
+                                                 : NAN);
+  // Smaller R, same W, F and Re: less hydrodynamic resistance, so the body must get deeper.
+  int growth_violations = 0;
+  const ImpactRun* chain[] = {study_run(t, base, 0.2, 8), study_run(t, base, 0.1, 8), study_run(t, base, 0.05, 8)};
+  for (int k = 0; k < 3; ++k)
+    if (!chain[k] || !std::isfinite(depth_fraction(*chain[k])) ||
+        (k > 0 && !(depth_fraction(*chain[k]) > depth_fraction(*chain[k - 1]))))
+      ++growth_violations;
+  ctx.gate("sink_run_depth_grows_as_R_falls", growth_violations);
+  // The excess over the model must fall from R = 0.2 to 0.05 to 0.03 (count of violations; a
+  // missing bisection counts as one).
+  int excess_violations = 0;
+  double previous = NAN;
+  for (const auto& [b, R] : bounds.excess_chain(base)) {
+    const double e = b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
+    if (!std::isfinite(e) || (std::isfinite(previous) && !(e < previous))) ++excess_violations;
+    previous = e;
+  }
+  ctx.gate("model_excess_falls_with_R", excess_violations);
+}
+
+}  // namespace
+
+FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
+  const bool quick = ctx.quick();
+  if (solver().stand_in)
+    std::printf("  vella_impact: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
+                solver().path.c_str());
+  const Impact base;
+  TierRuns t;
+  plan_margins(t, base);
+  if (!quick) {
+    plan_full_impacts(t, ctx, base);
+    plan_full_statics(t, base);
+  }
+  if (ctx.regime()) plan_regime(t, ctx, base);
+  run_all(ctx, run_order(t, ctx));
+  Boundaries bounds;
+  if (ctx.regime()) bisect_boundaries(ctx, base, t, bounds);
+
+  write_regime_data(ctx, base, t, bounds);
+  write_blocks(ctx.data_dir() / "trajectories.dat", trajectory_columns, {trajectory_block(t.slow), trajectory_block(t.fast)},
+               {scene_note(base)}, {"slow_float_run", "fast_sink_run"});
   if (ctx.regime()) {
-    ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, fine_float.in.two_r_over_dx), outcome_is(fine_float, "floats"));
-    ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, fine_sink.in.two_r_over_dx), outcome_is(fine_sink, "sinks"));
-    int decreasing_violations = 0;
-    for (std::size_t k = 0; k < boundary.size(); ++k) {
-      const Bisection& b = boundary[k];
-      ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", paper_small_R, b.W),
-               std::abs(b.Fc() / critical_froude_fixed_angle(b.W, paper_small_R, theta) - 1.0));
-      if (k > 0 && !(b.Fc() < boundary[k - 1].Fc())) ++decreasing_violations;
-    }
-    ctx.gate("boundary_decreasing_in_W", decreasing_violations);
-    ctx.gate("bath_Fc_change_W0.6", bath_base ? std::abs(enlarged.Fc() / bath_base->Fc() - 1.0) : NAN);
-    const ImpactRun* fine = study_run(base.R, 16);
-    ctx.gate("sink_run_depth_resolution_R0.2",
-             fine && fine->error.empty() && paper_sink.error.empty() ? std::abs(fine->max_depth / paper_sink.max_depth - 1.0) : NAN);
-    // Smaller R, same W, F and Re: less hydrodynamic resistance, so the body must get deeper.
-    int growth_violations = 0;
-    const ImpactRun* chain[] = {study_run(0.2, 8), study_run(0.1, 8), study_run(0.05, 8)};
-    for (int k = 0; k < 3; ++k)
-      if (!chain[k] || !std::isfinite(depth_fraction(*chain[k])) || (k > 0 && !(depth_fraction(*chain[k]) > depth_fraction(*chain[k - 1]))))
-        ++growth_violations;
-    ctx.gate("sink_run_depth_grows_as_R_falls", growth_violations);
-    // The excess over the model must fall from R = 0.2 to 0.05 to 0.03 (count of violations; a
-    // missing bisection counts as one).
-    int excess_violations = 0;
-    double previous = NAN;
-    for (const auto& [b, R] : excess_chain) {
-      const double e = b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
-      if (!std::isfinite(e) || (std::isfinite(previous) && !(e < previous))) ++excess_violations;
-      previous = e;
-    }
-    ctx.gate("model_excess_falls_with_R", excess_violations);
-    if (bath_base)
-      std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
-                  base.depth, bath_check_W, bath_base->lo, bath_base->hi, 1.5 * base.width, 1.4 * base.depth, enlarged.lo,
-                  enlarged.hi);
+    write_small_R(ctx, base, bounds);
+    write_radius_study(ctx, base, t);
+    print_boundaries(base, bounds);
+    write_pair_resolution(ctx, {&t.small_float, &t.small_sink, &t.fine_float, &t.fine_sink});
   }
+  if (!quick) write_paper_pairs(ctx, {&t.paper_float, &t.paper_sink, &t.small_float, &t.small_sink});
+  const double bath_max = write_bath(ctx, base, t.bath);
+  double static_F_max = NAN;
+  if (!quick) {
+    const auto [F_max_push, push_max_depth] = write_static_push(ctx, base, t.push);
+    static_F_max = F_max_push;
+    write_static_releases(ctx, base, t.releases, push_max_depth);
+  }
+
+  ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
+  ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(t.slow, "floats"));
+  ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(t.fast, "sinks"));
+  if (!quick) gate_full(ctx, base, t, static_F_max);
+  if (ctx.regime()) gate_regime(ctx, base, t, bounds);
 }
