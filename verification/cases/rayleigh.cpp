@@ -23,17 +23,13 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <condition_variable>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <functional>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <numbers>
+#include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -45,6 +41,7 @@
 #include "harness/metrics.hpp"
 #include "harness/oscillation_fit.hpp"
 #include "harness/table.hpp"
+#include "harness/workers.hpp"
 
 using namespace fvpm;
 using namespace fvpm::verify;
@@ -53,62 +50,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// ---------------------------------------------------------------- a small job pool with prerequisites
-
-struct Job {
-  std::string name;
-  double cost = 0;            // estimated seconds, larger first
-  int after = -1;             // index of a job that must finish first
-  std::function<void()> run;
-};
-
-// Runs the jobs on `workers` threads: among the jobs whose prerequisite is done, the most costly
-// first. The first exception is rethrown after all workers stop.
-void run_jobs(std::vector<Job>& jobs, int workers) {
-  std::mutex mu;
-  std::condition_variable cv;
-  std::vector<int> state(jobs.size(), 0);  // 0 pending, 1 running, 2 done
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      int pick = -1;
-      {
-        std::unique_lock<std::mutex> lock(mu);
-        for (;;) {
-          if (error) return;
-          bool pending = false;
-          pick = -1;
-          for (size_t k = 0; k < jobs.size(); ++k) {
-            if (state[k] != 0) continue;
-            pending = true;
-            if (jobs[k].after >= 0 && state[jobs[k].after] != 2) continue;
-            if (pick < 0 || jobs[k].cost > jobs[pick].cost) pick = static_cast<int>(k);
-          }
-          if (pick >= 0) break;
-          if (!pending) return;
-          cv.wait(lock);
-        }
-        state[pick] = 1;
-      }
-      try {
-        jobs[pick].run();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-      }
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        state[pick] = 2;
-      }
-      cv.notify_all();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < std::max(1, workers); ++w) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 // ---------------------------------------------------------------- runs
 
@@ -272,65 +213,80 @@ void print_fit(const EllipseRun& er) {
               er.fK.ok ? "ok" : er.fK.message.c_str(), er.r.steps, er.r.wall_seconds);
 }
 
-}  // namespace
 
-FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous damping, decay to rest") {
-  const bool quick = ctx.quick();
-  const auto wall0 = std::chrono::steady_clock::now();
-  const double sigma = 1.0;  // laplace.toml: rho0 = sigma = L = 1
-  // Oh values: 0.0166 (paper), 0.0664 = 4 x 0.0166 (amplitude falls ~2.5x per period: clearly visible).
-  const double OhA = 0.0166, OhB = 0.0664;
-  const double t_relax = 3.0;        // [s] t* ~ 2.6: KE* ~ 4e-8, p_spread <= 2e-3 (velocities are zeroed anyway)
-  const double t_cycles = quick ? 2.5 : 3.25;  // fit window [t*]: three cycles of D (paper Fig. 11) in the full tier
-  const double t_decay = 13.0;       // [t*] Oh = 0.0664: p_spread ~ 4e-5 (it creeps down at ~0.3/s after t* ~ 8)
+// ---------------------------------------------------------------- the case's steps
 
-  const std::vector<int> res = quick ? std::vector<int>{12} : std::vector<int>{16, 25, 35};
-  const int n_main = quick ? 12 : 25;
+constexpr double sigma = 1.0;  // laplace.toml: rho0 = sigma = L = 1
+// Oh values: 0.0166 (paper), 0.0664 = 4 x 0.0166 (amplitude falls ~2.5x per period: clearly visible).
+constexpr double OhA = 0.0166, OhB = 0.0664;
+constexpr double t_relax = 3.0;  // [s] t* ~ 2.6: KE* ~ 4e-8, p_spread <= 2e-3 (velocities are zeroed anyway)
+constexpr double t_decay = 13.0;  // [t*] Oh = 0.0664: p_spread ~ 4e-5 (it creeps down at ~0.3/s after t* ~ 8)
+
+// The tier's runs: relaxations at `res`, then the released drops of `specs`.
+struct Plan {
+  std::vector<int> res;
+  int n_main = 0;  // the resolution of the gated runs
   std::vector<Spec> specs;
-  for (int n : res) specs.push_back({fmt::format("inv_Ldx{}", n), n, 0.0, 0.55, t_cycles, t_cycles});
-  specs.push_back({fmt::format("viscB_Ldx{}", n_main), n_main, OhB, 0.55, quick ? t_cycles : t_decay, t_cycles});
-  if (!quick) {
-    specs.push_back({"viscA_Ldx25", 25, OhA, 0.55, t_cycles, t_cycles});
-    specs.push_back({"inv_Ldx25_e0.525", 25, 0.0, 0.525, t_cycles, t_cycles});  // half the deformation
-    specs.push_back({"inv_Ldx25_e0.6", 25, 0.0, 0.6, t_cycles, t_cycles});      // twice the deformation
-    specs.push_back({"inv_Ldx16_e0.525", 16, 0.0, 0.525, t_cycles, t_cycles});
-    specs.push_back({"viscA_Ldx16", 16, OhA, 0.55, t_cycles, t_cycles});
-    specs.push_back({"viscB_Ldx16", 16, OhB, 0.55, t_cycles, t_cycles});
-  }
+};
 
-  // Jobs: relaxations first (prerequisites), then the released drops; cost ~ (L/dx)^3 t.
-  std::map<int, Relaxed> relaxed;
-  for (int n : res) relaxed[n].n = n;
-  std::vector<EllipseRun> runs(specs.size());
-  std::vector<Job> jobs;
+Plan plan(bool quick) {
+  const double t_cycles = quick ? 2.5 : 3.25;  // fit window [t*]: three cycles of D (paper Fig. 11) in the full tier
+  Plan p;
+  p.res = quick ? std::vector<int>{12} : std::vector<int>{16, 25, 35};
+  p.n_main = quick ? 12 : 25;
+  for (int n : p.res) p.specs.push_back({fmt::format("inv_Ldx{}", n), n, 0.0, 0.55, t_cycles, t_cycles});
+  p.specs.push_back({fmt::format("viscB_Ldx{}", p.n_main), p.n_main, OhB, 0.55, quick ? t_cycles : t_decay, t_cycles});
+  if (!quick) {
+    p.specs.push_back({"viscA_Ldx25", 25, OhA, 0.55, t_cycles, t_cycles});
+    p.specs.push_back({"inv_Ldx25_e0.525", 25, 0.0, 0.525, t_cycles, t_cycles});  // half the deformation
+    p.specs.push_back({"inv_Ldx25_e0.6", 25, 0.0, 0.6, t_cycles, t_cycles});      // twice the deformation
+    p.specs.push_back({"inv_Ldx16_e0.525", 16, 0.0, 0.525, t_cycles, t_cycles});
+    p.specs.push_back({"viscA_Ldx16", 16, OhA, 0.55, t_cycles, t_cycles});
+    p.specs.push_back({"viscB_Ldx16", 16, OhB, 0.55, t_cycles, t_cycles});
+  }
+  return p;
+}
+
+// Every run on two workers: the relaxations first (prerequisites), then the released drops; cost
+// ~ (L/dx)^3 t. Then the fits.
+void run_plan(CaseContext& ctx, const Plan& p, std::map<int, Relaxed>& relaxed, std::vector<EllipseRun>& runs) {
+  for (int n : p.res) relaxed[n].n = n;
+  runs.resize(p.specs.size());
+  std::vector<CostedJob> jobs;
   std::map<int, int> relax_job;
   auto cost = [](int n, double t) { return std::pow(n / 25.0, 3) * t; };
-  for (int n : res) {
+  for (int n : p.res) {
     relax_job[n] = static_cast<int>(jobs.size());
     Relaxed* rx = &relaxed[n];  // map nodes are stable; no map access from the workers
-    jobs.push_back({fmt::format("relax {}", n), cost(n, t_relax) + 1e3, -1, [&ctx, rx, t_relax] { relax(ctx, *rx, t_relax); }});
+    jobs.push_back({fmt::format("relax {}", n), cost(n, t_relax) + 1e3, -1, [&ctx, rx] { relax(ctx, *rx, t_relax); }});
   }
-  for (size_t k = 0; k < specs.size(); ++k) {
-    runs[k].spec = specs[k];
-    runs[k].relaxed = &relaxed[specs[k].n];
-    jobs.push_back({specs[k].tag, cost(specs[k].n, specs[k].t_end_star * 1.15), relax_job[specs[k].n],
+  for (size_t k = 0; k < p.specs.size(); ++k) {
+    runs[k].spec = p.specs[k];
+    runs[k].relaxed = &relaxed[p.specs[k].n];
+    jobs.push_back({p.specs[k].tag, cost(p.specs[k].n, p.specs[k].t_end_star * 1.15), relax_job[p.specs[k].n],
                     [&ctx, &runs, k] { run_ellipse(ctx, runs[k]); }});
   }
-  run_jobs(jobs, 2);
-  for (int n : res) {
+  run_costed_jobs(jobs, 2);
+  for (int n : p.res) {
     const Relaxed& rx = relaxed[n];
     std::printf("  rayleigh relax L/dx = %d: R = %.6f, rho = M/(pi R^2) = %.6f, tau = %.6f s, KE* = %.2e, "
                 "p_spread = %.2e, %.1f s\n", n, rx.R, rx.rho, rx.tau, rx.r.KE_star, rx.r.final.p_spread,
                 rx.r.wall_seconds);
   }
-  for (EllipseRun& er : runs) { fit_run(er); print_fit(er); }
-  auto find = [&](const std::string& tag) -> const EllipseRun& {
-    for (const EllipseRun& er : runs)
-      if (er.spec.tag == tag) return er;
-    throw std::logic_error("rayleigh: no run " + tag);
-  };
+  for (EllipseRun& er : runs) {
+    fit_run(er);
+    print_fit(er);
+  }
+}
 
-  // ---- data ----
+const EllipseRun& find_run(const std::vector<EllipseRun>& runs, const std::string& tag) {
+  for (const EllipseRun& er : runs)
+    if (er.spec.tag == tag) return er;
+  throw std::logic_error("rayleigh: no run " + tag);
+}
+
+// Each run's history with its fits (hist_TAG.dat), and one row per run of fits and theory (fits.dat).
+void write_histories_and_fits(CaseContext& ctx, const std::vector<EllipseRun>& runs) {
   for (const EllipseRun& er : runs) {
     const OscillationFit &f = er.fD, &g = er.fK;
     write_table(ctx.data_dir() / ("hist_" + er.spec.tag + ".dat"),
@@ -344,7 +300,6 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
                              "lambda/2 = {:.5f} +- {:.2g} 1/s", er.spec.fit_end_star, g.ok, g.message,
                              2 * g.T / er.relaxed->tau, 2 * g.T_err / er.relaxed->tau, g.lambda / 2, g.lambda_err / 2)});
   }
-  // One row per run: fits and theory.
   Rows summary;
   std::vector<std::string> summary_comments{"rows: " };
   for (size_t k = 0; k < runs.size(); ++k) {
@@ -361,17 +316,22 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
                "TK2_over_tau", "TK2_err_over_tau", "lambda_lin", "lambda_lamb", "Td_lin_over_tau",
                "T_compressible_over_tau", "chi2_reduced", "wall_seconds"},
               summary, summary_comments);
+}
 
-  // Period error against resolution (inviscid, e = 0.55) and the continuum offset it converges to.
+// Period error against resolution (inviscid, e = 0.55) and the continuum offset it converges to;
+// returns T/tau - 1 per resolution.
+std::vector<double> write_period_convergence(CaseContext& ctx, const Plan& p, const std::map<int, Relaxed>& relaxed,
+                                             const std::vector<EllipseRun>& runs) {
   Rows conv;
   std::vector<double> errs;
-  for (int n : res) {
-    const EllipseRun& er = find(fmt::format("inv_Ldx{}", n));
-    const Theory th = theory(relaxed[n], 0.0, sigma);
+  for (int n : p.res) {
+    const EllipseRun& er = find_run(runs, fmt::format("inv_Ldx{}", n));
+    const Relaxed& rx = relaxed.at(n);
+    const Theory th = theory(rx, 0.0, sigma);
     errs.push_back(er.T_over_tau - 1.0);
     // The cost of this period: its relaxation run plus the released drop (work-precision page).
-    conv.push_back({double(n), 1.0 / n, er.T_over_tau - 1.0, er.T_err_over_tau, th.T_compressible / relaxed[n].tau - 1.0,
-                    er.fD.lambda, relaxed[n].r.wall_seconds + er.r.wall_seconds});
+    conv.push_back({double(n), 1.0 / n, er.T_over_tau - 1.0, er.T_err_over_tau, th.T_compressible / rx.tau - 1.0,
+                    er.fD.lambda, rx.r.wall_seconds + er.r.wall_seconds});
   }
   write_table(ctx.data_dir() / "period_convergence.dat",
               {"L_over_dx", "dx_over_L", "T_over_tau_minus_1", "T_err_over_tau", "compressible_minus_1", "lambda_numerical",
@@ -379,31 +339,46 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
               conv, {"inviscid drop, e = 0.55; tau from the relaxed R and rho; compressible: acoustic correction of the "
                      "continuum period (harness/oscillation_fit.hpp)",
                      "wall_seconds: relaxation + released run (two runs share the 2 cores: timings are indicative)"});
+  return errs;
+}
 
-  // Amplitude effect (full tier): T/tau against A_D^2 at L/dx = 25 (and 16), line fit T/tau = a + b A^2.
-  LineFit amp_fit{kNaN, kNaN, kNaN};
-  if (!quick) {
-    Rows amp;
-    std::vector<double> a2, tt;
-    for (const char* tag : {"inv_Ldx25_e0.525", "inv_Ldx25", "inv_Ldx25_e0.6", "inv_Ldx16_e0.525", "inv_Ldx16"}) {
-      const EllipseRun& er = find(tag);
-      amp.push_back({double(er.spec.n), er.spec.e, er.fD.A, er.fD.A * er.fD.A, er.T_over_tau, er.T_err_over_tau});
-      if (er.spec.n == 25) { a2.push_back(er.fD.A * er.fD.A); tt.push_back(er.T_over_tau); }
+// Amplitude effect (full tier): T/tau against A_D^2 at L/dx = 25 (and 16), line fit T/tau = a + b A^2.
+void write_amplitude(CaseContext& ctx, const std::vector<EllipseRun>& runs) {
+  Rows amp;
+  std::vector<double> a2, tt;
+  for (const char* tag : {"inv_Ldx25_e0.525", "inv_Ldx25", "inv_Ldx25_e0.6", "inv_Ldx16_e0.525", "inv_Ldx16"}) {
+    const EllipseRun& er = find_run(runs, tag);
+    amp.push_back({double(er.spec.n), er.spec.e, er.fD.A, er.fD.A * er.fD.A, er.T_over_tau, er.T_err_over_tau});
+    if (er.spec.n == 25) {
+      a2.push_back(er.fD.A * er.fD.A);
+      tt.push_back(er.T_over_tau);
     }
-    amp_fit = fit_line(a2, tt);
-    write_table(ctx.data_dir() / "amplitude.dat", {"L_over_dx", "e", "A_D", "A_D_squared", "T_over_tau", "T_err_over_tau"},
-                amp, {fmt::format("L/dx = 25: T/tau = {:.6f} + {:.5f} A_D^2 (slope +- {:.2g})", amp_fit.intercept,
-                                  amp_fit.slope, amp_fit.slope_stderr)});
-    write_table(ctx.data_dir() / "amplitude_fit.dat", {"intercept", "slope", "slope_stderr"},
-                {{amp_fit.intercept, amp_fit.slope, amp_fit.slope_stderr}});
-    std::printf("  rayleigh amplitude effect at L/dx = 25: T/tau = %.5f + %.4f A_D^2 (+- %.2g); at A_D = %.3f: +%.3f%%\n",
-                amp_fit.intercept, amp_fit.slope, amp_fit.slope_stderr, find("inv_Ldx25").fD.A,
-                100 * amp_fit.slope * std::pow(find("inv_Ldx25").fD.A, 2));
   }
+  const LineFit amp_fit = fit_line(a2, tt);
+  write_table(ctx.data_dir() / "amplitude.dat", {"L_over_dx", "e", "A_D", "A_D_squared", "T_over_tau", "T_err_over_tau"},
+              amp, {fmt::format("L/dx = 25: T/tau = {:.6f} + {:.5f} A_D^2 (slope +- {:.2g})", amp_fit.intercept,
+                                amp_fit.slope, amp_fit.slope_stderr)});
+  write_table(ctx.data_dir() / "amplitude_fit.dat", {"intercept", "slope", "slope_stderr"},
+              {{amp_fit.intercept, amp_fit.slope, amp_fit.slope_stderr}});
+  const double A = find_run(runs, "inv_Ldx25").fD.A;
+  std::printf("  rayleigh amplitude effect at L/dx = 25: T/tau = %.5f + %.4f A_D^2 (+- %.2g); at A_D = %.3f: +%.3f%%\n",
+              amp_fit.intercept, amp_fit.slope, amp_fit.slope_stderr, A, 100 * amp_fit.slope * A * A);
+}
 
-  // Damping: fitted rates, the numerical part (inviscid drop), their difference and the theory.
+// The viscous runs against linear theory, per tag: the damping rate beyond the inviscid drop's and
+// the period, each as a ratio to the theory's.
+struct DampingRatios {
+  std::map<std::string, double> damping, period;
+};
+
+// Damping: fitted rates, the numerical part (inviscid drop), their difference and the theory; and
+// the linear-theory curve lambda t_c against Oh_R (exact and irrotational), for the damping figure.
+DampingRatios write_damping(CaseContext& ctx, const Plan& p, const std::vector<EllipseRun>& runs, bool quick) {
   Rows damp;
-  struct Visc { std::string tag, inv; double Oh; };
+  struct Visc {
+    std::string tag, inv;
+    double Oh;
+  };
   // Sorted by Oh, then L/dx (the report draws lines through them in this order).
   std::vector<Visc> viscs;
   if (!quick) {
@@ -411,15 +386,15 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
     viscs.push_back({"viscA_Ldx25", "inv_Ldx25", OhA});
     viscs.push_back({"viscB_Ldx16", "inv_Ldx16", OhB});
   }
-  viscs.push_back({fmt::format("viscB_Ldx{}", n_main), fmt::format("inv_Ldx{}", n_main), OhB});
-  std::map<std::string, double> damping_ratio, period_ratio;
+  viscs.push_back({fmt::format("viscB_Ldx{}", p.n_main), fmt::format("inv_Ldx{}", p.n_main), OhB});
+  DampingRatios ratios;
   for (const Visc& v : viscs) {
-    const EllipseRun &er = find(v.tag), &inv = find(v.inv);
+    const EllipseRun &er = find_run(runs, v.tag), &inv = find_run(runs, v.inv);
     const Theory th = theory(*er.relaxed, er.spec.Oh, sigma);
     const double dl = er.fD.lambda - inv.fD.lambda, dl_err = std::hypot(er.fD.lambda_err, inv.fD.lambda_err);
     const bool ok = er.fD.ok && inv.fD.ok;
-    damping_ratio[v.tag] = ok ? dl / th.lambda_lin : kNaN;
-    period_ratio[v.tag] = er.fD.ok ? er.fD.T / th.T_d : kNaN;
+    ratios.damping[v.tag] = ok ? dl / th.lambda_lin : kNaN;
+    ratios.period[v.tag] = er.fD.ok ? er.fD.T / th.T_d : kNaN;
     damp.push_back({double(er.spec.n), v.Oh, th.Oh_R, er.fD.lambda, er.fD.lambda_err, inv.fD.lambda, dl, dl_err,
                     th.lambda_lin, th.lambda_lamb, er.fD.T / th.T_d, er.fD.T_err / th.T_d, th.T_d / er.relaxed->tau,
                     th.T_d_lamb / er.relaxed->tau, th.t_c});
@@ -431,7 +406,6 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
               {"L_over_dx", "Oh", "Oh_R", "lambda", "lambda_err", "lambda_inviscid", "lambda_difference",
                "lambda_difference_err", "lambda_lin", "lambda_lamb", "T_over_Td", "T_err_over_Td", "Td_over_tau",
                "Td_lamb_over_tau", "t_c"}, damp, {"lambda_difference = lambda(Oh) - lambda(0) at the same L/dx and e = 0.55"});
-  // The linear-theory curve lambda t_c against Oh_R (exact and irrotational), for the damping figure.
   Rows curve;
   for (int k = 1; k <= 60; ++k) {
     const double OhR = 0.15 * k / 60.0;
@@ -440,12 +414,13 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
   }
   write_table(ctx.data_dir() / "damping_theory.dat", {"Oh_R", "lambda_tc_lin", "lambda_tc_lamb", "omega_d_over_omega0"},
               curve, {"2-D drop, n = 2, t_c = sqrt(rho R^3 / sigma); lamb: irrotational 2 n (n - 1) nu / R^2"});
+  return ratios;
+}
 
-  // Final state of the decayed viscous drop (paper Fig. 13).
-  const EllipseRun& decayed = find(fmt::format("viscB_Ldx{}", n_main));
-  write_eps_r(ctx, decayed, "final_eps_r.dat");
-  // Conservation: every run; angular momentum separately for the relaxation stages (symmetric
-  // lattices) and the released drops (round-off-seeded asymmetry, see the gates below).
+// Conservation: every run; angular momentum separately for the relaxation stages (symmetric
+// lattices) and the released drops (round-off-seeded asymmetry, see the gates). Returns the largest
+// mass and momentum defects over all runs, and the relaxations' angular-momentum defect.
+Conservation write_conservation(CaseContext& ctx, const std::map<int, Relaxed>& relaxed, const std::vector<EllipseRun>& runs) {
   Conservation cons, cons_relax, cons_released;
   Rows cons_rows;
   for (const auto& [n, rx] : relaxed) {
@@ -462,32 +437,54 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
   }
   cons.mass = std::max(cons_relax.mass, cons_released.mass);
   cons.momentum = std::max(cons_relax.momentum, cons_released.momentum);
+  cons.angular = cons_relax.angular;
   write_table(ctx.data_dir() / "conservation.dat", {"run", "L_over_dx", "mass", "momentum", "angular_momentum"}, cons_rows,
               {"max over the history of |M - M0| / M0, |P| / (M U), |L_z| / (M U L); run -1: relaxation stage, "
                "else the row of fits.dat"});
   std::printf("  rayleigh conservation: mass %.2e, momentum %.2e, angular momentum: relaxation %.2e, released drops %.2e "
               "(not gated: see reference/README.md)\n", cons.mass, cons.momentum, cons_relax.angular, cons_released.angular);
+  return cons;
+}
+
+}  // namespace
+
+FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous damping, decay to rest") {
+  const bool quick = ctx.quick();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Plan p = plan(quick);
+  std::map<int, Relaxed> relaxed;
+  std::vector<EllipseRun> runs;
+  run_plan(ctx, p, relaxed, runs);
+
+  write_histories_and_fits(ctx, runs);
+  const std::vector<double> errs = write_period_convergence(ctx, p, relaxed, runs);
+  if (!quick) write_amplitude(ctx, runs);
+  const DampingRatios ratio = write_damping(ctx, p, runs, quick);
+  // Final state of the decayed viscous drop (paper Fig. 13).
+  const EllipseRun& decayed = find_run(runs, fmt::format("viscB_Ldx{}", p.n_main));
+  write_eps_r(ctx, decayed, "final_eps_r.dat");
+  const Conservation cons = write_conservation(ctx, relaxed, runs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  write_table(ctx.data_dir() / "timing.dat", {"wall_seconds", "runs"}, {{wall, double(runs.size() + res.size())}});
-  std::printf("  rayleigh: %zu runs in %.1f s wall\n", runs.size() + res.size(), wall);
+  write_table(ctx.data_dir() / "timing.dat", {"wall_seconds", "runs"}, {{wall, double(runs.size() + p.res.size())}});
+  std::printf("  rayleigh: %zu runs in %.1f s wall\n", runs.size() + p.res.size(), wall);
 
   // ---- gates ----
-  const EllipseRun& inv_main = find(fmt::format("inv_Ldx{}", n_main));
+  const EllipseRun& inv_main = find_run(runs, fmt::format("inv_Ldx{}", p.n_main));
   if (!inv_main.fD.ok) std::printf("  rayleigh: D fit of %s failed: %s\n", inv_main.spec.tag.c_str(), inv_main.fD.message.c_str());
   if (quick) {
     ctx.gate("quick_T_over_tau_max", inv_main.T_over_tau);
     ctx.gate("quick_T_over_tau_min", inv_main.T_over_tau);
-    ctx.gate("quick_damping_OhB", std::abs(damping_ratio[decayed.spec.tag] - 1.0));
+    ctx.gate("quick_damping_OhB", std::abs(ratio.damping.at(decayed.spec.tag) - 1.0));
   } else {
     ctx.gate("T_inviscid_Ldx25", std::abs(inv_main.T_over_tau - 1.0));
     double growth = -std::numeric_limits<double>::infinity();
     for (size_t k = 1; k < errs.size(); ++k) growth = std::max(growth, std::abs(errs[k]) - std::abs(errs[k - 1]));
     ctx.gate("T_error_growth", growth);
     ctx.gate("Kstar_period_crosscheck", inv_main.fK.ok && inv_main.fD.ok ? std::abs(2 * inv_main.fK.T / inv_main.fD.T - 1.0) : kNaN);
-    ctx.gate(g_tag("damping_Oh", OhA), std::abs(damping_ratio["viscA_Ldx25"] - 1.0));
-    ctx.gate(g_tag("damping_Oh", OhB), std::abs(damping_ratio["viscB_Ldx25"] - 1.0));
-    ctx.gate(g_tag("period_Oh", OhA), std::abs(period_ratio["viscA_Ldx25"] - 1.0));
-    ctx.gate(g_tag("period_Oh", OhB), std::abs(period_ratio["viscB_Ldx25"] - 1.0));
+    ctx.gate(g_tag("damping_Oh", OhA), std::abs(ratio.damping.at("viscA_Ldx25") - 1.0));
+    ctx.gate(g_tag("damping_Oh", OhB), std::abs(ratio.damping.at("viscB_Ldx25") - 1.0));
+    ctx.gate(g_tag("period_Oh", OhA), std::abs(ratio.period.at("viscA_Ldx25") - 1.0));
+    ctx.gate(g_tag("period_Oh", OhB), std::abs(ratio.period.at("viscB_Ldx25") - 1.0));
     ctx.gate("eps_p_decayed", std::abs(decayed.r.final.eps_p));
     ctx.gate("p_spread_decayed", decayed.r.final.p_spread);
   }
@@ -497,5 +494,5 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
   // stages). The released drops start mirror-symmetric too, but the 1e-15 round-off asymmetry of the
   // relaxed state grows and the pair forces of an irregular cloud are not central (reference/README.md,
   // method choices), so |L_z| reaches ~1e-10 M U L there: reported in conservation.dat, not gated.
-  ctx.gate("angular_momentum_relaxation", cons_relax.angular);
+  ctx.gate("angular_momentum_relaxation", cons.angular);
 }

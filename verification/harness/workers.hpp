@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -79,5 +80,19 @@ inline void run_concurrently(const std::vector<std::function<void()>>& tasks) {
   for (const auto& task : tasks) threads.emplace_back(task);
   for (auto& t : threads) t.join();
 }
+
+// A job of a known set, with an estimated cost and at most one prerequisite.
+struct CostedJob {
+  std::string name;
+  double cost = 0;  // estimated seconds: among the jobs that may start, the most costly starts first
+  int after = -1;   // index of the job that must finish first; -1: none
+  std::function<void()> run;
+};
+
+// Runs a known set of jobs on `workers` threads (at least one): whenever a worker is free it takes,
+// among the jobs whose prerequisite is done, the most costly, so the long jobs of a batch do not
+// finish last. The first exception a job throws is rethrown once every worker has stopped; no job
+// starts after it.
+void run_costed_jobs(std::vector<CostedJob>& jobs, int workers);
 
 }  // namespace fvpm::verify

@@ -1,11 +1,14 @@
 // The job limits of verification/harness/workers.hpp: the impact case's bisections run side by
-// side and must never start more than two solver processes, nor lose or repeat a run.
+// side and must never start more than two solver processes, nor lose or repeat a run; the Rayleigh
+// case's costed jobs start the most costly ready job first and never before its prerequisite.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -91,4 +94,60 @@ TEST_CASE("run_on_workers: a fixed number of workers, every job once, in the ord
   run_on_workers(jobs, 2, [&](int& id) { occ.run(id); });
   CHECK(occ.most.load() <= 2);
   CHECK(occ.started.size() == 12);
+}
+
+namespace {
+
+// Jobs that record when they start and end, in one sequence.
+struct Trace {
+  std::mutex m;
+  std::vector<std::string> events;
+  void add(const std::string& e) {
+    std::lock_guard<std::mutex> lock(m);
+    events.push_back(e);
+  }
+  long at(const std::string& e) const {
+    return std::find(events.begin(), events.end(), e) - events.begin();
+  }
+};
+
+CostedJob traced(Trace& trace, const std::string& name, double cost, int after = -1) {
+  return {name, cost, after, [&trace, name] {
+            trace.add("start " + name);
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            trace.add("end " + name);
+          }};
+}
+
+}  // namespace
+
+TEST_CASE("run_costed_jobs: one worker starts the most costly ready job first", "[workers]") {
+  Trace trace;
+  std::vector<CostedJob> jobs{traced(trace, "a", 1), traced(trace, "b", 3), traced(trace, "c", 2)};
+  run_costed_jobs(jobs, 1);
+  CHECK(trace.events == std::vector<std::string>{"start b", "end b", "start c", "end c", "start a", "end a"});
+}
+
+TEST_CASE("run_costed_jobs: a job never starts before its prerequisite has ended", "[workers]") {
+  Trace trace;
+  // The costly job "late" waits for the cheap "first"; the idle worker meanwhile takes "other".
+  std::vector<CostedJob> jobs{traced(trace, "first", 1), traced(trace, "late", 10, 0), traced(trace, "other", 5)};
+  run_costed_jobs(jobs, 2);
+  REQUIRE(trace.events.size() == 6);
+  CHECK(trace.at("start late") > trace.at("end first"));
+  CHECK(trace.at("start other") < trace.at("start late"));
+  // With one worker the prerequisite runs first although it is the cheapest.
+  Trace serial;
+  std::vector<CostedJob> chain{traced(serial, "first", 1), traced(serial, "late", 10, 0)};
+  run_costed_jobs(chain, 1);
+  CHECK(serial.events == std::vector<std::string>{"start first", "end first", "start late", "end late"});
+}
+
+TEST_CASE("run_costed_jobs: the first exception is rethrown and no job starts after it", "[workers]") {
+  Trace trace;
+  std::vector<CostedJob> jobs{traced(trace, "after", 1),
+                              {"fails", 5, -1, [] { throw std::runtime_error("job failed"); }},
+                              traced(trace, "cheaper", 2)};
+  CHECK_THROWS_WITH(run_costed_jobs(jobs, 1), "job failed");
+  CHECK(trace.events.empty());
 }
