@@ -16,9 +16,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/core.h>
@@ -206,224 +208,264 @@ std::pair<double, double> fit_loglog(const std::vector<double>& e, const std::ve
   return {c1, c0};
 }
 
-}  // namespace
+constexpr double h_rows_over_dx = 1e-3;  // row quadrature spacing
 
-FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
-  const bool quick = ctx.quick();
-  const std::vector<Config> configs = make_configs(quick);
+// Per-particle closure residuals of one cloud: rows {particle (all clouds), config, residual, plotted}.
+struct ClosureRows {
+  Rows rows;
+  int particle_offset = 0;
+};
+
+// Closure and antisymmetry of one solve (method.md 3.4).
+void measure_closure(const Cloud& c, const Solve& s, int config_index, Metrics& m, ClosureRows& out) {
+  const Geometry& g = s.g;
+  for (int i = 0; i < c.size(); ++i) {
+    Vec2 sum = g.E[i];
+    for (int q = s.nbr.offset[i]; q < s.nbr.offset[i + 1]; ++q) {
+      sum += g.beta[q];
+      const Vec2 a = g.beta[q] + g.beta[s.nbr.rev[q]];
+      m.antisym = std::max({m.antisym, std::abs(a.x()), std::abs(a.y())});
+    }
+    for (int f = g.solid_face_offset[i]; f < g.solid_face_offset[i + 1]; ++f) sum += g.solid_faces[f].beta;
+    const double res = sum.norm() / c.R[i];
+    m.closure = std::max(m.closure, res);
+    out.rows.push_back({double(out.particle_offset + i), double(config_index), res, std::max(res, 1e-18)});
+  }
+  out.particle_offset += c.size();
+}
+
+// The free-surface set, arc counts and E_i against the independent exposure test; sum V against the
+// boundary integral and the row quadrature, with the row rule's a-priori bound.
+void measure_exposure_and_area(const Config& cf, const Solve& s, Metrics& m) {
+  const Cloud& c = cf.cloud;
+  const Geometry& g = s.g;
+  const int n = c.size();
+  const ref::Exposure ex = ref::exposed_arcs(c.x, c.y, c.R, cf.solids);
+  std::vector<int> n_arcs(n, 0), n_arcs_ref(n, 0);
+  for (const auto& a : g.arcs) ++n_arcs[a.i];
+  for (const auto& a : ex.arcs) ++n_arcs_ref[a.i];
+  for (int i = 0; i < n; ++i) {
+    if (g.free_surface[i] != ex.exposed[i]) ++m.fs_mismatch;
+    if (n_arcs[i] != n_arcs_ref[i]) ++m.arc_count_mismatch;
+    double& E_err = cf.exact_lattice ? m.E_err_lattice : m.E_err;
+    E_err = std::max(E_err, (g.E[i] - ex.E[i]).norm() / c.R[i]);
+    m.n_free += g.free_surface[i];
+  }
+  const ref::Area A = ref::fluid_area_boundary(c.x, c.y, c.R, cf.solids, ex);
+  m.A = A.area;
+  m.perimeter = A.perimeter();
+  for (int i = 0; i < n; ++i) m.sumV += g.V[i];
+  m.area_bi = std::abs(m.sumV - A.area) / A.area;
+  const double h = h_rows_over_dx * cf.dx;
+  m.A_rows = ref::fluid_area_rows(c.x, c.y, c.R, cf.solids, h, cf.y_anchor);
+  m.area_rows = std::abs(m.A_rows - A.area) / A.area;
+  // A priori bound of the row rule: the row length has a sqrt singularity at every top/bottom
+  // point of the outline (<= 2 per exposed arc, 2 per body circle); the midpoint rule errs there
+  // by <= 2 sqrt(2 r) |zeta(-1/2)| h^1.5 = 0.59 sqrt(r) h^1.5 each; a factor 2 covers the O(h^2) kinks.
+  double b = 0;
+  for (const auto& a : ex.arcs) b += 2.0 * 0.59 * std::sqrt(c.R[a.i]) * std::pow(h, 1.5);
+  for (const Disc& d : cf.solids.discs) b += 2.0 * 0.59 * std::sqrt(d.radius) * std::pow(h, 1.5);
+  m.area_rows_bound = 2.0 * b / A.area;
+  m.area_rows_ratio = m.area_rows / m.area_rows_bound;
+}
+
+// The free-surface set of an exact lattice with R = dx and no solids against the outer-ring rule.
+struct RingCheck {
+  int count = 0, mismatch = 0;
+};
+void check_ring(const Config& cf, const Solve& s, RingCheck& ring) {
+  if (!cf.exact_lattice || cf.R_over_dx != 1.0 || !cf.solids.empty()) return;
+  const auto on_ring = lattice_ring(cf.cloud, cf.lattice);
+  for (int i = 0; i < cf.cloud.size(); ++i) {
+    ring.count += on_ring[i];
+    if (on_ring[i] != s.g.free_surface[i]) ++ring.mismatch;
+  }
+}
+
+// Every check of one cloud.
+Metrics measure(const Config& cf, int config_index, ClosureRows& closure, RingCheck& ring) {
   const Vec2 shift(0.37, -1.21);  // [m]
   const double angle = 0.3;       // [rad]
-  const double h_rows_over_dx = 1e-3;
+  const Cloud& c = cf.cloud;
+  const Solve s = solve(c, cf.solids);
+  Metrics m;
+  measure_closure(c, s, config_index, m, closure);
+  measure_exposure_and_area(cf, s, m);
+  check_ring(cf, s, ring);
+  const Solve st = solve(moved(c, 0.0, shift), moved(cf.solids, 0.0, shift));
+  const Solve sr = solve(moved(c, angle, Vec2(0, 0)), moved(cf.solids, angle, Vec2(0, 0)));
+  m.tr = compare(c, s, st);
+  m.rot = compare(c, s, sr);
+  return m;
+}
 
-  Metrics all;
-  double lattice_inv_max = 0;  // invariance on exact lattices (own gate: tangent pairs, see toml)
-  int ring_mismatch = 0, ring_count = 0;
-  Rows summary, closure_rows;
-  int plot_config = -1;
-  int particle_offset = 0;
-  for (size_t ci = 0; ci < configs.size(); ++ci) {
-    const Config& cf = configs[ci];
-    const Cloud& c = cf.cloud;
-    const int n = c.size();
-    const Solve s = solve(c, cf.solids);
-    const Geometry& g = s.g;
-    Metrics m;
-    // closure and antisymmetry
-    for (int i = 0; i < n; ++i) {
-      Vec2 sum = g.E[i];
-      for (int q = s.nbr.offset[i]; q < s.nbr.offset[i + 1]; ++q) {
-        sum += g.beta[q];
-        const Vec2 a = g.beta[q] + g.beta[s.nbr.rev[q]];
-        m.antisym = std::max({m.antisym, std::abs(a.x()), std::abs(a.y())});
-      }
-      for (int f = g.solid_face_offset[i]; f < g.solid_face_offset[i + 1]; ++f) sum += g.solid_faces[f].beta;
-      const double res = sum.norm() / c.R[i];
-      m.closure = std::max(m.closure, res);
-      closure_rows.push_back({double(particle_offset + i), double(ci), res, std::max(res, 1e-18)});
+// The worst of every cloud: invariance on exact lattices has its own gate (tangent pairs, see toml).
+void merge(Metrics& all, double& lattice_inv_max, const Config& cf, const Metrics& m) {
+  if (cf.exact_lattice) {
+    lattice_inv_max = std::max({lattice_inv_max, m.tr.V, m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta});
+  } else {
+    for (auto [a, b] : {std::pair{&all.tr, &m.tr}, std::pair{&all.rot, &m.rot}}) {
+      a->V = std::max(a->V, b->V);
+      a->E = std::max(a->E, b->E);
+      a->beta = std::max(a->beta, b->beta);
     }
-    particle_offset += n;
-    // independent exposure and area
-    const ref::Exposure ex = ref::exposed_arcs(c.x, c.y, c.R, cf.solids);
-    std::vector<int> n_arcs(n, 0), n_arcs_ref(n, 0);
-    for (const auto& a : g.arcs) ++n_arcs[a.i];
-    for (const auto& a : ex.arcs) ++n_arcs_ref[a.i];
-    for (int i = 0; i < n; ++i) {
-      if (g.free_surface[i] != ex.exposed[i]) ++m.fs_mismatch;
-      if (n_arcs[i] != n_arcs_ref[i]) ++m.arc_count_mismatch;
-      (cf.exact_lattice ? m.E_err_lattice : m.E_err) =
-          std::max(cf.exact_lattice ? m.E_err_lattice : m.E_err, (g.E[i] - ex.E[i]).norm() / c.R[i]);
-      m.n_free += g.free_surface[i];
-    }
-    const ref::Area A = ref::fluid_area_boundary(c.x, c.y, c.R, cf.solids, ex);
-    m.A = A.area;
-    m.perimeter = A.perimeter();
-    for (int i = 0; i < n; ++i) m.sumV += g.V[i];
-    m.area_bi = std::abs(m.sumV - A.area) / A.area;
-    const double h = h_rows_over_dx * cf.dx;
-    m.A_rows = ref::fluid_area_rows(c.x, c.y, c.R, cf.solids, h, cf.y_anchor);
-    m.area_rows = std::abs(m.A_rows - A.area) / A.area;
-    // A priori bound of the row rule: the row length has a sqrt singularity at every top/bottom
-    // point of the outline (<= 2 per exposed arc, 2 per body circle); the midpoint rule errs there
-    // by <= 2 sqrt(2 r) |zeta(-1/2)| h^1.5 = 0.59 sqrt(r) h^1.5 each; a factor 2 covers the O(h^2) kinks.
-    {
-      double b = 0;
-      for (const auto& a : ex.arcs) b += 2.0 * 0.59 * std::sqrt(c.R[a.i]) * std::pow(h, 1.5);
-      for (const Disc& d : cf.solids.discs) b += 2.0 * 0.59 * std::sqrt(d.radius) * std::pow(h, 1.5);
-      m.area_rows_bound = 2.0 * b / A.area;
-      m.area_rows_ratio = m.area_rows / m.area_rows_bound;
-    }
-    // lattice outer ring (exact lattices, R = dx, no solids)
-    if (cf.exact_lattice && cf.R_over_dx == 1.0 && cf.solids.empty()) {
-      const auto ring = lattice_ring(c, cf.lattice);
-      for (int i = 0; i < n; ++i) {
-        ring_count += ring[i];
-        if (ring[i] != g.free_surface[i]) ++ring_mismatch;
-      }
-    }
-    // invariance
-    const Solve st = solve(moved(c, 0.0, shift), moved(cf.solids, 0.0, shift));
-    const Solve sr = solve(moved(c, angle, Vec2(0, 0)), moved(cf.solids, angle, Vec2(0, 0)));
-    m.tr = compare(c, s, st);
-    m.rot = compare(c, s, sr);
-    if (cf.exact_lattice) {
-      lattice_inv_max = std::max({lattice_inv_max, m.tr.V, m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta});
-    } else {
-      all.tr.V = std::max(all.tr.V, m.tr.V);
-      all.tr.E = std::max(all.tr.E, m.tr.E);
-      all.tr.beta = std::max(all.tr.beta, m.tr.beta);
-      all.rot.V = std::max(all.rot.V, m.rot.V);
-      all.rot.E = std::max(all.rot.E, m.rot.E);
-      all.rot.beta = std::max(all.rot.beta, m.rot.beta);
-    }
-    all.closure = std::max(all.closure, m.closure);
-    all.antisym = std::max(all.antisym, m.antisym);
-    all.area_bi = std::max(all.area_bi, m.area_bi);
-    all.area_rows = std::max(all.area_rows, m.area_rows);
-    all.area_rows_bound = std::max(all.area_rows_bound, m.area_rows_bound);
-    all.area_rows_ratio = std::max(all.area_rows_ratio, m.area_rows_ratio);
-    all.E_err_lattice = std::max(all.E_err_lattice, m.E_err_lattice);
-    all.fs_mismatch += m.fs_mismatch;
-    all.arc_count_mismatch += m.arc_count_mismatch;
-    all.E_err = std::max(all.E_err, m.E_err);
-    summary.push_back({double(ci), double(n), double(m.n_free), m.closure, m.antisym, m.area_bi, m.area_rows,
-                       double(m.fs_mismatch), double(m.arc_count_mismatch), std::max(m.E_err, m.E_err_lattice), m.tr.V, m.tr.E, m.tr.beta,
-                       m.rot.V, m.rot.E, m.rot.beta, m.A, m.perimeter, m.area_rows_bound});
-    if (cf.name == "sq_disc_jit_R1_wall_disc") plot_config = static_cast<int>(ci);
   }
+  all.closure = std::max(all.closure, m.closure);
+  all.antisym = std::max(all.antisym, m.antisym);
+  all.area_bi = std::max(all.area_bi, m.area_bi);
+  all.area_rows = std::max(all.area_rows, m.area_rows);
+  all.area_rows_bound = std::max(all.area_rows_bound, m.area_rows_bound);
+  all.area_rows_ratio = std::max(all.area_rows_ratio, m.area_rows_ratio);
+  all.E_err_lattice = std::max(all.E_err_lattice, m.E_err_lattice);
+  all.fs_mismatch += m.fs_mismatch;
+  all.arc_count_mismatch += m.arc_count_mismatch;
+  all.E_err = std::max(all.E_err, m.E_err);
+}
 
-  // ---- gamma_ij against direct quadrature of the smoothed-kernel integral ----
-  // 7 discs of unequal radii (R in [0.75, 1.25] m), free space and with a wall cutting the supports.
+// gamma_ij against direct quadrature of the smoothed-kernel integral: 7 discs of unequal radii
+// (R in [0.75, 1.25] m), free space and (full tier) with a wall cutting the supports.
+struct GammaStudy {
+  std::vector<double> eps, err_free, err_wall, err_max;  // per eps: the largest |gamma error| [m]
+  int gsl_status = 0, n_pairs = 0;
+  double gamma_scale = 0.0;  // largest |gamma_ij|
+  double order = NAN, log_c = NAN;  // fitted err ~ c eps^order
+};
+
+GammaStudy gamma_study(bool quick) {
+  GammaStudy gs;
   const Cloud gc = random_cloud(7, Region::disc(Vec2(0.3, -0.2), 0.9), 1.0, 1.0, 0.25, 99);
   Solids gwall;
-  {
-    Wall w;
-    w.point = Vec2(0.0, *std::min_element(gc.y.begin(), gc.y.end()) - 0.35);
-    w.normal = Vec2(0.0, 1.0);
-    gwall.walls.push_back(w);
-  }
-  const std::vector<double> eps_list = quick ? std::vector<double>{0.016, 0.008, 0.004, 0.002}
-                                             : std::vector<double>{0.064, 0.032, 0.016, 0.008, 0.004, 0.002};
-  std::vector<double> err_free(eps_list.size(), 0.0), err_wall(eps_list.size(), 0.0), err_max(eps_list.size(), 0.0);
-  int gsl_status = 0, n_pairs = 0;
-  double gamma_scale = 0.0;
-  for (int with_wall = 0; with_wall < 2; ++with_wall) {
-    if (quick && with_wall) continue;  // quick tier: free space only
+  Wall w;
+  w.point = Vec2(0.0, *std::min_element(gc.y.begin(), gc.y.end()) - 0.35);
+  w.normal = Vec2(0.0, 1.0);
+  gwall.walls.push_back(w);
+  gs.eps = quick ? std::vector<double>{0.016, 0.008, 0.004, 0.002} : std::vector<double>{0.064, 0.032, 0.016, 0.008, 0.004, 0.002};
+  gs.err_free.assign(gs.eps.size(), 0.0);
+  gs.err_wall.assign(gs.eps.size(), 0.0);
+  gs.err_max.assign(gs.eps.size(), 0.0);
+  for (int with_wall = 0; with_wall < (quick ? 1 : 2); ++with_wall) {  // quick tier: free space only
     const Solids& sol = with_wall ? gwall : Solids{};
     const Solve s = solve(gc, sol);
     for (int i = 0; i < gc.size(); ++i)
       for (int q = s.nbr.offset[i]; q < s.nbr.offset[i + 1]; ++q) {
         const int j = s.nbr.index[q];
         const Vec2 exact = s.g.gamma_ij[q];
-        gamma_scale = std::max(gamma_scale, exact.norm());
-        ++n_pairs;
-        for (size_t e = 0; e < eps_list.size(); ++e) {
-          const ref::GammaQuad gq = ref::gamma_smoothed(gc.x, gc.y, gc.R, sol, i, j, eps_list[e]);
-          if (gq.status != 0) gsl_status = gq.status;
+        gs.gamma_scale = std::max(gs.gamma_scale, exact.norm());
+        ++gs.n_pairs;
+        for (size_t e = 0; e < gs.eps.size(); ++e) {
+          const ref::GammaQuad gq = ref::gamma_smoothed(gc.x, gc.y, gc.R, sol, i, j, gs.eps[e]);
+          if (gq.status != 0) gs.gsl_status = gq.status;
           const double err = (gq.gamma - exact).norm();
-          (with_wall ? err_wall : err_free)[e] = std::max((with_wall ? err_wall : err_free)[e], err);
-          err_max[e] = std::max(err_max[e], err);
+          double& worst = (with_wall ? gs.err_wall : gs.err_free)[e];
+          worst = std::max(worst, err);
+          gs.err_max[e] = std::max(gs.err_max[e], err);
         }
       }
   }
-  const auto [order, log_c] = fit_loglog(eps_list, err_max);
-  const double err_smallest = err_max.back();
+  std::tie(gs.order, gs.log_c) = fit_loglog(gs.eps, gs.err_max);
+  return gs;
+}
+
+// The particles, exposed arcs and solids of one cloud, for the report's picture.
+void write_cloud_plot(const std::filesystem::path& dir, const Config& cf, const std::string& tier) {
+  const Cloud& c = cf.cloud;
+  const Solve s = solve(c, cf.solids);
+  Rows parts;
+  for (int i = 0; i < c.size(); ++i) parts.push_back({c.x[i], c.y[i], c.R[i], double(s.g.free_surface[i])});
+  write_table(dir / "cloud_particles.dat", {"x_m", "y_m", "R_m", "free_surface"}, parts,
+              {"cloud " + cf.name + ": particle centres, support radii, free-surface flag", tier});
+  std::vector<Rows> arcs;
+  for (const ExposedArc& a : s.g.arcs) {
+    Rows r;
+    const int np = 2 + static_cast<int>(std::ceil((a.theta_b - a.theta_a) / (2.0 * pi) * 90.0));
+    for (int k = 0; k <= np; ++k) {
+      const double t = a.theta_a + (a.theta_b - a.theta_a) * k / np;
+      r.push_back({c.x[a.i] + c.R[a.i] * std::cos(t), c.y[a.i] + c.R[a.i] * std::sin(t), double(a.i)});
+    }
+    arcs.push_back(r);
+  }
+  write_blocks(dir / "cloud_arcs.dat", {"x_m", "y_m", "particle"}, arcs,
+               {"exposed arcs (Geometry::arcs, theta_a..theta_b) sampled, one block per arc"});
+  Rows wall, disc;
+  double xlo = 1e300, xhi = -1e300;
+  for (int i = 0; i < c.size(); ++i) {
+    xlo = std::min(xlo, c.x[i] - 2 * c.R[i]);
+    xhi = std::max(xhi, c.x[i] + 2 * c.R[i]);
+  }
+  for (const Wall& w : cf.solids.walls) {
+    const Vec2 t(-w.normal.y(), w.normal.x());
+    for (double tau : {xlo - w.point.x(), xhi - w.point.x()}) wall.push_back({(w.point + tau * t).x(), (w.point + tau * t).y()});
+  }
+  for (const Disc& d : cf.solids.discs)
+    for (int k = 0; k <= 180; ++k)
+      disc.push_back({d.centre.x() + d.radius * std::cos(2 * pi * k / 180), d.centre.y() + d.radius * std::sin(2 * pi * k / 180)});
+  write_blocks(dir / "cloud_solids.dat", {"x_m", "y_m"}, {wall, disc}, {"wall line and body outline"}, {"wall", "disc"});
+}
+
+void write_gamma(const std::filesystem::path& dir, const GammaStudy& gs, bool quick, const std::string& tier) {
+  Rows r;
+  for (size_t e = 0; e < gs.eps.size(); ++e)
+    r.push_back({gs.eps[e], gs.err_max[e], gs.err_free[e], quick ? std::nan("") : gs.err_wall[e],
+                 std::exp(gs.log_c) * std::pow(gs.eps[e], gs.order)});
+  write_table(dir / "gamma_convergence.dat", {"eps_m", "err_max_m", "err_free_m", "err_wall_m", "fit_m"}, r,
+              {"max over pairs |gamma_ij(quadrature, eps) - gamma_ij(arc formula)|, 7 discs R in [0.75,1.25] m",
+               fmt::format("pairs = {}, max |gamma_ij| = {:.6g} m, GSL status = {}", gs.n_pairs, gs.gamma_scale, gs.gsl_status),
+               fmt::format("fitted order = {:.6g}, constant = {:.6g}", gs.order, std::exp(gs.log_c)), tier});
+}
+
+}  // namespace
+
+FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
+  const bool quick = ctx.quick();
+  const std::vector<Config> configs = make_configs(quick);
+  Metrics all;
+  double lattice_inv_max = 0;  // invariance on exact lattices (own gate: tangent pairs, see toml)
+  RingCheck ring;
+  ClosureRows closure;
+  Rows summary;
+  int plot_config = -1;
+  for (size_t ci = 0; ci < configs.size(); ++ci) {
+    const Config& cf = configs[ci];
+    const Metrics m = measure(cf, int(ci), closure, ring);
+    merge(all, lattice_inv_max, cf, m);
+    summary.push_back({double(ci), double(cf.cloud.size()), double(m.n_free), m.closure, m.antisym, m.area_bi, m.area_rows,
+                       double(m.fs_mismatch), double(m.arc_count_mismatch), std::max(m.E_err, m.E_err_lattice), m.tr.V,
+                       m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta, m.A, m.perimeter, m.area_rows_bound});
+    if (cf.name == "sq_disc_jit_R1_wall_disc") plot_config = static_cast<int>(ci);
+  }
+  const GammaStudy gs = gamma_study(quick);
 
   // ---- data files (before the gates) ----
   const auto& dir = ctx.data_dir();
   const std::string tier = std::string("tier: ") + (quick ? "quick" : "full");
-  {
-    std::vector<std::string> names;
-    for (size_t ci = 0; ci < configs.size(); ++ci) names.push_back(fmt::format("config {} = {}", ci, configs[ci].name));
-    names.insert(names.begin(), {"beta_closure: per-cloud metrics", tier,
-                                 "closure = max_i |sum_j beta_ij + sum_b beta_ib + E_i| / R_i; inv_* = max relative differences",
-                                 fmt::format("row quadrature spacing h = {} dx", h_rows_over_dx)});
-    write_table(dir / "summary.dat",
-                {"config", "N", "n_free", "closure", "antisym", "area_bi_rel", "area_rows_rel", "fs_mismatch",
-                 "arc_count_mismatch", "E_err", "tr_V", "tr_E", "tr_beta", "rot_V", "rot_E", "rot_beta", "area_m2",
-                 "perimeter_m", "area_rows_bound"},
-                summary, names);
-  }
-  write_table(dir / "closure.dat", {"particle", "config", "residual", "residual_plot"}, closure_rows,
+  std::vector<std::string> names;
+  for (size_t ci = 0; ci < configs.size(); ++ci) names.push_back(fmt::format("config {} = {}", ci, configs[ci].name));
+  names.insert(names.begin(), {"beta_closure: per-cloud metrics", tier,
+                               "closure = max_i |sum_j beta_ij + sum_b beta_ib + E_i| / R_i; inv_* = max relative differences",
+                               fmt::format("row quadrature spacing h = {} dx", h_rows_over_dx)});
+  write_table(dir / "summary.dat",
+              {"config", "N", "n_free", "closure", "antisym", "area_bi_rel", "area_rows_rel", "fs_mismatch",
+               "arc_count_mismatch", "E_err", "tr_V", "tr_E", "tr_beta", "rot_V", "rot_E", "rot_beta", "area_m2",
+               "perimeter_m", "area_rows_bound"},
+              summary, names);
+  write_table(dir / "closure.dat", {"particle", "config", "residual", "residual_plot"}, closure.rows,
               {"closure residual |sum_j beta_ij + sum_b beta_ib + E_i| / R_i per particle, all clouds", tier,
                "residual_plot = max(residual, 1e-18) so exact zeros show on a log axis"});
-  if (plot_config >= 0) {
-    const Config& cf = configs[plot_config];
-    const Cloud& c = cf.cloud;
-    const Solve s = solve(c, cf.solids);
-    Rows parts;
-    for (int i = 0; i < c.size(); ++i) parts.push_back({c.x[i], c.y[i], c.R[i], double(s.g.free_surface[i])});
-    write_table(dir / "cloud_particles.dat", {"x_m", "y_m", "R_m", "free_surface"}, parts,
-                {"cloud " + cf.name + ": particle centres, support radii, free-surface flag", tier});
-    std::vector<Rows> arcs;
-    for (const ExposedArc& a : s.g.arcs) {
-      Rows r;
-      const int np = 2 + static_cast<int>(std::ceil((a.theta_b - a.theta_a) / (2.0 * pi) * 90.0));
-      for (int k = 0; k <= np; ++k) {
-        const double t = a.theta_a + (a.theta_b - a.theta_a) * k / np;
-        r.push_back({c.x[a.i] + c.R[a.i] * std::cos(t), c.y[a.i] + c.R[a.i] * std::sin(t), double(a.i)});
-      }
-      arcs.push_back(r);
-    }
-    write_blocks(dir / "cloud_arcs.dat", {"x_m", "y_m", "particle"}, arcs,
-                 {"exposed arcs (Geometry::arcs, theta_a..theta_b) sampled, one block per arc"});
-    Rows wall, disc;
-    double xlo = 1e300, xhi = -1e300;
-    for (int i = 0; i < c.size(); ++i) {
-      xlo = std::min(xlo, c.x[i] - 2 * c.R[i]);
-      xhi = std::max(xhi, c.x[i] + 2 * c.R[i]);
-    }
-    for (const Wall& w : cf.solids.walls) {
-      const Vec2 t(-w.normal.y(), w.normal.x());
-      for (double tau : {xlo - w.point.x(), xhi - w.point.x()}) wall.push_back({(w.point + tau * t).x(), (w.point + tau * t).y()});
-    }
-    for (const Disc& d : cf.solids.discs)
-      for (int k = 0; k <= 180; ++k)
-        disc.push_back({d.centre.x() + d.radius * std::cos(2 * pi * k / 180), d.centre.y() + d.radius * std::sin(2 * pi * k / 180)});
-    write_blocks(dir / "cloud_solids.dat", {"x_m", "y_m"}, {wall, disc}, {"wall line and body outline"}, {"wall", "disc"});
-  }
-  {
-    Rows r;
-    for (size_t e = 0; e < eps_list.size(); ++e)
-      r.push_back({eps_list[e], err_max[e], err_free[e], quick ? std::nan("") : err_wall[e],
-                   std::exp(log_c) * std::pow(eps_list[e], order)});
-    write_table(dir / "gamma_convergence.dat", {"eps_m", "err_max_m", "err_free_m", "err_wall_m", "fit_m"}, r,
-                {"max over pairs |gamma_ij(quadrature, eps) - gamma_ij(arc formula)|, 7 discs R in [0.75,1.25] m",
-                 fmt::format("pairs = {}, max |gamma_ij| = {:.6g} m, GSL status = {}", n_pairs, gamma_scale, gsl_status),
-                 fmt::format("fitted order = {:.6g}, constant = {:.6g}", order, std::exp(log_c)), tier});
-  }
+  if (plot_config >= 0) write_cloud_plot(dir, configs[plot_config], tier);
+  write_gamma(dir, gs, quick, tier);
 
   // ---- log ----
   fmt::print("beta_closure: {} clouds, {} particles, {} free-surface particles on lattice rings\n", configs.size(),
-             particle_offset, ring_count);
+             closure.particle_offset, ring.count);
   fmt::print("  area: sum V vs boundary integral {:.3g}; rows {:.3g} (max a-priori bound {:.3g}, max ratio {:.3g})\n",
              all.area_bi, all.area_rows, all.area_rows_bound, all.area_rows_ratio);
   fmt::print("  E vs reference: generic {:.3g}, exact lattices {:.3g}; arc count mismatches {}\n", all.E_err,
              all.E_err_lattice, all.arc_count_mismatch);
   fmt::print("  invariance on exact lattices {:.3g} (gate invariance_lattice); gamma: order {:.4g}, err(eps_min) {:.4g} m, status {}\n",
-             lattice_inv_max, order, err_smallest, gsl_status);
-  for (size_t e = 0; e < eps_list.size(); ++e)
-    fmt::print("  eps {:.4g}: err free {:.4g} wall {}\n", eps_list[e], err_free[e],
-               quick ? std::string("(full tier only)") : fmt::format("{:.4g}", err_wall[e]));
+             lattice_inv_max, gs.order, gs.err_max.back(), gs.gsl_status);
+  for (size_t e = 0; e < gs.eps.size(); ++e)
+    fmt::print("  eps {:.4g}: err free {:.4g} wall {}\n", gs.eps[e], gs.err_free[e],
+               quick ? std::string("(full tier only)") : fmt::format("{:.4g}", gs.err_wall[e]));
 
   // ---- gates ----
   ctx.gate("closure_residual", all.closure);
@@ -434,7 +476,7 @@ FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface,
   ctx.gate("exposed_arc_count_mismatch", all.arc_count_mismatch);
   ctx.gate("exposed_vector_vs_ref", all.E_err);
   ctx.gate("exposed_vector_lattice", all.E_err_lattice);
-  ctx.gate("lattice_ring_mismatches", ring_count > 0 ? ring_mismatch : std::nan(""));
+  ctx.gate("lattice_ring_mismatches", ring.count > 0 ? ring.mismatch : std::nan(""));
   ctx.gate("translation_V", all.tr.V);
   ctx.gate("translation_E", all.tr.E);
   ctx.gate("translation_beta", all.tr.beta);
@@ -442,7 +484,7 @@ FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface,
   ctx.gate("rotation_E", all.rot.E);
   ctx.gate("rotation_beta", all.rot.beta);
   ctx.gate("invariance_lattice", lattice_inv_max);
-  ctx.gate("gamma_quad_status", gsl_status);
-  ctx.gate("gamma_err_smallest_eps", err_smallest);
-  ctx.gate("gamma_observed_order", order);
+  ctx.gate("gamma_quad_status", gs.gsl_status);
+  ctx.gate("gamma_err_smallest_eps", gs.err_max.back());
+  ctx.gate("gamma_observed_order", gs.order);
 }
