@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <set>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +57,45 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
   fs::rename(out / "results.md.tmp", out / "results.md");
 }
 
+// One case's gates; an exception from the case, or no gate at all, is a failed gate "ran".
+std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& reference_dir,
+                                 bool resume) {
+  try {
+    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), resume);
+    try {
+      c.run(ctx);
+      // A case that states no gate verifies nothing; count that as a failure, not a pass.
+      if (ctx.results().empty()) ctx.fail("ran", "case evaluated no gates");
+    } catch (const std::exception& e) {
+      ctx.fail("ran", e.what());
+    } catch (...) {
+      ctx.fail("ran", "unknown exception");
+    }
+    return ctx.results();
+  } catch (const std::exception& e) {  // the context itself failed (e.g. data folder)
+    fmt::print("FAIL {} ran: {}\n", c.name, e.what());
+    return {{c.name, "ran", "", e.what(), "harness", NAN, NAN, false}};
+  }
+}
+
+// Cases named with --case run in the order named, once each (`make regime` puts the case it can
+// resume first); without --case every case runs, by name. An unknown name is an error (nothing).
+std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& cases, const std::vector<std::string>& selected) {
+  auto find = [&](const std::string& name) {
+    return std::find_if(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; });
+  };
+  for (const auto& name : selected)
+    if (find(name) == cases.end()) {
+      fmt::print(stderr, "fvpm_verify: unknown case '{}' (see --list)\n", name);
+      return std::nullopt;
+    }
+  std::vector<CaseInfo> to_run = selected.empty() ? cases : std::vector<CaseInfo>{};
+  for (const auto& name : selected)
+    if (std::none_of(to_run.begin(), to_run.end(), [&](const CaseInfo& c) { return c.name == name; }))
+      to_run.push_back(*find(name));
+  return to_run;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,46 +138,19 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
     return 2;
   }
-  const std::set<std::string> wanted(selected.begin(), selected.end());
-  for (const auto& name : wanted)
-    if (std::none_of(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; })) {
-      fmt::print(stderr, "fvpm_verify: unknown case '{}' (see --list)\n", name);
-      return 2;
-    }
-
-  // Cases named with --case run in the order named, once each (`make regime` puts the case it can
-  // resume first); without --case every case runs, by name.
-  std::vector<CaseInfo> to_run = selected.empty() ? cases : std::vector<CaseInfo>{};
-  for (const auto& name : selected)
-    if (std::none_of(to_run.begin(), to_run.end(), [&](const CaseInfo& c) { return c.name == name; }))
-      to_run.push_back(*std::find_if(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; }));
+  const auto to_run = select_cases(cases, selected);
+  if (!to_run) return 2;
 
   const Tier tier = tier_name == "regime" ? Tier::regime : tier_name == "full" ? Tier::full : Tier::quick;
   const fs::path out = out_dir;
   fs::create_directories(out);
 
   std::vector<GateResult> all;
-  for (const auto& c : to_run) {
+  for (const auto& c : *to_run) {
     fmt::print("== {} ({} tier): {}\n", c.name, tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<GateResult> got;
-    try {
-      CaseContext ctx(c.name, tier, out, fs::path(reference_dir) / (c.name + ".toml"), resume);
-      try {
-        c.run(ctx);
-        // A case that states no gate verifies nothing; count that as a failure, not a pass.
-        if (ctx.results().empty()) ctx.fail("ran", "case evaluated no gates");
-      } catch (const std::exception& e) {
-        ctx.fail("ran", e.what());
-      } catch (...) {
-        ctx.fail("ran", "unknown exception");
-      }
-      got = ctx.results();
-    } catch (const std::exception& e) {  // the context itself failed (e.g. data folder)
-      got.push_back({c.name, "ran", "", e.what(), "harness", NAN, NAN, false});
-      fmt::print("FAIL {} ran: {}\n", c.name, e.what());
-    }
+    const std::vector<GateResult> got = run_case(c, tier, out, reference_dir, resume);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
     std::fflush(stdout);
