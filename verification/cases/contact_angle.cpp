@@ -146,67 +146,74 @@ Rows history_rows(const AngleRun& a) {
 
 std::string angle_gate(const char* what, double theta_e) { return fmt::format("{}_{}", what, theta_e); }
 
-}  // namespace
+// The case's runs by role.
+struct AngleRuns {
+  std::vector<AngleRun> fine, coarse, sweep, settle, extreme;
+};
 
-FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs theta_e, sweep, KE decay") {
-  const bool quick = ctx.quick();
+AngleRuns plan(bool quick) {
+  AngleRuns r;
   // Main runs: the paper's two angles at its resolution (L/dx = 50) and at 25; quick tier: a
   // hydrophilic/hydrophobic pair at L/dx = 12, which a swapped angle or a sign error in eq. (17)
   // moves by tens of degrees. End times from the measured settling (reference/README.md).
-  std::vector<AngleRun> fine, coarse, sweep;
   if (quick) {
-    for (double th : {60.0, 120.0}) coarse.push_back({th, 12, 3.0, {}, 1, {}});
-  } else {
-    for (double th : {80.0, 110.0}) fine.push_back({th, 50, 3.0, {}, 1, {}});
-    for (double th : {80.0, 110.0}) coarse.push_back({th, 25, 4.0, {}, 1, {}});
-    for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0})
-      sweep.push_back({th, sweep_L_over_dx, sweep_t_star, {}, 1, {}, sweep_shift});
+    for (double th : {60.0, 120.0}) r.coarse.push_back({th, 12, 3.0, {}, 1, {}});
+    return r;
   }
+  for (double th : {80.0, 110.0}) r.fine.push_back({th, 50, 3.0, {}, 1, {}});
+  for (double th : {80.0, 110.0}) r.coarse.push_back({th, 25, 4.0, {}, 1, {}});
+  for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0})
+    r.sweep.push_back({th, sweep_L_over_dx, sweep_t_star, {}, 1, {}, sweep_shift});
   // KE* floor (issue 5: below 1e-12): the paper's two angles run long at a coarse resolution.
   // Once the contact line has settled KE* decays exponentially but slowly (measured ~exp(-0.18 t*)
   // at L/dx = 20: the free-surface particles drifting toward equal spacing), hence t* = settle_t.
-  std::vector<AngleRun> settle;
-  if (!quick)
-    for (double th : {80.0, 110.0}) settle.push_back({th, settle_L_over_dx, settle_t, {}, 1, {}});
+  for (double th : {80.0, 110.0}) r.settle.push_back({th, settle_L_over_dx, settle_t, {}, 1, {}});
   // Extreme wetting (issue 8; reference/README.md stability, "Extreme wetting"), with the sweep's
   // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.8 deg high at t* = 20. At
   // 165 deg the base is a quarter of the drop radius; it needs L/dx = 40 (8 and 5 deg low at 20, 30).
-  std::vector<AngleRun> extreme;
-  if (!quick) {
-    extreme.push_back({165.0, extreme_obtuse_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
-    extreme.push_back({15.0, sweep_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
-  }
-  std::vector<AngleRun*> small;  // longest first, so the two workers finish together
-  for (auto& a : extreme) small.push_back(&a);
-  for (auto& a : settle) small.push_back(&a);
-  for (auto& a : coarse) small.push_back(&a);
-  for (auto& a : sweep) small.push_back(&a);
+  r.extreme.push_back({165.0, extreme_obtuse_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
+  r.extreme.push_back({15.0, sweep_L_over_dx, 20.0, {}, 1, {}, sweep_shift});
+  return r;
+}
+
+// The small runs two at a time, longest first so the two workers finish together; then the
+// L/dx = 50 runs, each with both cores.
+void run_plan(CaseContext& ctx, AngleRuns& r) {
+  std::vector<AngleRun*> small;
+  for (auto* set : {&r.extreme, &r.settle, &r.coarse, &r.sweep})
+    for (auto& a : *set) small.push_back(&a);
   run_all(ctx, small, true);
   std::vector<AngleRun*> big;
-  for (auto& a : fine) big.push_back(&a);
+  for (auto& a : r.fine) big.push_back(&a);
   run_all(ctx, big, false);
+}
 
-  // ---- data (before the gates) ----
+// The main runs (fine, coarse, settle) in the order the report reads them.
+std::vector<const AngleRun*> main_runs(const AngleRuns& r) {
   std::vector<const AngleRun*> mains;
-  for (const auto& a : fine) mains.push_back(&a);
-  for (const auto& a : coarse) mains.push_back(&a);
-  for (const auto& a : settle) mains.push_back(&a);
+  for (auto* set : {&r.fine, &r.coarse, &r.settle})
+    for (const auto& a : *set) mains.push_back(&a);
+  return mains;
+}
+
+const std::vector<std::string> hist_cols = {"t_star", "KE_star", "theta", "theta_hb", "theta_area", "theta_d",
+                                            "base_width", "min_wall_distance_over_dx"};
+
+// Shapes, fitted circles, histories and the summary of the main runs.
+void write_main_tables(CaseContext& ctx, const std::vector<const AngleRun*>& mains) {
   std::vector<Rows> shapes, circles, hist;
   std::vector<std::string> names;
   Rows summary;
   for (const AngleRun* a : mains) {
-    const std::string name = tag(a->L_over_dx, a->theta_e);  // gnuplot index name, e.g. Ldx50_theta80
     if (!a->error.empty()) continue;
     shapes.push_back(shape_rows(*a));
     circles.push_back(circle_rows(*a));
     hist.push_back(history_rows(*a));
-    names.push_back(name);
+    names.push_back(tag(a->L_over_dx, a->theta_e));  // gnuplot index name, e.g. Ldx50_theta80
     const ContactAngle& c = a->r.final.contact;
     summary.push_back({double(a->L_over_dx), a->theta_e, c.theta, c.theta - a->theta_e, c.theta_hb, c.theta_area,
                        c.theta_d, a->r.KE_star, a->t_end_star, a->r.wall_seconds});
   }
-  const std::vector<std::string> hist_cols = {"t_star", "KE_star", "theta", "theta_hb", "theta_area", "theta_d",
-                                              "base_width", "min_wall_distance_over_dx"};
   write_blocks(ctx.data_dir() / "shapes.dat", {"x", "y", "free_surface", "R"}, shapes, {"L = 1 m, wall y = 0"}, names);
   write_blocks(ctx.data_dir() / "circles.dat", {"x", "y"}, circles, {"fitted circle, y < 0 as NaN"}, names);
   write_blocks(ctx.data_dir() / "history.dat", hist_cols, hist, {fmt::format("Oh = {}", Oh)}, names);
@@ -214,6 +221,10 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
               {"L_over_dx", "theta_e", "theta", "error", "theta_hb", "theta_area", "theta_d", "KE_star_final",
                "t_end_star", "wall_seconds"},
               summary, {"angles in degrees; theta: circle fit (the gated measurement)"});
+}
+
+// The sweep's and the extreme angles' final angles, and their histories.
+void write_sweep_tables(CaseContext& ctx, const AngleRuns& r) {
   std::vector<Rows> sweep_hist;
   std::vector<std::string> sweep_names;
   auto angle_rows = [&](const std::vector<AngleRun>& runs) {
@@ -230,7 +241,7 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   };
   const std::vector<std::string> angle_cols = {"theta_e", "theta",    "error",         "theta_hb",
                                                "theta_area", "theta_d", "KE_star_final", "t_end_star"};
-  const Rows sw = angle_rows(sweep), ex = angle_rows(extreme);
+  const Rows sw = angle_rows(r.sweep), ex = angle_rows(r.extreme);
   const std::string shift_note = fmt::format("L/dx = {}, Oh = {}, particle shifting U_s = {} sqrt(sigma / (rho L))",
                                              sweep_L_over_dx, Oh, sweep_shift);
   if (!sw.empty()) write_table(ctx.data_dir() / "sweep.dat", angle_cols, sw, {shift_note});
@@ -239,24 +250,37 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
                 {fmt::format("extreme wetting (issue 8); as the sweep, but 165 deg at L/dx = {}; {}",
                              extreme_obtuse_L_over_dx, shift_note)});
   if (!sweep_hist.empty()) write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
+}
 
-  // ---- gates ----
-  for (const AngleRun& a : fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
-  for (const AngleRun& a : coarse) ctx.gate(angle_gate(quick ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
-  for (const AngleRun& a : settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
-  for (const AngleRun& a : sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
-  for (const AngleRun& a : extreme) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
+void gate(CaseContext& ctx, const AngleRuns& r, const std::vector<const AngleRun*>& mains) {
+  for (const AngleRun& a : r.fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
+  for (const AngleRun& a : r.coarse)
+    ctx.gate(angle_gate(ctx.quick() ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
+  for (const AngleRun& a : r.settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
+  for (const AngleRun& a : r.sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
+  for (const AngleRun& a : r.extreme) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;
   for (const AngleRun* a : mains) add_checks(main_checks, *a);
-  for (const AngleRun& a : sweep) add_checks(sweep_checks, a);
+  for (const AngleRun& a : r.sweep) add_checks(sweep_checks, a);
   Checks extreme_checks;  // mass and wall distance only: a 15 deg film drifts by ~1 dx
-  for (const AngleRun& a : extreme) add_checks(extreme_checks, a);
-  ctx.gate("mass", std::max({main_checks.mass, sweep.empty() ? 0.0 : sweep_checks.mass,
-                             extreme.empty() ? 0.0 : extreme_checks.mass}));
-  ctx.gate("min_wall_distance", std::min({main_checks.min_wall, sweep.empty() ? INFINITY : sweep_checks.min_wall,
-                                          extreme.empty() ? INFINITY : extreme_checks.min_wall}));
+  for (const AngleRun& a : r.extreme) add_checks(extreme_checks, a);
+  ctx.gate("mass", std::max({main_checks.mass, r.sweep.empty() ? 0.0 : sweep_checks.mass,
+                             r.extreme.empty() ? 0.0 : extreme_checks.mass}));
+  ctx.gate("min_wall_distance", std::min({main_checks.min_wall, r.sweep.empty() ? INFINITY : sweep_checks.min_wall,
+                                          r.extreme.empty() ? INFINITY : extreme_checks.min_wall}));
   ctx.gate("base_asymmetry", main_checks.asymmetry);
   // Shifting rearranges the stretched lattice by an instability that round-off seeds, so the sweep's
   // base is not mirror-symmetric to round-off; its gate is a drift bound in particle spacings.
-  if (!sweep.empty()) ctx.gate("sweep_base_drift_over_dx", sweep_checks.asymmetry * sweep_L_over_dx);
+  if (!r.sweep.empty()) ctx.gate("sweep_base_drift_over_dx", sweep_checks.asymmetry * sweep_L_over_dx);
+}
+
+}  // namespace
+
+FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs theta_e, sweep, KE decay") {
+  AngleRuns runs = plan(ctx.quick());
+  run_plan(ctx, runs);
+  const std::vector<const AngleRun*> mains = main_runs(runs);
+  write_main_tables(ctx, mains);
+  write_sweep_tables(ctx, runs);
+  gate(ctx, runs, mains);
 }
