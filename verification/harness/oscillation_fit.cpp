@@ -132,6 +132,149 @@ Crossings find_crossings(const std::vector<double>& t, const std::vector<double>
   return c;
 }
 
+// The starting point from the signal itself: the period from the crossings of a centre line, the
+// decay rate from the extremes of the half cycles. Crossings use hysteresis h (the signal must pass
+// beyond +-h on the far side) so that noise does not add crossings; h from the noise level of the
+// second differences. Returns false (with r.message) for a signal that does not oscillate.
+struct Guess {
+  double mean = 0, amax = 0, T = 0, lambda = 0;
+};
+bool initial_guess(const std::vector<double>& t, const std::vector<double>& y, const OscillationFitOptions& opt,
+                   OscillationFit& r, Guess& g) {
+  const size_t n = t.size();
+  for (double v : y) g.mean += v;
+  g.mean /= double(n);
+  for (double v : y) g.amax = std::max(g.amax, std::abs(v - g.mean));
+  if (!(g.amax > 0)) {
+    r.message = "constant signal";
+    return false;
+  }
+  std::vector<double> d2;
+  for (size_t i = 1; i + 1 < n; ++i) d2.push_back(std::abs(y[i + 1] - 2 * y[i] + y[i - 1]));
+  const double noise = median(d2) / (0.6745 * std::sqrt(6.0));  // sigma of white noise from its 2nd differences
+  const double h = std::max(opt.hysteresis_noise * noise, opt.hysteresis * g.amax);
+  // A damped signal's mean is biased towards its first extremes: also try the median of the second half.
+  std::vector<double> tail(y.begin() + n / 2, y.end());
+  Crossings cr = find_crossings(t, y, g.mean, h);
+  const Crossings cr_tail = find_crossings(t, y, median(tail), h);
+  if (cr_tail.t.size() > cr.t.size()) cr = cr_tail;
+  r.n_crossings = static_cast<int>(cr.t.size());
+  if (cr.t.size() < 3) {
+    r.message = fmt::format("not oscillating: {} crossing(s) of the mean (at least 3 needed for one cycle)", cr.t.size());
+    return false;
+  }
+  std::vector<double> half;
+  for (size_t k = 1; k < cr.t.size(); ++k) half.push_back(cr.t[k] - cr.t[k - 1]);
+  g.T = 2.0 * median(half);
+  if (cr.ext_a.size() >= 2) {
+    std::vector<double> la;
+    for (double a : cr.ext_a) la.push_back(std::log(a));
+    double c0, c1, v00, v01, v11, ss;
+    gsl_fit_linear(cr.ext_t.data(), 1, la.data(), 1, cr.ext_t.size(), &c0, &c1, &v00, &v01, &v11, &ss);
+    g.lambda = -c1;
+  }
+  r.T_guess = g.T;
+  r.lambda_guess = g.lambda;
+  return true;
+}
+
+// The parameters in scaled time s (omega ~ 1), x = {c, A, lambda, omega, phi, B}, their standard
+// errors, and how the solver stopped.
+struct ScaledFit {
+  double x[6] = {0}, err[6] = {0};
+  double ssr = 0, s2 = 0;  // sum of squared residuals; per degree of freedom
+  int status = 0, info = 0, iterations = 0;
+};
+
+// Nonlinear least squares (GSL trust region) from the best omega on a grid, for which the model is
+// linear in c, A cos phi, A sin phi (and B).
+ScaledFit fit_scaled(const std::vector<double>& s, const std::vector<double>& y, const Guess& g, double lam_s,
+                     const OscillationFitOptions& opt) {
+  const size_t n = s.size();
+  const bool bl = opt.baseline_decay;
+  double best = std::numeric_limits<double>::infinity(), om_best = 1, c_b = g.mean, A_b = g.amax, ph_b = 0, B_b = 0;
+  for (int k = 0; k <= 60; ++k) {
+    const double om = 0.75 + 0.5 * k / 60.0;
+    double c, A, ph, B;
+    const double ssr = linear_fit(s, y, lam_s, om, bl, c, A, ph, B);
+    if (ssr < best) { best = ssr; om_best = om; c_b = c; A_b = A; ph_b = ph; B_b = B; }
+  }
+  GslHandlerOff handler_off;
+  const size_t p = bl ? 6 : 5;
+  FitData data{&s, &y, bl};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = model_f;
+  fdf.df = model_df;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = p;
+  fdf.params = &data;
+  gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
+  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, p);
+  double x0[6] = {c_b, A_b, lam_s, om_best, ph_b, B_b};
+  gsl_vector_view xv = gsl_vector_view_array(x0, p);
+  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
+  ScaledFit out;
+  out.status = gsl_multifit_nlinear_driver(opt.max_iterations, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &out.info, w);
+  out.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
+  const gsl_vector* x = gsl_multifit_nlinear_position(w);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
+  gsl_blas_ddot(f, f, &out.ssr);
+  gsl_matrix* cov = gsl_matrix_alloc(p, p);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
+  const double dof = double(n) - double(p);
+  out.s2 = out.ssr / dof;
+  for (size_t k = 0; k < p; ++k) {
+    out.x[k] = gsl_vector_get(x, k);
+    out.err[k] = std::sqrt(std::max(0.0, gsl_matrix_get(cov, k, k)) * out.s2);
+  }
+  gsl_matrix_free(cov);
+  gsl_multifit_nlinear_free(w);
+  return out;
+}
+
+// Back to physical time (scale ts); A > 0, phi in (-pi, pi].
+void to_physical(ScaledFit sf, double ts, OscillationFit& r) {
+  double* xs = sf.x;
+  const double* es = sf.err;
+  if (xs[1] < 0) { xs[1] = -xs[1]; xs[4] += kPi; }
+  if (xs[3] < 0) { xs[3] = -xs[3]; xs[4] = -xs[4]; }  // cos is even: (omega, phi) -> (-omega, -phi)
+  xs[4] = std::remainder(xs[4], 2.0 * kPi);
+  r.c = xs[0];
+  r.A = xs[1];
+  r.lambda = xs[2] / ts;
+  r.omega = xs[3] / ts;
+  r.phi = xs[4];
+  r.c_err = es[0];
+  r.A_err = es[1];
+  r.lambda_err = es[2] / ts;
+  r.omega_err = es[3] / ts;
+  r.phi_err = es[4];
+  r.B = xs[5];
+  r.B_err = es[5];
+  r.T = 2.0 * kPi / r.omega;
+  r.T_err = 2.0 * kPi * r.omega_err / (r.omega * r.omega);
+}
+
+// Whether the fit is usable: converged, finite, at least one cycle, a significant amplitude and R^2.
+void judge(const ScaledFit& sf, double span, const OscillationFitOptions& opt, OscillationFit& r) {
+  if (sf.status != GSL_SUCCESS)
+    r.message = fmt::format("no convergence: {} after {} iterations", gsl_strerror(sf.status), r.iterations);
+  else if (!std::isfinite(r.T) || !std::isfinite(r.T_err) || !std::isfinite(r.lambda_err))
+    r.message = "fit returned non-finite values";
+  else if (r.T > span)
+    r.message = fmt::format("fitted period {:.4g} exceeds the data span {:.4g}: less than one cycle", r.T, span);
+  else if (!(r.A > 3.0 * r.A_err))
+    r.message = fmt::format("amplitude {:.3g} not significant (standard error {:.3g})", r.A, r.A_err);
+  else if (r.r_squared < opt.min_r_squared)
+    r.message = fmt::format("poor fit: R^2 = {:.3f} < {:.3f}", r.r_squared, opt.min_r_squared);
+  else {
+    r.ok = true;
+    r.message = fmt::format("converged ({} iterations, {})", r.iterations,
+                            sf.info == 1 ? "small step" : sf.info == 2 ? "small gradient" : "small change");
+  }
+}
+
 }  // namespace
 
 double OscillationFit::operator()(double t) const {
@@ -151,135 +294,20 @@ OscillationFit fit_damped_sinusoid(const std::vector<double>& t, const std::vect
       return r;
     }
   r.t0 = t.front();
-
-  // --- crossings of a centre line, with hysteresis h (the signal must pass beyond +-h on the far side)
-  // so that noise does not add crossings; h from the noise level of the second differences. ---
-  double mean = 0;
-  for (double v : y) mean += v;
-  mean /= double(n);
-  double amax = 0;
-  for (double v : y) amax = std::max(amax, std::abs(v - mean));
-  if (!(amax > 0)) { r.message = "constant signal"; return r; }
-  std::vector<double> d2;
-  for (size_t i = 1; i + 1 < n; ++i) d2.push_back(std::abs(y[i + 1] - 2 * y[i] + y[i - 1]));
-  const double noise = median(d2) / (0.6745 * std::sqrt(6.0));  // sigma of white noise from its 2nd differences
-  const double h = std::max(opt.hysteresis_noise * noise, opt.hysteresis * amax);
-  // A damped signal's mean is biased towards its first extremes: also try the median of the second half.
-  std::vector<double> tail(y.begin() + n / 2, y.end());
-  Crossings cr = find_crossings(t, y, mean, h);
-  const Crossings cr_tail = find_crossings(t, y, median(tail), h);
-  if (cr_tail.t.size() > cr.t.size()) cr = cr_tail;
-  const std::vector<double>& cross = cr.t;
-  const std::vector<double>& ext_t = cr.ext_t;
-  const std::vector<double>& ext_a = cr.ext_a;
-  r.n_crossings = static_cast<int>(cross.size());
-  if (cross.size() < 3) {
-    r.message = fmt::format("not oscillating: {} crossing(s) of the mean (at least 3 needed for one cycle)",
-                            cross.size());
-    return r;
-  }
-  std::vector<double> half;
-  for (size_t k = 1; k < cross.size(); ++k) half.push_back(cross[k] - cross[k - 1]);
-  const double T_guess = 2.0 * median(half);
-  double lam_guess = 0;
-  if (ext_a.size() >= 2) {
-    std::vector<double> la;
-    for (double a : ext_a) la.push_back(std::log(a));
-    double c0, c1, v00, v01, v11, ss;
-    gsl_fit_linear(ext_t.data(), 1, la.data(), 1, ext_t.size(), &c0, &c1, &v00, &v01, &v11, &ss);
-    lam_guess = -c1;
-  }
-  r.T_guess = T_guess;
-  r.lambda_guess = lam_guess;
-
-  // --- scaled time; best omega on a grid (linear in c, A cos phi, A sin phi for fixed omega) ---
-  const double ts = T_guess / (2.0 * kPi);  // scaled omega ~ 1
+  Guess g;
+  if (!initial_guess(t, y, opt, r, g)) return r;
+  const double ts = g.T / (2.0 * kPi);  // scaled omega ~ 1
   std::vector<double> s(n);
   for (size_t i = 0; i < n; ++i) s[i] = (t[i] - r.t0) / ts;
-  const double lam_s = lam_guess * ts;
-  const bool bl = opt.baseline_decay;
-  double best = std::numeric_limits<double>::infinity(), om_best = 1, c_b = mean, A_b = amax, ph_b = 0, B_b = 0;
-  for (int k = 0; k <= 60; ++k) {
-    const double om = 0.75 + 0.5 * k / 60.0;
-    double c, A, ph, B;
-    const double ssr = linear_fit(s, y, lam_s, om, bl, c, A, ph, B);
-    if (ssr < best) { best = ssr; om_best = om; c_b = c; A_b = A; ph_b = ph; B_b = B; }
-  }
-
-  // --- nonlinear least squares, trust region ---
-  GslHandlerOff handler_off;
-  const size_t p = bl ? 6 : 5;
-  FitData data{&s, &y, bl};
-  gsl_multifit_nlinear_fdf fdf;
-  fdf.f = model_f;
-  fdf.df = model_df;
-  fdf.fvv = nullptr;
-  fdf.n = n;
-  fdf.p = p;
-  fdf.params = &data;
-  gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
-  gsl_multifit_nlinear_workspace* w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, p);
-  double x0[6] = {c_b, A_b, lam_s, om_best, ph_b, B_b};
-  gsl_vector_view xv = gsl_vector_view_array(x0, p);
-  gsl_multifit_nlinear_init(&xv.vector, &fdf, w);
-  int info = 0;
-  const int status = gsl_multifit_nlinear_driver(opt.max_iterations, 1e-12, 1e-12, 1e-12, nullptr, nullptr, &info, w);
-  r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
-  const gsl_vector* x = gsl_multifit_nlinear_position(w);
-  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
-  double ssr = 0;
-  gsl_blas_ddot(f, f, &ssr);
-  gsl_matrix* cov = gsl_matrix_alloc(p, p);
-  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
-  double xs[6] = {0}, es[6] = {0};
-  const double dof = double(n) - double(p), s2 = ssr / dof;
-  for (size_t k = 0; k < p; ++k) {
-    xs[k] = gsl_vector_get(x, k);
-    es[k] = std::sqrt(std::max(0.0, gsl_matrix_get(cov, k, k)) * s2);
-  }
-  gsl_matrix_free(cov);
-  gsl_multifit_nlinear_free(w);
-
-  // Back to physical time; A > 0, phi in (-pi, pi].
-  if (xs[1] < 0) { xs[1] = -xs[1]; xs[4] += kPi; }
-  if (xs[3] < 0) { xs[3] = -xs[3]; xs[4] = -xs[4]; }  // cos is even: (omega, phi) -> (-omega, -phi)
-  xs[4] = std::remainder(xs[4], 2.0 * kPi);
-  r.c = xs[0];
-  r.A = xs[1];
-  r.lambda = xs[2] / ts;
-  r.omega = xs[3] / ts;
-  r.phi = xs[4];
-  r.c_err = es[0];
-  r.A_err = es[1];
-  r.lambda_err = es[2] / ts;
-  r.omega_err = es[3] / ts;
-  r.phi_err = es[4];
-  r.B = xs[5];
-  r.B_err = es[5];
-  r.T = 2.0 * kPi / r.omega;
-  r.T_err = 2.0 * kPi * r.omega_err / (r.omega * r.omega);
+  const ScaledFit sf = fit_scaled(s, y, g, g.lambda * ts, opt);
+  r.iterations = sf.iterations;
+  to_physical(sf, ts, r);
   double sst = 0;
-  for (double v : y) sst += (v - mean) * (v - mean);
-  r.rms_residual = std::sqrt(ssr / double(n));
-  r.r_squared = 1.0 - ssr / sst;
-  r.chi2_reduced = opt.sigma_y > 0 ? s2 / (opt.sigma_y * opt.sigma_y) : s2;
-
-  const double span = t.back() - t.front();
-  if (status != GSL_SUCCESS)
-    r.message = fmt::format("no convergence: {} after {} iterations", gsl_strerror(status), r.iterations);
-  else if (!std::isfinite(r.T) || !std::isfinite(r.T_err) || !std::isfinite(r.lambda_err))
-    r.message = "fit returned non-finite values";
-  else if (r.T > span)
-    r.message = fmt::format("fitted period {:.4g} exceeds the data span {:.4g}: less than one cycle", r.T, span);
-  else if (!(r.A > 3.0 * r.A_err))
-    r.message = fmt::format("amplitude {:.3g} not significant (standard error {:.3g})", r.A, r.A_err);
-  else if (r.r_squared < opt.min_r_squared)
-    r.message = fmt::format("poor fit: R^2 = {:.3f} < {:.3f}", r.r_squared, opt.min_r_squared);
-  else {
-    r.ok = true;
-    r.message = fmt::format("converged ({} iterations, {})", r.iterations,
-                            info == 1 ? "small step" : info == 2 ? "small gradient" : "small change");
-  }
+  for (double v : y) sst += (v - g.mean) * (v - g.mean);
+  r.rms_residual = std::sqrt(sf.ssr / double(n));
+  r.r_squared = 1.0 - sf.ssr / sst;
+  r.chi2_reduced = opt.sigma_y > 0 ? sf.s2 / (opt.sigma_y * opt.sigma_y) : sf.s2;
+  judge(sf, t.back() - t.front(), opt, r);
   return r;
 }
 
