@@ -181,6 +181,89 @@ Exposure exposed_arcs(const std::vector<double>& x, const std::vector<double>& y
   return ex;
 }
 
+namespace {
+
+// The wall line b's pieces that bound the fluid, as Green terms 1/2 (A x B) relative to o: the line
+// is cut where supports, other walls and bodies cross it, and a piece counts when its midpoint is
+// covered and in the fluid. Parameter tau along t = rot_-90(n), so the fluid (side of n) is on the left.
+// Adds to `area` term by term (the order of the sum is the reference's) and to `length`.
+void add_wall_line_green(const World& w, int b, const Vec2& o, double merge_tol, double& area, double& length) {
+  const auto& [x, y, R, solids] = w;
+  const int n = static_cast<int>(x.size()), nw = static_cast<int>(solids.walls.size());
+  const Wall& wl = solids.walls[b];
+  const Vec2 nrm = wl.normal, t(nrm.y(), -nrm.x()), p0 = wl.point;
+  std::vector<double> tau;
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 d = Vec2(x[i], y[i]) - p0;
+    const double s = d.dot(nrm);
+    if (std::abs(s) >= R[i]) continue;
+    const double h = std::sqrt(R[i] * R[i] - s * s), tc = d.dot(t);
+    tau.push_back(tc - h);
+    tau.push_back(tc + h);
+    scale = std::max(scale, R[i]);
+  }
+  if (tau.empty()) return;
+  for (int o2 = 0; o2 < nw; ++o2) {
+    if (o2 == b) continue;
+    const Wall& v = solids.walls[o2];
+    const double tn = t.dot(v.normal);
+    if (tn != 0.0) tau.push_back(-(p0 - v.point).dot(v.normal) / tn);
+  }
+  for (const Disc& D : solids.discs) {
+    const Vec2 d = D.centre - p0;
+    const double s = d.dot(nrm);
+    if (std::abs(s) >= D.radius) continue;
+    const double h = std::sqrt(D.radius * D.radius - s * s), tc = d.dot(t);
+    tau.push_back(tc - h);
+    tau.push_back(tc + h);
+  }
+  std::sort(tau.begin(), tau.end());
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  const double cross0 = (p0 - o).x() * t.y() - (p0 - o).y() * t.x();  // (p0 - o) x t
+  for (size_t k = 0; k + 1 < tau.size(); ++k) {
+    const double ta = tau[k], tb = tau[k + 1];
+    if (!(tb - ta > merge_tol * scale)) continue;
+    const double tm = 0.5 * (ta + tb);
+    const double px = p0.x() + tm * t.x(), py = p0.y() + tm * t.y();
+    if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, b)) continue;
+    area += 0.5 * (tb - ta) * cross0;  // 1/2 (A x B) for A = p0 + ta t, B = p0 + tb t (relative to o)
+    length += tb - ta;
+  }
+}
+
+// The body circle bd's arcs that bound the fluid, traversed clockwise (fluid outside the body is on
+// the left), as Green terms relative to o, added to `area` term by term.
+void add_body_circle_green(const World& w, int bd, const Vec2& o, double merge_tol, double& area, double& length) {
+  const auto& [x, y, R, solids] = w;
+  const int n = static_cast<int>(x.size()), nw = static_cast<int>(solids.walls.size());
+  const Disc& D = solids.discs[bd];
+  std::vector<double> ang;
+  bool touched = false;
+  for (int i = 0; i < n; ++i) {
+    const double ex_ = x[i] - D.centre.x(), ey = y[i] - D.centre.y();
+    if (std::sqrt(ex_ * ex_ + ey * ey) < R[i] + D.radius) touched = true;
+    circle_circle(D.centre, D.radius, Vec2(x[i], y[i]), R[i], ang);
+  }
+  if (!touched) return;
+  for (const Wall& wl : solids.walls) circle_line(D.centre, D.radius, wl.point, wl.normal, ang);
+  for (int o2 = 0; o2 < static_cast<int>(solids.discs.size()); ++o2)
+    if (o2 != bd) circle_circle(D.centre, D.radius, solids.discs[o2].centre, solids.discs[o2].radius, ang);
+  sort_merge(ang, merge_tol);
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  for_each_gap(ang, [&](double a, double b) {
+    const double m = 0.5 * (a + b);
+    const double px = D.centre.x() + D.radius * std::cos(m), py = D.centre.y() + D.radius * std::sin(m);
+    if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, nw + bd)) return;
+    area -= arc_green(D.centre - o, D.radius, a, b);
+    length += D.radius * (b - a);
+  });
+}
+
+}  // namespace
+
 Area fluid_area_boundary(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& R, const Solids& solids, const Exposure& ex,
                          double merge_tol) {
@@ -198,77 +281,57 @@ Area fluid_area_boundary(const std::vector<double>& x, const std::vector<double>
     area += arc_green(Vec2(x[a.i], y[a.i]) - o, R[a.i], a.ta, a.tb);
     out.exposed_length += R[a.i] * (a.tb - a.ta);
   }
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i) all[i] = i;
-  const int nw = static_cast<int>(solids.walls.size());
-  // 2. wall lines: parameter tau along t = rot_-90(n), so the fluid (side of n) is on the left
-  for (int b = 0; b < nw; ++b) {
-    const Wall& wl = solids.walls[b];
-    const Vec2 nrm = wl.normal, t(nrm.y(), -nrm.x()), p0 = wl.point;
-    std::vector<double> tau;
-    double scale = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 d = Vec2(x[i], y[i]) - p0;
-      const double s = d.dot(nrm);
-      if (std::abs(s) >= R[i]) continue;
-      const double h = std::sqrt(R[i] * R[i] - s * s), tc = d.dot(t);
-      tau.push_back(tc - h);
-      tau.push_back(tc + h);
-      scale = std::max(scale, R[i]);
-    }
-    if (tau.empty()) continue;
-    for (int o2 = 0; o2 < nw; ++o2) {
-      if (o2 == b) continue;
-      const Wall& v = solids.walls[o2];
-      const double tn = t.dot(v.normal);
-      if (tn != 0.0) tau.push_back(-(p0 - v.point).dot(v.normal) / tn);
-    }
-    for (const Disc& D : solids.discs) {
-      const Vec2 d = D.centre - p0;
-      const double s = d.dot(nrm);
-      if (std::abs(s) >= D.radius) continue;
-      const double h = std::sqrt(D.radius * D.radius - s * s), tc = d.dot(t);
-      tau.push_back(tc - h);
-      tau.push_back(tc + h);
-    }
-    std::sort(tau.begin(), tau.end());
-    const double cross0 = (p0 - o).x() * t.y() - (p0 - o).y() * t.x();  // (p0 - o) x t
-    for (size_t k = 0; k + 1 < tau.size(); ++k) {
-      const double ta = tau[k], tb = tau[k + 1];
-      if (!(tb - ta > merge_tol * scale)) continue;
-      const double tm = 0.5 * (ta + tb);
-      const double px = p0.x() + tm * t.x(), py = p0.y() + tm * t.y();
-      if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, b)) continue;
-      area += 0.5 * (tb - ta) * cross0;  // 1/2 (A x B) for A = p0 + ta t, B = p0 + tb t (relative to o)
-      out.solid_length += tb - ta;
-    }
-  }
-  // 3. body circles, traversed clockwise (fluid outside the body is on the left)
-  for (int bd = 0; bd < static_cast<int>(solids.discs.size()); ++bd) {
-    const Disc& D = solids.discs[bd];
-    std::vector<double> ang;
-    bool touched = false;
-    for (int i = 0; i < n; ++i) {
-      const double ex_ = x[i] - D.centre.x(), ey = y[i] - D.centre.y();
-      if (std::sqrt(ex_ * ex_ + ey * ey) < R[i] + D.radius) touched = true;
-      circle_circle(D.centre, D.radius, Vec2(x[i], y[i]), R[i], ang);
-    }
-    if (!touched) continue;
-    for (const Wall& wl : solids.walls) circle_line(D.centre, D.radius, wl.point, wl.normal, ang);
-    for (int o2 = 0; o2 < static_cast<int>(solids.discs.size()); ++o2)
-      if (o2 != bd) circle_circle(D.centre, D.radius, solids.discs[o2].centre, solids.discs[o2].radius, ang);
-    sort_merge(ang, merge_tol);
-    for_each_gap(ang, [&](double a, double b) {
-      const double m = 0.5 * (a + b);
-      const double px = D.centre.x() + D.radius * std::cos(m), py = D.centre.y() + D.radius * std::sin(m);
-      if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, nw + bd)) return;
-      area -= arc_green(D.centre - o, D.radius, a, b);
-      out.solid_length += D.radius * (b - a);
-    });
-  }
+  // 2. wall lines, 3. body circles
+  for (int b = 0; b < static_cast<int>(solids.walls.size()); ++b)
+    add_wall_line_green(w, b, o, merge_tol, area, out.solid_length);
+  for (int bd = 0; bd < static_cast<int>(solids.discs.size()); ++bd)
+    add_body_circle_green(w, bd, o, merge_tol, area, out.solid_length);
   out.area = area;
   return out;
 }
+
+namespace {
+
+// The fluid length of the row y = yr: the union of the supports' chords `iv` (sorted), clipped to
+// every wall's fluid side, less the bodies' chords.
+double row_fluid_length(const std::vector<std::pair<double, double>>& iv, double yr, const Solids& solids) {
+  std::vector<std::pair<double, double>> u;  // union of chords
+  for (const auto& p : iv) {
+    if (!u.empty() && p.first <= u.back().second) u.back().second = std::max(u.back().second, p.second);
+    else u.push_back(p);
+  }
+  double lo = -INFINITY, hi = INFINITY;
+  for (const Wall& wl : solids.walls) {
+    // (X - px) nx + (yr - py) ny > 0
+    const double c0 = (yr - wl.point.y()) * wl.normal.y();
+    if (wl.normal.x() == 0.0) {
+      if (!(c0 > 0.0)) return 0.0;
+      continue;
+    }
+    const double xs = wl.point.x() - c0 / wl.normal.x();
+    if (wl.normal.x() > 0.0) lo = std::max(lo, xs); else hi = std::min(hi, xs);
+  }
+  if (!(lo < hi)) return 0.0;
+  std::vector<std::pair<double, double>> cut;
+  for (const Disc& D : solids.discs) {
+    const double dy = yr - D.centre.y();
+    if (std::abs(dy) >= D.radius) continue;
+    const double c = std::sqrt(D.radius * D.radius - dy * dy);
+    cut.push_back({D.centre.x() - c, D.centre.x() + c});
+  }
+  double len = 0.0;
+  for (auto p : u) {
+    p.first = std::max(p.first, lo);
+    p.second = std::min(p.second, hi);
+    if (!(p.first < p.second)) continue;
+    double l = p.second - p.first;
+    for (const auto& q : cut) l -= std::max(0.0, std::min(p.second, q.second) - std::max(p.first, q.first));
+    len += l;
+  }
+  return len;
+}
+
+}  // namespace
 
 double fluid_area_rows(const std::vector<double>& x, const std::vector<double>& y,
                        const std::vector<double>& R, const Solids& solids, double h, double y_anchor) {
@@ -287,7 +350,7 @@ double fluid_area_rows(const std::vector<double>& x, const std::vector<double>& 
   const long k1 = static_cast<long>(std::ceil((yhi - y_anchor) / h)) + 1;
   std::vector<int> active;
   size_t next = 0;
-  std::vector<std::pair<double, double>> iv, cut;
+  std::vector<std::pair<double, double>> iv;
   double total = 0.0;  // sum of row lengths (Kahan-free: rows are positive, ~1e4 terms)
   for (long k = k0; k <= k1; ++k) {
     const double yr = y_anchor + (static_cast<double>(k) + 0.5) * h;
@@ -305,40 +368,7 @@ double fluid_area_rows(const std::vector<double>& x, const std::vector<double>& 
     active.resize(keep);
     if (iv.empty()) continue;
     std::sort(iv.begin(), iv.end());
-    // union of chords
-    std::vector<std::pair<double, double>> u;
-    for (const auto& p : iv) {
-      if (!u.empty() && p.first <= u.back().second) u.back().second = std::max(u.back().second, p.second);
-      else u.push_back(p);
-    }
-    // fluid part of the row: intersect with each wall's half-line, remove each disc's chord
-    double lo = -INFINITY, hi = INFINITY;
-    bool row_in_fluid = true;
-    for (const Wall& wl : solids.walls) {
-      // (X - px) nx + (yr - py) ny > 0
-      const double c0 = (yr - wl.point.y()) * wl.normal.y();
-      if (wl.normal.x() == 0.0) { if (!(c0 > 0.0)) row_in_fluid = false; continue; }
-      const double xs = wl.point.x() - c0 / wl.normal.x();
-      if (wl.normal.x() > 0.0) lo = std::max(lo, xs); else hi = std::min(hi, xs);
-    }
-    if (!row_in_fluid || !(lo < hi)) continue;
-    cut.clear();
-    for (const Disc& D : solids.discs) {
-      const double dy = yr - D.centre.y();
-      if (std::abs(dy) >= D.radius) continue;
-      const double c = std::sqrt(D.radius * D.radius - dy * dy);
-      cut.push_back({D.centre.x() - c, D.centre.x() + c});
-    }
-    double len = 0.0;
-    for (auto p : u) {
-      p.first = std::max(p.first, lo);
-      p.second = std::min(p.second, hi);
-      if (!(p.first < p.second)) continue;
-      double l = p.second - p.first;
-      for (const auto& q : cut) l -= std::max(0.0, std::min(p.second, q.second) - std::max(p.first, q.first));
-      len += l;
-    }
-    total += len;
+    total += row_fluid_length(iv, yr, solids);
   }
   return total * h;
 }
