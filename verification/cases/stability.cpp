@@ -286,6 +286,37 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, const std::v
                "the default and 1.2 x default ran)"});
 }
 
+// Impact (full tier): W = 0.36, F = 10 in the vella_impact bath (4 x 2.5 l_c, 2r/dx = 8, the half
+// x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath (earlier sessions)
+// F = 10 only just sinks, and whether depends on the lattice's alignment with the axis
+// (reference/README.md stability, "Violent impact"), so that is no margin for a gate.
+// Its CFL scan runs the same scene to the float/sink decision (near the limit the instability
+// stops come late, so a shorter window would miss them): the full tier adds only the 1.2 x
+// default probe (the default probe is the impact run itself), the regime tier the rest of the
+// scan (CFL 1 and four bisection steps). Appends the scan and its resolution.
+ImpactCheck impact_with_cfl_scan(CaseContext& ctx, double margin, std::vector<CflScan>& scans, std::vector<int>& resolution) {
+  Impact in;
+  in.F = 10.0;
+  const ImpactCheck imp = impact_study(ctx, in, "impact_F10");
+  const Scene s = impact_scene(in);
+  CflScan impact_cfl{"impact", s.run.cfl, {imp.probe, cfl_probe("impact", s, margin * s.run.cfl)}};
+  if (ctx.regime()) impact_cfl = scan_cfl("impact", s, margin, 1.0, 4, impact_cfl.probes);
+  scans.push_back(impact_cfl);
+  resolution.push_back(in.two_r_over_dx);
+  return imp;
+}
+
+// High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 2.5 (reference value).
+Run hires_run(CaseContext& ctx) {
+  const Scene s = drop_scene(laplace_toml, 100, 0.0166, ctx.reference_value("hires_t_star"));
+  Run hires = run(ctx, s, "hires_Ldx100");
+  Rows rows;
+  for (const HistoryRow& h : hires.r.history) rows.push_back({h.t / tau_nominal(s), h.KE_star, h.d.eps_p, h.d.p_spread});
+  write_table(ctx.data_dir() / "hires.dat", {"t_star", "KE_star", "eps_p", "p_spread"},
+              rows.empty() ? Rows{{NaN, NaN, NaN, NaN}} : rows, {"square drop, L/dx = 100, Oh = 0.0166"});
+  return hires;
+}
+
 }  // namespace
 
 FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, violent impact, CFL limit, L/dx = 100") {
@@ -309,37 +340,12 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
                              scan_cfl("drop_on_wall", drop_scene(wall_toml, n_cfl, 0.05, t_cfl), margin, 1.0, 4)};
   std::vector<int> cfl_resolution{n_cfl, n_cfl};
 
-  // Impact (full tier): W = 0.36, F = 10 in the vella_impact bath (4 x 2.5 l_c, 2r/dx = 8, the half
-  // x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath (earlier sessions)
-  // F = 10 only just sinks, and whether depends on the lattice's alignment with the axis
-  // (reference/README.md stability, "Violent impact"), so that is no margin for a gate.
-  // Its CFL scan runs the same scene to the float/sink decision (near the limit the instability
-  // stops come late, so a shorter window would miss them): the full tier adds only the 1.2 x
-  // default probe (the default probe is the impact run itself), the regime tier the rest of the
-  // scan (CFL 1 and four bisection steps).
   ImpactCheck imp;
-  if (!quick) {
-    Impact in;
-    in.F = 10.0;
-    imp = impact_study(ctx, in, "impact_F10");
-    const Scene s = impact_scene(in);
-    CflScan impact_cfl{"impact", s.run.cfl, {imp.probe, cfl_probe("impact", s, margin * s.run.cfl)}};
-    if (ctx.regime()) impact_cfl = scan_cfl("impact", s, margin, 1.0, 4, impact_cfl.probes);
-    scans.push_back(impact_cfl);
-    cfl_resolution.push_back(in.two_r_over_dx);
-  }
+  if (!quick) imp = impact_with_cfl_scan(ctx, margin, scans, cfl_resolution);
   write_cfl(ctx, scans, cfl_resolution);
 
-  // High resolution (regime tier): L/dx = 100, Oh = 0.0166, to t* = 2.5 (reference value).
   Run hires;
-  if (ctx.regime()) {
-    const Scene s = drop_scene(laplace_toml, 100, 0.0166, ctx.reference_value("hires_t_star"));
-    hires = run(ctx, s, "hires_Ldx100");
-    Rows rows;
-    for (const HistoryRow& h : hires.r.history) rows.push_back({h.t / tau_nominal(s), h.KE_star, h.d.eps_p, h.d.p_spread});
-    write_table(ctx.data_dir() / "hires.dat", {"t_star", "KE_star", "eps_p", "p_spread"},
-                rows.empty() ? Rows{{NaN, NaN, NaN, NaN}} : rows, {"square drop, L/dx = 100, Oh = 0.0166"});
-  }
+  if (ctx.regime()) hires = hires_run(ctx);
 
   // ---- gates ----
   ctx.gate(q + "energy_completed", en.completed);
