@@ -409,6 +409,67 @@ class Workspace {
 
 }  // namespace
 
+namespace {
+
+// The integrand of gamma_ij with the smoothed kernel (component comp): the outer integral runs over
+// r in the band (R_j - eps, R_j) of j, the inner one (inner(r)) over theta on the circle |x - x_j| = r,
+// of W_i dW_j/dr e_r / Sigma^2 * r, in the fluid only, split where a kernel, wall or body edge
+// crosses the circle.
+struct GammaIntegrand {
+  const World& w;
+  int i, j, comp;
+  double eps, rel_tol;
+  const std::vector<int>& nb;  // kernels that can be non-zero in the band of j
+  Workspace& ws;
+  GammaQuad& out;
+  std::vector<double> brk;
+
+  double inner(double r) {
+    const auto& [x, y, R, solids] = w;
+    const Vec2 cj(x[j], y[j]);
+    brk.clear();
+    for (int k : nb) {
+      if (k == j) continue;
+      circle_circle(cj, r, Vec2(x[k], y[k]), R[k], brk);
+      circle_circle(cj, r, Vec2(x[k], y[k]), R[k] - eps, brk);
+    }
+    for (const Wall& wl : solids.walls) circle_line(cj, r, wl.point, wl.normal, brk);
+    for (const Disc& D : solids.discs) circle_circle(cj, r, D.centre, D.radius, brk);
+    std::sort(brk.begin(), brk.end());
+    std::vector<double> pts{0.0};
+    for (double b : brk)
+      if (b > pts.back()) pts.push_back(b);
+    if (pts.back() < two_pi) pts.push_back(two_pi);
+    const double dW = smoothed_dWdr(r, R[j], eps);
+    GslFn fn{[&](double th) {
+      const double cs = std::cos(th), sn = std::sin(th);
+      const double px = cj.x() + r * cs, py = cj.y() + r * sn;
+      if (!w.in_fluid(px, py)) return 0.0;
+      double sigma = 0.0, wi = 0.0;
+      for (int k : nb) {
+        const double ex = px - x[k], ey = py - y[k];
+        const double wk = smoothed_W(std::sqrt(ex * ex + ey * ey), R[k], eps);
+        sigma += wk;
+        if (k == i) wi = wk;
+      }
+      if (wi == 0.0) return 0.0;
+      return wi * dW * (comp == 0 ? cs : sn) * r / (sigma * sigma);
+    }};
+    gsl_function g{&GslFn::call, &fn};
+    double sum = 0.0;
+    for (size_t q = 0; q + 1 < pts.size(); ++q) {
+      double res = 0.0, err = 0.0;
+      const int st = gsl_integration_qag(&g, pts[q], pts[q + 1], 1e-15 * R[j], rel_tol, ws.size(), GSL_INTEG_GAUSS21,
+                                         ws.get(), &res, &err);
+      if (st != GSL_SUCCESS) out.status = st;
+      sum += res;
+    }
+    return sum;
+  }
+};
+
+}  // namespace
+
 GammaQuad gamma_smoothed(const std::vector<double>& x, const std::vector<double>& y,
                          const std::vector<double>& R, const Solids& solids, int i, int j, double eps,
                          double rel_tol) {
@@ -417,7 +478,6 @@ GammaQuad gamma_smoothed(const std::vector<double>& x, const std::vector<double>
   if (!(eps > 0.0) || eps >= R[j]) throw std::invalid_argument("gamma_smoothed: need 0 < eps < R_j");
   gsl_error_handler_t* old = gsl_set_error_handler_off();
   const World w{x, y, R, solids};
-  const Vec2 cj(x[j], y[j]);
   // kernels that can be non-zero in the band of j (i is among them whenever gamma_ij != 0)
   std::vector<int> nb;
   for (int k = 0; k < n; ++k) {
@@ -426,50 +486,9 @@ GammaQuad gamma_smoothed(const std::vector<double>& x, const std::vector<double>
   }
   GammaQuad out;
   Workspace w_outer(200), w_inner(200);
-  std::vector<double> brk;
   for (int comp = 0; comp < 2; ++comp) {
-    // inner: theta integral at fixed r of W_i dW_j/dr e_r / Sigma^2 * r (fluid only)
-    auto inner = [&](double r) {
-      brk.clear();
-      for (int k : nb) {
-        if (k == j) continue;
-        circle_circle(cj, r, Vec2(x[k], y[k]), R[k], brk);
-        circle_circle(cj, r, Vec2(x[k], y[k]), R[k] - eps, brk);
-      }
-      for (const Wall& wl : solids.walls) circle_line(cj, r, wl.point, wl.normal, brk);
-      for (const Disc& D : solids.discs) circle_circle(cj, r, D.centre, D.radius, brk);
-      std::sort(brk.begin(), brk.end());
-      std::vector<double> pts{0.0};
-      for (double b : brk)
-        if (b > pts.back()) pts.push_back(b);
-      if (pts.back() < two_pi) pts.push_back(two_pi);
-      const double dW = smoothed_dWdr(r, R[j], eps);
-      GslFn fn{[&](double th) {
-        const double cs = std::cos(th), sn = std::sin(th);
-        const double px = cj.x() + r * cs, py = cj.y() + r * sn;
-        if (!w.in_fluid(px, py)) return 0.0;
-        double sigma = 0.0, wi = 0.0;
-        for (int k : nb) {
-          const double ex = px - x[k], ey = py - y[k];
-          const double wk = smoothed_W(std::sqrt(ex * ex + ey * ey), R[k], eps);
-          sigma += wk;
-          if (k == i) wi = wk;
-        }
-        if (wi == 0.0) return 0.0;
-        return wi * dW * (comp == 0 ? cs : sn) * r / (sigma * sigma);
-      }};
-      gsl_function g{&GslFn::call, &fn};
-      double sum = 0.0;
-      for (size_t q = 0; q + 1 < pts.size(); ++q) {
-        double res = 0.0, err = 0.0;
-        const int st = gsl_integration_qag(&g, pts[q], pts[q + 1], 1e-15 * R[j], rel_tol, w_inner.size(),
-                                           GSL_INTEG_GAUSS21, w_inner.get(), &res, &err);
-        if (st != GSL_SUCCESS) out.status = st;
-        sum += res;
-      }
-      return sum;
-    };
-    GslFn fo{inner};
+    GammaIntegrand integrand{w, i, j, comp, eps, rel_tol, nb, w_inner, out, {}};
+    GslFn fo{[&](double r) { return integrand.inner(r); }};
     gsl_function g{&GslFn::call, &fo};
     double res = 0.0, err = 0.0;
     const int st = gsl_integration_qag(&g, R[j] - eps, R[j], 1e-14 * R[j], 10.0 * rel_tol, w_outer.size(),
