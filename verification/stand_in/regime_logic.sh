@@ -4,7 +4,8 @@
 # float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
 # its width; that the side-by-side bisections never run more than two solver processes, nor a run
 # twice; that every regime gate is reported; that --resume never reuses a stand-in run for the
-# solver's; that run-status sees every run; and that make-report makes the regime tier's pages.
+# solver's; that run-status sees every run and shows the brackets the case wrote; and that
+# make-report makes the regime tier's pages.
 # The gate values are the stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
 set -u
@@ -65,10 +66,23 @@ done
 # A stand-in run's key names the stand-in, so fvpm_verify --resume with the solver runs it again.
 check key_names_stand_in -- grep -q "^stand_in_solver: $stand_in\$" "$d/runs/paper_sink_R0.03_res16/resume.key"
 
-# run-status: every run of the tier finished.
+# run-status: every run of the tier finished (the run list ends at the first blank line); and the
+# brackets it shows from the finished bisection runs are the ones the case wrote.
 bash "$src/verification/run-status" "$out" "$stand_in" > "$tmp/status"
-check status_all_finished -- test "$(awk 'NR > 1 && $2 != "finished"' "$tmp/status" | wc -l)" -eq 0 -a \
-  "$(awk 'NR > 1' "$tmp/status" | wc -l)" -eq "$(ls -d "$out"/vella_impact/runs/*/ | wc -l)"
+awk 'NR > 1 && !NF { exit } NR > 1' "$tmp/status" > "$tmp/status_runs"
+check status_all_finished -- test "$(awk '$2 != "finished"' "$tmp/status_runs" | wc -l)" -eq 0 -a \
+  "$(wc -l < "$tmp/status_runs")" -eq "$(ls -d "$out"/vella_impact/runs/*/ | wc -l)"
+status_bracket() {  # status_bracket PREFIX: "lo hi" as run-status shows them
+  awk -v p="$1" '$1 == p { print $3, $4 }' "$tmp/status"
+}
+file_bracket() {  # file_bracket FILE WCOL W LOCOL HICOL: "lo hi" of the row whose column WCOL is W, to 4 decimals
+  awk -v wc="$2" -v w="$3" -v l="$4" -v h="$5" '!/^#/ && NF && $wc + 0 == w + 0 { printf "%.4f %.4f\n", $l, $h }' "$1"
+}
+for W in 0.2 0.6 1; do
+  check "status_bracket_R0.03_W$W" -- test "$(status_bracket "bisect_R0.03_W$W")" = \
+    "$(file_bracket "$d/boundary_R0.03.dat" 1 "$W" 3 4)"
+done
+check status_bracket_R0.05 -- test "$(status_bracket bisect_R0.05_W0.36)" = "$(file_bracket "$d/small_R.dat" 1 0.05 3 4)"
 
 # The regime tier's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
