@@ -106,6 +106,28 @@ void write_run_data(CaseContext& ctx, const DropRun& d, const std::string& name)
   write_table(ctx.data_dir() / (name + "_velocity.dat"), {"x", "y", "u", "v", "speed"}, vel);
 }
 
+// The Ohnesorge sweep's KE histories (main and coarse resolution), final states and snapshots.
+void write_oh_sweep_data(CaseContext& ctx, const std::vector<DropRun>& oh_runs, const std::vector<DropRun>& coarse_runs) {
+  std::vector<Rows> ke_main, ke_coarse;
+  std::vector<std::string> names;
+  for (const DropRun& d : oh_runs) { ke_main.push_back(history_rows(d.r)); names.push_back(fmt::format("Oh={}", d.Oh)); }
+  write_blocks(ctx.data_dir() / "ke_main.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_main, {}, names);
+  for (const DropRun& d : coarse_runs) ke_coarse.push_back(history_rows(d.r));
+  if (!coarse_runs.empty())
+    write_blocks(ctx.data_dir() / "ke_coarse.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_coarse, {}, names);
+  for (const DropRun& d : oh_runs) write_run_data(ctx, d, oh_gate("final", d.Oh));
+  for (const DropRun& d : oh_runs)
+    if (!d.r.captures.empty()) {
+      std::vector<Rows> snaps;
+      std::vector<std::string> snap_names;
+      for (const Capture& c : d.r.captures) {
+        snaps.push_back(particle_rows(c.x, c.y, c.free_surface, 1.0));
+        snap_names.push_back(fmt::format("t*={:.2f}", c.t / d.r.tau));
+      }
+      write_blocks(ctx.data_dir() / "snapshots.dat", {"x_over_L", "y_over_L", "free_surface"}, snaps, {}, snap_names);
+    }
+}
+
 }  // namespace
 
 FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, convergence order, KE floor") {
@@ -137,24 +159,7 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   for (const DropRun& d : sweep) { h.push_back(1.0 / d.L_over_dx); e.push_back(d.r.final.eps_p); }
   const LineFit fit = fit_order(h, e);
   write_common_data(ctx, sweep, fit);
-  std::vector<Rows> ke_main, ke_coarse;
-  std::vector<std::string> names;
-  for (const DropRun& d : oh_runs) { ke_main.push_back(history_rows(d.r)); names.push_back(fmt::format("Oh={}", d.Oh)); }
-  write_blocks(ctx.data_dir() / "ke_main.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_main, {}, names);
-  for (const DropRun& d : coarse_runs) ke_coarse.push_back(history_rows(d.r));
-  if (!coarse_runs.empty())
-    write_blocks(ctx.data_dir() / "ke_coarse.dat", {"t_star", "KE_star", "eps_p", "Mach_max"}, ke_coarse, {}, names);
-  for (const DropRun& d : oh_runs) write_run_data(ctx, d, oh_gate("final", d.Oh));
-  for (const DropRun& d : oh_runs)
-    if (!d.r.captures.empty()) {
-      std::vector<Rows> snaps;
-      std::vector<std::string> snap_names;
-      for (const Capture& c : d.r.captures) {
-        snaps.push_back(particle_rows(c.x, c.y, c.free_surface, 1.0));
-        snap_names.push_back(fmt::format("t*={:.2f}", c.t / d.r.tau));
-      }
-      write_blocks(ctx.data_dir() / "snapshots.dat", {"x_over_L", "y_over_L", "free_surface"}, snaps, {}, snap_names);
-    }
+  write_oh_sweep_data(ctx, oh_runs, coarse_runs);
 
   // Gates.
   for (const DropRun& d : oh_runs) {
