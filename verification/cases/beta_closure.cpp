@@ -413,6 +413,21 @@ void write_gamma(const std::filesystem::path& dir, const GammaStudy& gs, bool qu
                fmt::format("fitted order = {:.6g}, constant = {:.6g}", gs.order, std::exp(gs.log_c)), tier});
 }
 
+void print_log(std::size_t n_configs, int particles, const RingCheck& ring, const Metrics& all, double lattice_inv_max,
+               const GammaStudy& gs, bool quick) {
+  fmt::print("beta_closure: {} clouds, {} particles, {} free-surface particles on lattice rings\n", n_configs, particles,
+             ring.count);
+  fmt::print("  area: sum V vs boundary integral {:.3g}; rows {:.3g} (max a-priori bound {:.3g}, max ratio {:.3g})\n",
+             all.area_bi, all.area_rows, all.area_rows_bound, all.area_rows_ratio);
+  fmt::print("  E vs reference: generic {:.3g}, exact lattices {:.3g}; arc count mismatches {}\n", all.E_err,
+             all.E_err_lattice, all.arc_count_mismatch);
+  fmt::print("  invariance on exact lattices {:.3g} (gate invariance_lattice); gamma: order {:.4g}, err(eps_min) {:.4g} m, status {}\n",
+             lattice_inv_max, gs.order, gs.err_max.back(), gs.gsl_status);
+  for (size_t e = 0; e < gs.eps.size(); ++e)
+    fmt::print("  eps {:.4g}: err free {:.4g} wall {}\n", gs.eps[e], gs.err_free[e],
+               quick ? std::string("(full tier only)") : fmt::format("{:.4g}", gs.err_wall[e]));
+}
+
 }  // namespace
 
 FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
@@ -454,18 +469,7 @@ FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface,
   if (plot_config >= 0) write_cloud_plot(dir, configs[plot_config], tier);
   write_gamma(dir, gs, quick, tier);
 
-  // ---- log ----
-  fmt::print("beta_closure: {} clouds, {} particles, {} free-surface particles on lattice rings\n", configs.size(),
-             closure.particle_offset, ring.count);
-  fmt::print("  area: sum V vs boundary integral {:.3g}; rows {:.3g} (max a-priori bound {:.3g}, max ratio {:.3g})\n",
-             all.area_bi, all.area_rows, all.area_rows_bound, all.area_rows_ratio);
-  fmt::print("  E vs reference: generic {:.3g}, exact lattices {:.3g}; arc count mismatches {}\n", all.E_err,
-             all.E_err_lattice, all.arc_count_mismatch);
-  fmt::print("  invariance on exact lattices {:.3g} (gate invariance_lattice); gamma: order {:.4g}, err(eps_min) {:.4g} m, status {}\n",
-             lattice_inv_max, gs.order, gs.err_max.back(), gs.gsl_status);
-  for (size_t e = 0; e < gs.eps.size(); ++e)
-    fmt::print("  eps {:.4g}: err free {:.4g} wall {}\n", gs.eps[e], gs.err_free[e],
-               quick ? std::string("(full tier only)") : fmt::format("{:.4g}", gs.err_wall[e]));
+  print_log(configs.size(), closure.particle_offset, ring, all, lattice_inv_max, gs, quick);
 
   // ---- gates ----
   ctx.gate("closure_residual", all.closure);
