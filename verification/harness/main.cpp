@@ -96,25 +96,32 @@ std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& c
   return to_run;
 }
 
+// The command line.
+struct Options {
+  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference";
+  std::vector<std::string> selected;
+  bool list = false, resume = false;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--tier", o.tier_name,
+                 "quick (minutes, ctest), full (paper resolutions) or regime (full plus the regime-diagram sweeps)")
+      ->check(CLI::IsMember({"quick", "full", "regime"}));
+  app.add_option("--out", o.out_dir, "output folder: <out>/<case>/ data and <out>/results.json");
+  app.add_option("--case", o.selected, "run only these cases, in this order (repeatable); default all, by name");
+  app.add_option("--reference", o.reference_dir, "folder of <case>.toml reference files");
+  app.add_flag("--list", o.list, "list the registered cases and exit");
+  app.add_flag("--resume", o.resume,
+               "reuse the solver runs in --out that this build finished for the same scene, and continue "
+               "interrupted ones from their checkpoints (vella_impact)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"fvpm verification harness: runs cases, evaluates gates from reference/<case>.toml"};
-  std::string tier_name = "quick";
-  std::string out_dir;
-  std::string reference_dir = FVPM_SOURCE_DIR "/reference";
-  std::vector<std::string> selected;
-  bool list = false, resume = false;
-  app.add_option("--tier", tier_name,
-                 "quick (minutes, ctest), full (paper resolutions) or regime (full plus the regime-diagram sweeps)")
-      ->check(CLI::IsMember({"quick", "full", "regime"}));
-  app.add_option("--out", out_dir, "output folder: <out>/<case>/ data and <out>/results.json");
-  app.add_option("--case", selected, "run only these cases, in this order (repeatable); default all, by name");
-  app.add_option("--reference", reference_dir, "folder of <case>.toml reference files");
-  app.add_flag("--list", list, "list the registered cases and exit");
-  app.add_flag("--resume", resume,
-               "reuse the solver runs in --out that this build finished for the same scene, and continue "
-               "interrupted ones from their checkpoints (vella_impact)");
+  Options o;
+  add_options(app, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -130,34 +137,34 @@ int main(int argc, char** argv) {
       return 2;
     }
 
-  if (list) {
+  if (o.list) {
     for (const auto& c : cases) fmt::print("{:<24} {}\n", c.name, c.description);
     return 0;
   }
-  if (out_dir.empty()) {
+  if (o.out_dir.empty()) {
     fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
     return 2;
   }
-  const auto to_run = select_cases(cases, selected);
+  const auto to_run = select_cases(cases, o.selected);
   if (!to_run) return 2;
 
-  const Tier tier = tier_name == "regime" ? Tier::regime : tier_name == "full" ? Tier::full : Tier::quick;
-  const fs::path out = out_dir;
+  const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
+  const fs::path out = o.out_dir;
   fs::create_directories(out);
 
   std::vector<GateResult> all;
   for (const auto& c : *to_run) {
-    fmt::print("== {} ({} tier): {}\n", c.name, tier_name, c.description);
+    fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<GateResult> got = run_case(c, tier, out, reference_dir, resume);
+    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
     std::fflush(stdout);
     all.insert(all.end(), got.begin(), got.end());
-    write_results(out, all, tier_name);
+    write_results(out, all, o.tier_name);
   }
-  if (all.empty()) write_results(out, all, tier_name);  // still leave a (empty) results.json
+  if (all.empty()) write_results(out, all, o.tier_name);  // still leave a (empty) results.json
 
   const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
   const auto failed = static_cast<long>(all.size()) - passed;
