@@ -396,6 +396,11 @@ void plan_full_statics(TierRuns& t, const Impact& base) {
   }
 }
 
+// The quasi-static model's F_c at the base's W and contact angle, at the paper's small radius.
+double model_Fc_small_R(const Impact& base) {
+  return critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
+}
+
 // Regime tier: the R = 0.03 pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
 // more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
 // the longest runs of any tier), and the paper's sinking run at other resolutions and radii.
@@ -413,7 +418,7 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   // the band's lower edge 0.85 x 2.854) it decides whether F_c at 2r/dx = 16 lies in the band, in
   // one run where a bisection would take four (~4.7 h each; reference/README.md "The band at
   // 2r/dx = 16").
-  const double Fm = critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
+  const double Fm = model_Fc_small_R(base);
   t.fine_band = make_run(t.fine_float.in, (1.0 + ctx.gate_threshold(model_band_gate)) * Fm,
                          fmt::format("band_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx));
   for (const StudyPoint& p : radius_study) {
@@ -743,7 +748,7 @@ void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double s
 // F_c at 2r/dx = 16 lies in the model band when a run at or above the band's lower edge floats (the
 // paper's floating run) and the run at its upper edge sinks; 1 then, else 0.
 void gate_band_at_res16(CaseContext& ctx, const Impact& base, const TierRuns& t) {
-  const double Fm = critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
+  const double Fm = model_Fc_small_R(base);
   const double band = ctx.gate_threshold(model_band_gate);
   const double below = t.fine_float.in.F >= (1.0 - band) * Fm ? outcome_is(t.fine_float, "floats") : 0.0;
   const double above = outcome_is(t.fine_band, "sinks");
