@@ -87,7 +87,9 @@ f_ca = case_dat('contact_angle', 'summary.dat')
 f_bis = case_dat('vella_impact', 'bisection.dat')
 # period_convergence.dat has its wall-time column (7) since the work-precision page.
 ray_ok = file_ok(f_ray) && system("awk '!/^#/ && NF >= 7 { n++ } END { print n + 0 }' '".f_ray."'") + 0 > 0
-wp_subtitle = "{/=10 point labels: L/Δx; two runs share the 2 cores, so a wall time is indicative to a factor of about 2}"
+# Two lines: on one, the pages with the key outside the frame clip it at the canvas's left edge.
+wp_share = "{/=10 two runs share the 2 cores, so a wall time is indicative to a factor of about 2}"
+wp_subtitle = "{/=10 point labels: L/Δx}\n".wp_share
 wp_start = "reset; load 'begin_fig.gp'; eval panel; set xlabel 'wall time of the run [s]'; ".\
     "set format x '10^{%L}'; set offsets graph 0.05, graph 0.2, graph 0.1, graph 0.1"
 
@@ -134,14 +136,14 @@ if (file_ok(f_ca)) {
   fig = 'contact_angle'
   do for [ext in FIG_FORMATS] {
     eval wp_start
-    set title "contact\\_angle: drop on a wall, angle error against cost\n".\
-        "{/=10 point labels: L/Δx / θ_e; two runs share the 2 cores, so a wall time is indicative to a factor of about 2}"
+    set title "contact\\_angle: drop on a wall, angle error against cost\n{/=10 point labels: L/Δx / θ_e}\n".wp_share
     set ylabel '|θ - θ_e| [deg]'
     set format y '10^{%L}'
     set key outside right top vertical opaque box
     plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', \
          '' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', \
-         '' using 10:(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle
+         '' using ($2 < 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle, \
+         '' using ($2 >= 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels right offset char -0.8, 0 font ',8' notitle
     load 'end_fig.gp'
   }
 }
