@@ -27,8 +27,14 @@ if (has_rows(f_ph)) {
   stats f_ph using 6 nooutput
   n_runs = STATS_records
   stats f_ph using 14 nooutput
+  us_max = STATS_max
   us_step = 10**floor(log10(STATS_max / 2))  # about 2-5 tics on the cost axis
   us_step = STATS_max / us_step > 10 ? 5 * us_step : STATS_max / us_step > 4 ? 2 * us_step : us_step
+  # Case groups, "case first last" (row numbers from 0): a dashed line between cases and the case's
+  # name over its runs, so the run labels need no case prefix (with it the longest ran off the page).
+  groups = system("awk '!/^#/ && NF { if ($1 != c) { if (c != \"\") print c, a, n - 1; c = $1; a = n + 0 } n++ } ".\
+                  "END { if (c != \"\") print c, a, n - 1 }' '".f_ph."'")
+  n_groups = words(groups) / 3
   fig = 'phases'
   do for [ext in FIG_FORMATS] {
     reset
@@ -54,6 +60,10 @@ if (has_rows(f_ph)) {
     set xtics scale 0
     set key at screen 0.5, screen 0.94 center top horizontal maxcols 4 samplen 1.2 width -1 font ',9' noopaque nobox
     set xrange [-0.6:n_runs - 0.4]
+    do for [g = 2:n_groups] {
+      x_sep = word(groups, 3 * g - 1) - 0.5
+      set arrow 100 + g from x_sep, graph 0 to x_sep, graph 1 nohead front lc rgb '#555555' dt 2 lw 1.5
+    }
     plot f_ph using ($7/$6) title 'neighbours' lt 1, \
          '' using ($8/$6) title 'geometry' lt 2, \
          '' using ($9/$6) title 'fluxes' lt 3, \
@@ -68,12 +78,16 @@ if (has_rows(f_ph)) {
     set style histogram clustered gap 1
     unset label 97
     set label 98 'wall/(N steps) [µs]' at screen 0.035, screen 0.505 center rotate by 90 font ',10'
-    set ytics us_step
+    set ytics 0, us_step, us_max
     set mytics 2
-    set yrange [0:*]
+    set yrange [0:1.25 * us_max]  # room for the case names above the bars
+    do for [g = 1:n_groups] {
+      x_mid = 0.5 * (word(groups, 3 * g - 1) + word(groups, 3 * g))
+      set label 100 + g word(groups, 3 * g - 2) at x_mid, graph 0.9 center font ',8' noenhanced
+    }
     set format x '%g'
     set xtics rotate by 90 right font ',7' noenhanced
-    plot f_ph using 14:xtic(strcol(1).' '.strcol(2)) lt 1 notitle
+    plot f_ph using 14:xtic(strcol(2)) lt 1 notitle
     unset multiplot
     load 'end_fig.gp'
   }
