@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "harness/busy_machine.hpp"
 #include "harness/case.hpp"
 
 namespace fs = std::filesystem;
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
   const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
   const fs::path out = o.out_dir;
   fs::create_directories(out);
+  if (const auto hint = busy_machine_hint(current_machine_load())) fmt::print(stderr, "fvpm_verify: {}\n", *hint);
 
   std::vector<GateResult> all;
   for (const auto& c : *to_run) {

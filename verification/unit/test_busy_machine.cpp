@@ -1,0 +1,20 @@
+#include <catch2/catch.hpp>
+
+#include "harness/busy_machine.hpp"
+
+using fvpm::verify::busy_machine_hint;
+using fvpm::verify::MachineLoad;
+
+TEST_CASE("busy_machine_hint: only when a run's threads find fewer free cores and the waiting is the default",
+          "[busy_machine]") {
+  CHECK_FALSE(busy_machine_hint({0.2, 2, 2, false}));  // quiet
+  CHECK_FALSE(busy_machine_hint({0.5, 2, 2, false}));  // the slack: a shell and a build tool
+  const auto hint = busy_machine_hint({2.0, 2, 2, false});  // two other processes on two cores
+  REQUIRE(hint);
+  CHECK(hint->find("load 2.0 on 2 cores") != std::string::npos);
+  CHECK(hint->find("GOMP_SPINCOUNT=1000") != std::string::npos);
+  CHECK_FALSE(busy_machine_hint({2.0, 2, 2, true}));   // the user chose how OpenMP waits
+  CHECK_FALSE(busy_machine_hint({2.0, 2, 1, false}));  // one thread never waits at a barrier
+  CHECK_FALSE(busy_machine_hint({2.0, 16, 8, false}));  // enough free cores for the threads
+  CHECK(busy_machine_hint({9.0, 16, 8, false}));
+}
