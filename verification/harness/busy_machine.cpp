@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -23,7 +22,7 @@ MachineLoad current_machine_load() {
   MachineLoad m;
   std::ifstream f("/proc/loadavg");
   if (!(f >> m.load1)) m.load1 = 0;
-  m.cores = std::max(1u, std::thread::hardware_concurrency());
+  m.cores = std::max(1, omp_get_num_procs());  // the processors this process may run on
   m.threads = omp_get_max_threads();
   m.wait_set = std::getenv("GOMP_SPINCOUNT") != nullptr || std::getenv("OMP_WAIT_POLICY") != nullptr;
   return m;

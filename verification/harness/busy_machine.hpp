@@ -9,7 +9,7 @@ namespace fvpm::verify {
 
 struct MachineLoad {
   double load1 = 0;      // 1-minute load average: runnable processes, ours not yet among them
-  int cores = 1;         // online CPUs
+  int cores = 1;         // processors this process may run on
   int threads = 1;       // OpenMP threads a large run will use
   bool wait_set = false;  // GOMP_SPINCOUNT or OMP_WAIT_POLICY is set: the user chose the waiting
 };
@@ -18,8 +18,8 @@ struct MachineLoad {
 // work of load1 cores beside it) and the user has not chosen how OpenMP waits; nothing otherwise.
 std::optional<std::string> busy_machine_hint(const MachineLoad& m);
 
-// This machine now: /proc/loadavg (load 0 when unreadable), the online CPUs, omp_get_max_threads()
-// and the two variables.
+// This machine now: /proc/loadavg (load 0 when unreadable), omp_get_num_procs(),
+// omp_get_max_threads() and the two variables.
 MachineLoad current_machine_load();
 
 }  // namespace fvpm::verify
