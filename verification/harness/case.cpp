@@ -43,12 +43,13 @@ bool compare(double value, const std::string& op, double threshold) {
 }  // namespace
 
 CaseContext::CaseContext(std::string case_name, Tier tier, std::filesystem::path out_dir,
-                         std::filesystem::path reference_file, bool resume)
+                         std::filesystem::path reference_file, bool resume, std::filesystem::path seed)
     : name_(std::move(case_name)),
       tier_(tier),
       resume_(resume),
       data_dir_(std::move(out_dir) / name_),
-      reference_file_(std::move(reference_file)) {
+      reference_file_(std::move(reference_file)),
+      seed_dir_(seed.empty() ? seed : std::move(seed) / name_) {
   std::filesystem::create_directories(data_dir_);
 }
 

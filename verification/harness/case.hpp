@@ -28,7 +28,7 @@ struct GateResult {
 class CaseContext {
  public:
   CaseContext(std::string case_name, Tier tier, std::filesystem::path out_dir,
-              std::filesystem::path reference_file, bool resume = false);
+              std::filesystem::path reference_file, bool resume = false, std::filesystem::path seed = {});
   const std::string& name() const { return name_; }
   Tier tier() const { return tier_; }
   bool quick() const { return tier_ == Tier::quick; }
@@ -36,6 +36,9 @@ class CaseContext {
   // fvpm_verify --resume: reuse the finished solver runs in the data folder and continue the
   // interrupted ones (harness/run_resume.hpp).
   bool resume() const { return resume_; }
+  // fvpm_verify --seed DIR: this case's archived run folders, DIR/<case> (harness/run_resume.hpp,
+  // seed_from_archive); empty without --seed.
+  const std::filesystem::path& seed_dir() const { return seed_dir_; }
   // Folder for this case's data files: <out>/<case>/ (created).
   const std::filesystem::path& data_dir() const { return data_dir_; }
   // Evaluate gate `gate_name` (looked up in the reference file) on `value`; returns pass.
@@ -52,7 +55,7 @@ class CaseContext {
   std::string name_;
   Tier tier_;
   bool resume_;
-  std::filesystem::path data_dir_, reference_file_;
+  std::filesystem::path data_dir_, reference_file_, seed_dir_;
   std::vector<GateResult> results_;
 };
 

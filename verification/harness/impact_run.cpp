@@ -100,9 +100,12 @@ void run_impact(CaseContext& ctx, const SolverProgram& solver, ImpactRun& run) {
   const Scene s = impact_scene(run.in);
   write_file_atomic(dir / "scene.toml", s.to_toml());
   const std::string key = run_key(s, solver);
+  const bool seeded = ctx.resume() && !ctx.seed_dir().empty() &&
+                      seed_from_archive(dir, ctx.seed_dir() / "runs" / run.tag, key);
   const ResumeAction action = ctx.resume() ? resume_action(dir, key) : ResumeAction::fresh;
   int rc = action == ResumeAction::reuse ? 0 : run_process(solver, dir, key, action);
   run.resumed = action == ResumeAction::reuse ? "reused" : action == ResumeAction::restart ? "continued" : "";
+  if (seeded) run.resumed += " from the archive";
   // A checkpoint fvpm refuses (exit 2: damaged, say) would be refused on every resume: start afresh.
   if (action == ResumeAction::restart && rc == 2) {
     rc = run_process(solver, dir, key, ResumeAction::fresh);

@@ -60,9 +60,9 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
 
 // One case's gates; an exception from the case, or no gate at all, is a failed gate "ran".
 std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& reference_dir,
-                                 bool resume) {
+                                 bool resume, const fs::path& seed) {
   try {
-    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), resume);
+    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), resume, seed);
     try {
       c.run(ctx);
       // A case that states no gate verifies nothing; count that as a failure, not a pass.
@@ -99,7 +99,7 @@ std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& c
 
 // The command line.
 struct Options {
-  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference";
+  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference", seed_dir;
   std::vector<std::string> selected;
   bool list = false, resume = false;
 };
@@ -115,6 +115,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--resume", o.resume,
                "reuse the solver runs in --out that this build finished for the same scene, and continue "
                "interrupted ones from their checkpoints (vella_impact)");
+  app.add_option("--seed", o.seed_dir,
+                 "with --resume: an archive of run folders (DIR/<case>/runs/<run>/, `make regime-archive`); a run "
+                 "starts from its archived copy when that holds the same scene and build and is further along")
+      ->check(CLI::ExistingDirectory);
 }
 
 }  // namespace
@@ -146,6 +150,10 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
     return 2;
   }
+  if (!o.seed_dir.empty() && !o.resume) {
+    fmt::print(stderr, "fvpm_verify: --seed '{}' needs --resume (a seeded run is a resumed one)\n", o.seed_dir);
+    return 2;
+  }
   const auto to_run = select_cases(cases, o.selected);
   if (!to_run) return 2;
 
@@ -159,7 +167,7 @@ int main(int argc, char** argv) {
     fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume);
+    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume, o.seed_dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
     std::fflush(stdout);

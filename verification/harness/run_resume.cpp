@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/checkpoint.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/scene.hpp"
@@ -23,6 +24,15 @@ std::string read_all(const fs::path& p) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
+}
+// The step of a folder's checkpoint; -1 when it has none or it cannot be read (a damaged copy is
+// never preferred).
+long checkpoint_step(const fs::path& dir) {
+  try {
+    return fs::exists(dir / "checkpoint.bin") ? load_checkpoint(dir / "checkpoint.bin").run.step : -1;
+  } catch (const CheckpointError&) {
+    return -1;
+  }
 }
 }  // namespace
 
@@ -46,6 +56,22 @@ void mark_run_started(const fs::path& dir, const std::string& key, ResumeAction 
 
 void mark_run_ended(const fs::path& dir, int exit_status) {
   write_file_atomic(dir / status_file, fmt::format("{}\n", exit_status));
+}
+
+bool seed_from_archive(const fs::path& dir, const fs::path& archived, const std::string& key) {
+  const ResumeAction local = resume_action(dir, key), copy = resume_action(archived, key);
+  if (local == ResumeAction::reuse || copy == ResumeAction::fresh) return false;
+  if (copy == ResumeAction::restart && local == ResumeAction::restart && checkpoint_step(archived) <= checkpoint_step(dir))
+    return false;
+  if (copy == ResumeAction::restart && checkpoint_step(archived) < 0) return false;
+  // Copied beside, then renamed: an interrupted copy never looks like a run folder.
+  const fs::path part = dir.string() + ".from_archive";
+  fs::remove_all(part);
+  fs::create_directories(part);
+  fs::copy(archived, part, fs::copy_options::recursive);
+  fs::remove_all(dir);
+  fs::rename(part, dir);
+  return true;
 }
 
 }  // namespace fvpm::verify

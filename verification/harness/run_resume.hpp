@@ -6,6 +6,11 @@
 // whose key matches and that left a checkpoint continues from it; anything else runs afresh.
 // Runs are deterministic, and a restart is bit-identical to a run that never stopped, so a resumed
 // tier reports the numbers a single pass would.
+// A tier longer than one sitting on one machine can also start from an archive of run folders
+// (fvpm_verify --seed DIR, DIR/<case>/runs/<run>/; `make regime-archive` writes one and
+// verification/archive/README.md says why): an archived folder stands in for the local one when it
+// holds the same key and is further along. The key names the scene and the solver build, so a copy
+// is taken only where this build would compute the same numbers.
 #include <filesystem>
 #include <string>
 
@@ -26,5 +31,9 @@ ResumeAction resume_action(const std::filesystem::path& dir, const std::string& 
 void mark_run_started(const std::filesystem::path& dir, const std::string& key, ResumeAction action);
 // After it ends: the process's exit status (0 = finished).
 void mark_run_ended(const std::filesystem::path& dir, int exit_status);
+// Before a run of `key` in `dir`: replaces `dir` by a copy of `archived` when the archived folder
+// holds the same key and is further along (finished where `dir` is not; or both interrupted and
+// its checkpoint is at a later step). Returns whether it copied.
+bool seed_from_archive(const std::filesystem::path& dir, const std::filesystem::path& archived, const std::string& key);
 
 }  // namespace fvpm::verify

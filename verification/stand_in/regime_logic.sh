@@ -4,8 +4,9 @@
 # float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
 # its width; that the side-by-side bisections never run more than two solver processes, nor a run
 # twice; that every regime gate is reported; that --resume never reuses a stand-in run for the
-# solver's; that run-status sees every run and shows the brackets the case wrote; and that
-# make-report makes the regime tier's pages.
+# solver's; that run-status sees every run and shows the brackets the case wrote; that make-report
+# makes the regime tier's pages; and that a tier seeded from an archive of its runs reports the
+# same gates.
 # The gate values are the stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
 set -u
@@ -99,6 +100,26 @@ for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size
             vella_impact_radius_study work_precision_vella_impact; do
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
+
+# The archive that carries the tier between machines (verification/run-archive, fvpm_verify --seed):
+# archived, then run again into an empty folder from the archive, the tier starts only the runs
+# the archive leaves out (those that write snapshots) and reports the same gate values.
+bash "$src/verification/run-archive" "$out" "$tmp/archive" "$stand_in" > "$tmp/archive.log" 2>&1
+check archive_ok -- test $? -eq 0
+snap_runs=$(cd "$d/runs" && for r in */; do compgen -G "$r/snap_*" > /dev/null && echo "${r%/}"; done | sort)
+check archive_runs -- test "$(ls "$tmp/archive/vella_impact/runs" | wc -l)" -eq \
+  "$(( $(ls -d "$d"/runs/*/ | wc -l) - $(wc -w <<< "$snap_runs") ))"
+check archive_no_checkpoint_of_finished -- test -z "$(find "$tmp/archive" -name checkpoint.bin)"
+FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$tmp/events_seeded "$verify" --tier regime --case vella_impact \
+  --resume --seed "$tmp/archive" --out "$tmp/seeded" > "$tmp/log_seeded" 2>&1
+check seeded_tier_completes -- test $? -le 1
+check seeded_runs_only_unarchived -- test "$(awk '$2 == "start" { n = split($3, p, "/"); print p[n] }' \
+  "$tmp/events_seeded" | sort)" = "$snap_runs"
+check seeded_says_archive -- grep -q "reused from the archive" "$tmp/log_seeded"
+gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
+  perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); printf "%s %s\n", $_->{gate}, $_->{value} // "null" for @$j' < "$1"
+}
+check seeded_same_gates -- test "$(gate_values "$out/results.json")" = "$(gate_values "$tmp/seeded/results.json")"
 
 # A bisection whose runs fail (the W = 1 one here) costs that gate only: the tier still completes,
 # the gate fails with no value, the monotonicity gate counts the gap, the other brackets stand,

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "fvpm/checkpoint.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/scene.hpp"
 #include "harness/impact_scene.hpp"
@@ -61,4 +62,49 @@ TEST_CASE("resume: a folder is reused only when finished, continued only from it
   mark_run_started(dir, other, ResumeAction::restart);
   CHECK(std::filesystem::exists(dir / "checkpoint.bin"));
   CHECK(resume_action(dir, other) == ResumeAction::restart);
+}
+
+namespace {
+// A real checkpoint at `step` (seed_from_archive compares the steps of two checkpoints).
+void write_checkpoint_at(const std::filesystem::path& dir, long step) {
+  RunState state;
+  state.step = step;
+  state.s.x = state.s.y = state.s.m = state.s.px = state.s.py = state.s.R = state.s.V_evolved = {1.0};
+  write_checkpoint(dir / "checkpoint.bin", state, 1);
+}
+}  // namespace
+
+TEST_CASE("resume: an archived folder replaces a local one only when it is the same run further along", "[resume]") {
+  test::TempDir tmp("fvpm_test_seed");
+  const auto dir = tmp.path / "data" / "run", archived = tmp.path / "archive" / "run";
+  std::filesystem::create_directories(archived);
+  Impact a;
+  Impact b = a;
+  b.F = a.F + 1.0;
+  const std::string key = resume_key(impact_scene(a)), other = resume_key(impact_scene(b));
+
+  CHECK_FALSE(seed_from_archive(dir, tmp.path / "archive" / "absent", key));  // nothing archived
+  mark_run_started(archived, key, ResumeAction::fresh);
+  CHECK_FALSE(seed_from_archive(dir, archived, key));  // archived before its first checkpoint
+  write_checkpoint_at(archived, 4000);
+  CHECK_FALSE(seed_from_archive(dir, archived, other));  // another scene's (or build's) run
+  REQUIRE(seed_from_archive(dir, archived, key));         // no local folder: the copy starts it
+  CHECK(resume_action(dir, key) == ResumeAction::restart);
+  CHECK_FALSE(std::filesystem::exists(dir.string() + ".from_archive"));
+
+  write_checkpoint_at(dir, 6000);  // the local run went on: an older copy never replaces it
+  CHECK_FALSE(seed_from_archive(dir, archived, key));
+  write_checkpoint_at(archived, 8000);
+  CHECK(seed_from_archive(dir, archived, key));
+  CHECK(load_checkpoint(dir / "checkpoint.bin").run.step == 8000);
+
+  mark_run_ended(archived, 0);  // finished in the archive: taken over any local checkpoint
+  CHECK(seed_from_archive(dir, archived, key));
+  CHECK(resume_action(dir, key) == ResumeAction::reuse);
+  CHECK_FALSE(seed_from_archive(dir, archived, key));  // finished here too: nothing to take
+
+  // A local folder of another key (an older build's run) gives way to the archived run of this one.
+  mark_run_started(dir, other, ResumeAction::fresh);
+  CHECK(seed_from_archive(dir, archived, key));
+  CHECK(resume_action(dir, key) == ResumeAction::reuse);
 }
