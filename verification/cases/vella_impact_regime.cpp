@@ -1,0 +1,333 @@
+// The regime tier of the vella_impact case (vella_impact.cpp has the case and what it verifies):
+// the critical Froude number by bisection at four weights (R = 0.03) and at R = 0.2 and 0.05, the
+// bath-size check, the paper's pair and the band run at 2r/dx = 16, and the paper's sinking run
+// against resolution and radius; their tables and gates. Every run is an `fvpm run` process
+// (harness/impact_run.hpp); how and why: reference/README.md "vella_impact".
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cases/vella_impact.hpp"
+#include "harness/bisection.hpp"
+#include "harness/impact_energy.hpp"
+#include "harness/vella_model.hpp"
+#include "harness/workers.hpp"
+
+namespace fvpm::verify::vella {
+
+namespace {
+
+// Critical F by bisection (harness/bisection.hpp): the bracket's ends are run first (lo must float,
+// hi sink; an end on the wrong side becomes the other end, and the moved end goes 1.5x outward, hi
+// at most to F_max), then two runs per round at the bracket's thirds, until the bracket is narrower
+// than `width` (2%, the issue's) of its mid-point. The runs of a round are separate `fvpm run`
+// processes, side by side. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
+constexpr double F_max = 12.0;
+// The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
+// from the tenth session's hand runs (reference/README.md "The regime boundary at R = 0.03"): at
+// W = 0.2, 1.05 x floats and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats. W = 0.36
+// starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect() moves an end
+// that is on the wrong side.
+struct RegimeStart {
+  double W, lo, hi;
+};
+constexpr RegimeStart regime_start[] = {{0.2, 1.05, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
+Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome : "error", r.wall_seconds}; }
+// `ends`: runs already made at lo and hi (the full tier's pair); when they bracket F_c, the bisection
+// starts from them and does not run its ends again.
+Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
+                 double width = 0.02, std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
+  Bisection b;
+  b.W = base.W;
+  std::vector<Trial> given;
+  if (ends.first && ends.second) given = {as_trial(*ends.first), as_trial(*ends.second)};
+  if (ends_bracket(given)) b.runs = {*ends.first, *ends.second};
+  const RunTrials run = [&](const std::vector<double>& F) {
+    std::vector<ImpactRun> batch;
+    for (double f : F) batch.push_back(make_run(base, f, tag));
+    std::vector<ImpactRun*> jobs;
+    for (ImpactRun& r : batch) jobs.push_back(&r);
+    run_all(ctx, jobs);
+    std::vector<Trial> out;
+    for (const ImpactRun& r : batch) {
+      out.push_back(as_trial(r));
+      b.runs.push_back(r);
+    }
+    return out;
+  };
+  BisectOptions opt;
+  opt.width = width;
+  opt.F_max = F_max;
+  const BisectResult res = bisect_critical(run, lo, hi, opt, given);
+  b.lo = res.lo;
+  b.hi = res.hi;
+  b.progress = res.progress;
+  b.wall = res.wall;
+  return b;
+}
+
+// Regime tier: the paper's sinking run (W = 0.36, F = 3.342) at other resolutions and radii, one run
+// each; the deepest centre depth is the measure. Against 2r/dx at R = 0.2 it gives the
+// discretisation error of the outcome; against R (same W, F, Re, theta) the hydrodynamic part of the
+// resistance, which the quasi-static model leaves out: the slamming force ~ pi rho U^2 r is pi R F^2
+// in units of sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
+// (reference/README.md "Why the boundary lies above the model"). R = 0.2 at 2r/dx = 8 is the full
+// tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3 levels beyond 3 r: 4,175
+// particles, ~10 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1, so the depth
+// chain compares radii only.
+struct StudyPoint {
+  double R;
+  int two_r_over_dx;
+  int coarsen_levels = 0;
+};
+constexpr StudyPoint radius_study[] = {{0.05, 8, 3}, {0.2, 16}, {0.1, 8}, {0.1, 4}, {0.2, 4}};  // longest first
+
+// The quasi-static model's F_c at the base's W and contact angle, at the paper's small radius.
+double model_Fc_small_R(const Impact& base) {
+  return critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
+}
+
+// The bath-size weight's bisection, then the same in a 1.5x wider, 1.4x deeper bath, from the base
+// bracket (bisect() widens it if F_c has moved out). Both brackets are narrower than 1% of F_c, so
+// the change of their midpoints resolves the issue's 2% (issue 6: bath-size sensitivity).
+void bisect_with_bath_check(CaseContext& ctx, const Impact& base, double W, Boundaries& out, Bisection& res) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Impact b = base;
+  b.W = W;
+  const double Fm = critical_froude_fixed_angle(W, base.R, theta);
+  res = bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W), W == bath_check_W ? bath_check_width : 0.02);
+  if (W != bath_check_W || !std::isfinite(res.lo)) return;
+  Impact big = b;
+  big.width = 1.5 * base.width;
+  big.depth = 1.4 * base.depth;
+  out.enlarged = bisect(ctx, big, res.lo, res.hi, fmt::format("bath_x1.5_W{}", W), bath_check_width);
+  out.bath_base = &res;
+}
+
+// The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: the full
+// tier's paper_sink run), or none.
+const ImpactRun* study_run(const TierRuns& t, const Impact& base, double R, int res) {
+  if (R == base.R && res == base.two_r_over_dx) return &t.paper_sink;
+  for (const ImpactRun& r : t.study)
+    if (r.in.R == R && r.in.two_r_over_dx == res) return &r;
+  return nullptr;
+}
+
+// F_c at 2r/dx = 16 lies in the model band when a run at or above the band's lower edge floats (the
+// paper's floating run) and the run at its upper edge sinks; 1 then, else 0.
+void gate_band_at_res16(CaseContext& ctx, const Impact& base, const TierRuns& t) {
+  const double Fm = model_Fc_small_R(base);
+  const double band = ctx.gate_threshold(model_band_gate);
+  const double below = t.fine_float.in.F >= (1.0 - band) * Fm ? outcome_is(t.fine_float, "floats") : 0.0;
+  const double above = outcome_is(t.fine_band, "sinks");
+  std::printf("  vella_impact: 2r/dx = 16, W = %g: F = %.4f %s, F = %.4f (%.3g x the model's %.4f) %s, F = %.4f %s\n", base.W,
+              t.fine_float.in.F, t.fine_float.outcome.c_str(), t.fine_band.in.F, t.fine_band.in.F / Fm, Fm,
+              t.fine_band.outcome.c_str(), t.fine_sink.in.F, t.fine_sink.outcome.c_str());
+  ctx.gate(fmt::format("Fc_in_band_R{}_W{}_res{}", paper_small_R, base.W, t.fine_band.in.two_r_over_dx), below * above);
+}
+
+}  // namespace
+
+// Regime tier: the R = 0.03 pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
+// more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
+// the longest runs of any tier), and the paper's sinking run at other resolutions and radii.
+void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
+  for (ImpactRun* r : {&t.fine_float, &t.fine_sink}) {
+    r->in = small_R_impact(base, base.W);
+    r->in.two_r_over_dx = 2 * base.two_r_over_dx;
+    r->in.coarsen_levels = paper_small_R_levels + 1;
+  }
+  t.fine_float.in.F = t.paper_float.in.F;
+  t.fine_sink.in.F = t.paper_sink.in.F;
+  t.fine_float.tag = fmt::format("paper_float_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx);
+  t.fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx);
+  // The model band's upper edge at the same resolution: with the floating paper run (3.075, above
+  // the band's lower edge 0.85 x 2.854) it decides whether F_c at 2r/dx = 16 lies in the band, in
+  // one run where a bisection would take four (~4.7 h each; reference/README.md "The band at
+  // 2r/dx = 16").
+  const double Fm = model_Fc_small_R(base);
+  t.fine_band = make_run(t.fine_float.in, (1.0 + ctx.gate_threshold(model_band_gate)) * Fm,
+                         fmt::format("band_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx));
+  for (const StudyPoint& p : radius_study) {
+    Impact in = base;
+    in.R = p.R;
+    in.two_r_over_dx = p.two_r_over_dx;
+    in.coarsen_levels = p.coarsen_levels;
+    t.study.push_back(make_run(in, ctx.reference_value("paper_F_sink"), fmt::format("study_R{}_res{}", p.R, p.two_r_over_dx)));
+  }
+}
+
+// Regime tier: every bisection, side by side (run_concurrently), sharing the two solver processes;
+// each one's runs, and so its bracket, are the same as when run alone.
+// - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
+//   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
+//   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36; reference/README.md
+//   "Small R"). W = 0.36 starts from the full tier's pair, the other weights from regime_start.
+// - R = 0.2: F_c at W = 0.36 (the excess over the model against R) and W = 0.6 (the bath-size
+//   check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies 2.5x above the
+//   model (reference/README.md "Why the boundary lies above the model").
+// - F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond 3 r; 4,175
+//   particles, ~10 min a run): the test of the slamming explanation. The excess of F_c over the
+//   quasi-static model for the same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts
+//   at [1.1, 1.3] x the model (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect()
+//   moves an end that is on the wrong side): three pairs to 2%.
+// `beside`: runs that need no bisection's result (the 2r/dx = 16 band run). They run in the same
+// pool: a run of hours then holds one process while the bisections share the other, where run
+// before them it would leave the other idle.
+void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, Boundaries& out,
+                       const std::vector<ImpactRun*>& beside) {
+  const double theta = base.theta_deg * pi / 180.0;
+  std::vector<std::function<void()>> bisections;
+  for (ImpactRun* r : beside) bisections.push_back([&ctx, r] { run_all(ctx, {r}); });
+  out.at_R003.resize(std::size(regime_start));
+  for (std::size_t k = 0; k < out.at_R003.size(); ++k)
+    bisections.push_back([&, k] {
+      const RegimeStart& p = regime_start[k];
+      const Impact in = small_R_impact(base, p.W);
+      const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
+      std::pair<const ImpactRun*, const ImpactRun*> ends{};
+      if (p.W == t.small_float.in.W) ends = {&t.small_float, &t.small_sink};
+      out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
+    });
+  out.at_R02.resize(std::size(weights_R02));
+  for (std::size_t k = 0; k < out.at_R02.size(); ++k)
+    bisections.push_back([&, k] { bisect_with_bath_check(ctx, base, weights_R02[k], out, out.at_R02[k]); });
+  bisections.push_back([&] {
+    Impact in = base;
+    in.R = small_R_radius;
+    in.coarsen_levels = 3;
+    const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
+    out.small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
+  });
+  run_concurrently(bisections);
+}
+
+std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const Impact& base) const {
+  const Bisection *at_02 = nullptr, *at_003 = nullptr;
+  for (const Bisection& b : at_R02)
+    if (b.W == small_R_W) at_02 = &b;
+  for (const Bisection& b : at_R003)
+    if (b.W == small_R_W) at_003 = &b;
+  return {{at_02, base.R}, {&small_R, small_R_radius}, {at_003, paper_small_R}};
+}
+
+// The R = 0.03 pair at 2r/dx = 8 (full tier) and 16 (regime tier): pair_resolution.dat.
+void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs) {
+  Rows table;
+  for (const ImpactRun* r : runs) {
+    table.push_back({double(r->in.two_r_over_dx), r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
+                     depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps), r->wall_seconds,
+                     double(r->in.coarsen_levels)});
+    std::printf("  vella_impact: R = %g, F = %g, 2r/dx = %d: %s, deepest centre %.4f l_c, decided at t = %.4f (%ld steps, %.0f s)\n",
+                r->in.R, r->in.F, r->in.two_r_over_dx, r->outcome.c_str(), r->max_depth, r->t_decided, r->steps, r->wall_seconds);
+  }
+  write_table(ctx.data_dir() / "pair_resolution.dat",
+              {"two_r_over_dx", "F", "floats", "sinks", "max_depth", "depth_fraction", "t_decided", "particles", "steps",
+               "wall_s", "coarsen_levels"},
+              table, {scene_note(runs.front()->in) + "; 2r/dx = 16 graded one level more"});
+}
+
+// F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
+void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Rows rows;
+  for (const auto& [b, R] : bounds.excess_chain(base)) {
+    if (!b) continue;
+    const double Fm = critical_froude_fixed_angle(b->W, R, theta);
+    rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
+                    b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
+    std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
+  }
+  write_table(ctx.data_dir() / "small_R.dat",
+              {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
+              {fmt::format("W = {}, theta = {} deg, Re = {} at F = {}, 2r/dx = {}, bath {} x {} l_c; R = {} and {} on graded baths",
+                           small_R_W, base.theta_deg, base.Re, base.F_ref, base.two_r_over_dx, base.width, base.depth,
+                           small_R_radius, paper_small_R)});
+}
+
+// The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
+void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t) {
+  Rows rows;
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  std::vector<const ImpactRun*> points{&t.paper_sink};
+  for (const ImpactRun& r : t.study) points.push_back(&r);
+  for (const ImpactRun* r : points) {
+    rows.push_back({r->in.R, double(r->in.two_r_over_dx), 2.0 * r->in.R / r->in.two_r_over_dx, r->max_depth,
+                    sink_centre_depth(r->in), depth_fraction(*r), outcome_is(*r, "floats"), outcome_is(*r, "sinks"),
+                    double(r->particles), double(r->steps), r->wall_seconds, double(r->in.coarsen_levels)});
+    blocks.push_back(trajectory_block(*r));
+    names.push_back(fmt::format("R{}_res{}", r->in.R, r->in.two_r_over_dx));
+    std::printf("  vella_impact: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
+                r->in.W, r->in.F, r->in.R, r->in.two_r_over_dx, r->max_depth, depth_fraction(*r), r->outcome.c_str());
+  }
+  const std::string note = fmt::format("W = {}, F = {}, theta = {} deg, Re = {} at F = {}, bath {} x {} l_c, symmetry line",
+                                       base.W, t.paper_sink.in.F, base.theta_deg, base.Re, base.F_ref, base.width, base.depth);
+  write_table(ctx.data_dir() / "radius_study.dat",
+              {"R", "two_r_over_dx", "dx", "max_depth", "sink_centre_depth", "depth_fraction", "floats", "sinks", "particles",
+               "steps", "wall_s", "coarsen_levels"},
+              rows, {note});
+  write_blocks(ctx.data_dir() / "radius_trajectories.dat", trajectory_columns, blocks, {note}, names);
+}
+
+void print_boundaries(const Impact& base, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  for (const auto* set : {&bounds.at_R02, &bounds.at_R003})
+    for (const Bisection& b : *set) {
+      const double R = set == &bounds.at_R003 ? paper_small_R : base.R;
+      const double Fm = critical_froude_fixed_angle(b.W, R, theta);
+      std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
+                  "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
+                  b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
+                  0.5 * b.W * (b.hi * b.hi - Fm * Fm));
+    }
+  if (bounds.bath_base)
+    std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
+                base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width, 1.4 * base.depth,
+                bounds.enlarged.lo, bounds.enlarged.hi);
+}
+
+void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
+  const double theta = base.theta_deg * pi / 180.0;
+  ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx), outcome_is(t.fine_float, "floats"));
+  ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx), outcome_is(t.fine_sink, "sinks"));
+  gate_band_at_res16(ctx, base, t);
+  int decreasing_violations = 0;
+  for (std::size_t k = 0; k < bounds.at_R003.size(); ++k) {
+    const Bisection& b = bounds.at_R003[k];
+    ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", paper_small_R, b.W),
+             std::abs(b.Fc() / critical_froude_fixed_angle(b.W, paper_small_R, theta) - 1.0));
+    if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
+  }
+  ctx.gate("boundary_decreasing_in_W", decreasing_violations);
+  ctx.gate("bath_Fc_change_W0.6", bounds.bath_base ? std::abs(bounds.enlarged.Fc() / bounds.bath_base->Fc() - 1.0) : NAN);
+  const ImpactRun* fine = study_run(t, base, base.R, 16);
+  ctx.gate("sink_run_depth_resolution_R0.2", fine && fine->error.empty() && t.paper_sink.error.empty()
+                                                 ? std::abs(fine->max_depth / t.paper_sink.max_depth - 1.0)
+                                                 : NAN);
+  // Smaller R, same W, F and Re: less hydrodynamic resistance, so the body must get deeper.
+  int growth_violations = 0;
+  const ImpactRun* chain[] = {study_run(t, base, 0.2, 8), study_run(t, base, 0.1, 8), study_run(t, base, 0.05, 8)};
+  for (int k = 0; k < 3; ++k)
+    if (!chain[k] || !std::isfinite(depth_fraction(*chain[k])) ||
+        (k > 0 && !(depth_fraction(*chain[k]) > depth_fraction(*chain[k - 1]))))
+      ++growth_violations;
+  ctx.gate("sink_run_depth_grows_as_R_falls", growth_violations);
+  // The excess over the model must fall from R = 0.2 to 0.05 to 0.03 (count of violations; a
+  // missing bisection counts as one).
+  int excess_violations = 0;
+  double previous = NAN;
+  for (const auto& [b, R] : bounds.excess_chain(base)) {
+    const double e = b ? b->Fc() / critical_froude_fixed_angle(b->W, R, theta) - 1.0 : NAN;
+    if (!std::isfinite(e) || (std::isfinite(previous) && !(e < previous))) ++excess_violations;
+    previous = e;
+  }
+  ctx.gate("model_excess_falls_with_R", excess_violations);
+}
+
+}  // namespace fvpm::verify::vella
