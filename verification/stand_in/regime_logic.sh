@@ -6,7 +6,7 @@
 # twice; that every regime gate is reported; that --resume never reuses a stand-in run for the
 # solver's; that run-status sees every run and shows the brackets the case wrote; that make-report
 # makes the regime tier's pages; and that a tier seeded from an archive of its runs reports the
-# same gates.
+# same gates, and that run-archive keeps the furthest copy of an interrupted run.
 # The gate values are the stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
 set -u
@@ -120,6 +120,29 @@ gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
   perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); printf "%s %s\n", $_->{gate}, $_->{value} // "null" for @$j' < "$1"
 }
 check seeded_same_gates -- test "$(gate_values "$out/results.json")" = "$(gate_values "$tmp/seeded/results.json")"
+
+# run-archive with interrupted runs, on real checkpoints of a tiny drop (steps 2 and 4): it keeps an
+# interrupted run's checkpoint, never replaces an archived copy by a folder less far along, and
+# keeps only the summary and history of a finished run.
+fvpm=$(dirname "$verify")/fvpm
+for n in 3 5; do
+  "$fvpm" run "$src/verification/cases/laplace.toml" --set drop.L_over_dx=10 --set run.max_steps=$n --quiet \
+    --checkpoint-every 2 --out "$tmp/drop$n" > /dev/null 2>&1
+done
+ck=$tmp/ckdata/case/runs/r
+mkdir -p "$ck"
+printf 'a key\n' > "$ck/resume.key"
+cp "$tmp/drop5/checkpoint.bin" "$ck/"
+archived_step() { "$fvpm" checkpoint "$tmp/ckarch/case/runs/r/checkpoint.bin" | sed -n 's/.* step \([0-9]*\),.*/\1/p'; }
+bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
+check archive_interrupted -- test "$(archived_step)" = 4
+cp "$tmp/drop3/checkpoint.bin" "$ck/"
+bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
+check archive_keeps_further_along -- test "$(archived_step)" = 4
+echo 0 > "$ck/exit_status"
+cp "$tmp/drop5/summary.json" "$tmp/drop5/history.csv" "$ck/"
+bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
+check archive_finished -- test -f "$tmp/ckarch/case/runs/r/history.csv" -a ! -f "$tmp/ckarch/case/runs/r/checkpoint.bin"
 
 # A bisection whose runs fail (the W = 1 one here) costs that gate only: the tier still completes,
 # the gate fails with no value, the monotonicity gate counts the gap, the other brackets stand,
