@@ -204,16 +204,18 @@ fig = 'snapshots'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set multiplot layout 2,3 title "Snapshots at W = 0.36 (top: F = 2, floats; bottom: F = 10, sinks); red: free-surface particles\nthe run models x > 0 (symmetry line x = 0); x < 0 is its mirror image, open symbols" font ',11'
+  # Panels as large as the page allows; axis labels on the outer panels only.
+  set multiplot layout 2,3 margins 0.1,0.97,0.13,0.81 spacing 0.02,0.11 \
+      title "Snapshots at W = 0.36 (top: F = 2, floats; bottom: F = 10, sinks); red: free-surface particles\nthe run models x > 0 (symmetry line x = 0); x < 0 is its mirror image, open symbols" font ',11'
   set datafile separator ','
   set size ratio -1
   set xrange [-1.0:1.0]
   set yrange [0.6:2.8]
   unset key
-  set xtics 1
+  set xtics 0.5
   set ytics 0.5
-  set xlabel 'x / l_c [-]' offset 0,0.5
-  set ylabel 'y / l_c [-]' offset 1,0
+  set mxtics 5
+  set mytics 5
   ps_in = 0.25
   ps_fs = 0.35
   do for [run in margin_runs] {
@@ -222,6 +224,8 @@ do for [ext in FIG_FORMATS] {
     do for [k in "1 2 3"] {
       idx = (k eq "1" ? 1 : k eq "2" ? (n + 1) / 2 : n)
       f = data_dir.'/runs/'.run.'/'.word(list, idx)
+      if (k eq "1") { set ylabel 'y / l_c [-]' offset 1,0; set format y '%g' } else { unset ylabel; set format y '' }
+      if (run eq word(margin_runs, 2)) { set xlabel 'x / l_c [-]' offset 0,0.5; set format x '%g' } else { unset xlabel; set format x '' }
       set title sprintf('t = %.2f', snap_t(f)) font ',10'
       set object 1 circle at body_x(f), body_y(f) size body_r(f) fc rgb BODY_C fs solid 0.8 noborder front
       eval "plot ".snap_plot
