@@ -80,9 +80,10 @@ fig = 'trajectories'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
-  set multiplot layout 2,1 title "Cylinder centre after impact at W = 0.36: F = 2 (floats) and F = 10 (sinks)\n".params noenhanced
-  set lmargin 12
-  set xlabel 't (g/l_c)^{1/2} [-]'
+  # One time axis for both panels: labelled under the lower one only.
+  set multiplot layout 2,1 margins 0.12,0.97,0.14,0.86 spacing 0,0.05 \
+      title "Cylinder centre after impact at W = 0.36: F = 2 (floats) and F = 10 (sinks)\n".params noenhanced
+  set format x ''
   set ylabel 'depth / l_c [-]'
   set ytics 0.5
   set mytics 5
@@ -92,14 +93,17 @@ do for [ext in FIG_FORMATS] {
   plot dat('trajectories.dat') index 'slow_float_run' using 1:2 with lines lt 1 title 'F = 2', \
        dat('trajectories.dat') index 'fast_sink_run' using 1:2 with lines lt 2 title 'F = 10', \
        (sink_depth + 0.2) with lines ls GATE notitle
-  set ylabel 'downward velocity / (g l_c)^{1/2} [-]'
+  set ylabel 'velocity / (g l_c)^{1/2} [-]'
+  set xlabel 't (g/l_c)^{1/2} [-]'
+  set format x '%g'
   unset label 1
+  set label 2 'velocity: positive downward' at graph 0.98, graph 0.9 right font ',10' tc rgb '#555555'
   set ytics 2
   set mytics 2
   set autoscale y
-  set key top right
-  plot dat('trajectories.dat') index 'slow_float_run' using 1:3 with lines lt 1 title 'F = 2', \
-       dat('trajectories.dat') index 'fast_sink_run' using 1:3 with lines lt 2 title 'F = 10', \
+  unset key
+  plot dat('trajectories.dat') index 'slow_float_run' using 1:3 with lines lt 1 notitle, \
+       dat('trajectories.dat') index 'fast_sink_run' using 1:3 with lines lt 2 notitle, \
        0 with lines ls REF notitle
   unset multiplot
   load 'end_fig.gp'
