@@ -117,17 +117,17 @@ cfl_ldx = int(STATS_max)
 impact_note = ''
 if (n_scans > 2) {
   stats dat('cfl_scan.dat') index 2 using 1 nooutput
-  impact_note = STATS_records <= 2 ? '\n{/=11 (full tier: the impact at the default and 1.2 × default only)}' : ''
+  impact_note = STATS_records <= 2 ? "\n{/=11 (full tier: the impact at the default and 1.2 × default only)}" : ''
 }
 # the impact's stable probes with another outcome than the default's (none without the impact);
 # a macro, so defined before the loop (gnuplot expands macros of a block when it reads the block)
-OTHER_OUTCOME = n_scans > 2 ? "dat('cfl_scan.dat') index 2 using 2:($3 == 1 && $7 == 0 ? 2 : NaN) with points pt 6 ps 2.0 lw 3 lc rgb '#0072B2' title 'stable, other outcome (floats)'," : ""
+OTHER_OUTCOME = n_scans > 2 ? "dat('cfl_scan.dat') index 2 using 2:($3 == 1 && $7 == 0 ? 2 : NaN) with points pt 6 ps 2.0 lw 3 lc rgb '#0072B2' title 'stable, floats instead'," : ""
 fig = 'cfl'
 do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
   if (n_scans > 2) {
-    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 cylinder impact W = 0.36, F = 10 (4 × 2.5 l_c bath, 2r/Δx = 8, to the float/sink decision)}%s", cfl_default, cfl_ldx, impact_note) font ',13'
+    set title sprintf("Time-step limit (default CFL %.2g)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 drops (L/Δx = %d, to t^* = 2): free Oh = 0; on a wall θ_e = 80°, Oh = 0.05}\n{/=11 impact W = 0.36, F = 10 (bath 4 × 2.5 l_c, 2r/Δx = 8, run until decided)}%s", cfl_default, cfl_ldx, impact_note) font ',13'
     set ytics ('free drop' 0, 'drop on a wall' 1, 'cylinder impact' 2)
   } else {
     set title sprintf("Time-step limit (default CFL %.2g, L/Δx = %d, runs to t^* = 2)\n{/=11 stable: reached t_{end}; unstable: stopped by the instability check}\n{/=11 free drop: Oh = 0; drop on a wall: θ_e = 80°, Oh = 0.05}", cfl_default, cfl_ldx) font ',13'
@@ -136,19 +136,23 @@ do for [ext in FIG_FORMATS] {
   set xlabel 'CFL / default CFL [-]'
   set ylabel ''
   set xrange [0.8:2.7]
-  set yrange [-0.5:n_scans - 0.3]
+  # the key in a band of its own above the top scan (over the points it hid the impact's 1.2 x
+  # probe; below the axis it ran into the axis label)
+  set yrange [-0.5:n_scans + 0.2]
   unset mytics
-  # below the plot: inside, it hid the impact's 1.2 x probe
-  set key below center horizontal maxrows 2 font ',10' samplen 3 width 2
+  set key inside top center horizontal maxrows 1 font ',10' samplen 1 width 1 opaque box
+  # the two reference lines are named where they are drawn, so the key holds the outcomes only
+  set label 11 'default' at 1, graph 0 right offset -0.3,0.8 font ',10'
+  set label 12 sprintf('gate: %.1f ×', GATE_CFL) at GATE_CFL, graph 0 left offset 0.3,0.8 font ',10' tc rgb '#555555'
   set arrow 1 from 1, graph 0 to 1, graph 1 nohead ls REF
   set arrow 2 from GATE_CFL, graph 0 to GATE_CFL, graph 1 nohead ls GATE lw 2.5
   plot for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 1 && $7 != 0 ? k : NaN) with points pt 7 ps 1.8 lc rgb '#009E73' title (k == 0 ? 'stable' : ''), \
        @OTHER_OUTCOME \
-       for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : ''), \
-       1 / 0 with lines ls REF title 'default CFL', \
-       1 / 0 with lines ls GATE lw 2.5 title sprintf('gate: stable up to %.1f × default', GATE_CFL)
+       for [k = 0:n_scans - 1] dat('cfl_scan.dat') index k using 2:($3 == 0 ? k : NaN) with points pt 2 ps 2.2 lw 3 lc rgb '#D55E00' title (k == 0 ? 'unstable' : '')
   unset arrow 1
   unset arrow 2
+  unset label 11
+  unset label 12
   load 'end_fig.gp'
 }
 
