@@ -115,7 +115,8 @@ do for [ext in FIG_FORMATS] {
   set bmargin at screen 0.53
   set format x ''
   set ylabel 'D [-]'
-  set yrange [-0.17:0.26]
+  set yrange [-0.17:0.42]  # the key above the largest D (0.155): it hid the undamped curve's peaks
+  set ytics 0.1
   plot hist(tag_inv) using 1:2 with lines lt 1 lw 3 title 'D (period τ)', \
        hist(tag_inv) using 1:3 with lines ls REF lw 1.5 title fit_info(tag_inv), \
        D0 * cos(2 * pi * x) with lines lt 8 lw 1 title 'Rayleigh: D(0) cos(2π t^*), undamped'
@@ -126,6 +127,7 @@ do for [ext in FIG_FORMATS] {
   set xlabel 't^* = t / τ [-]' offset 0, 0.3
   set ylabel 'K^* [-]'
   set autoscale y
+  set ytics autofreq
   plot hist(tag_inv) using 1:4 with lines lt 2 lw 3 title 'K^* (period τ/2)', \
        hist(tag_inv) using 1:5 with lines ls REF lw 1.5 title fitK_info(tag_inv)
   unset multiplot
