@@ -35,6 +35,12 @@ if (has_rows(f_ph)) {
   groups = system("awk '!/^#/ && NF { if ($1 != c) { if (c != \"\") print c, a, n - 1; c = $1; a = n + 0 } n++ } ".\
                   "END { if (c != \"\") print c, a, n - 1 }' '".f_ph."'")
   n_groups = words(groups) / 3
+  # The run labels stand rotated under the lower panel: its bottom margin follows the longest
+  # (0.0115 of the page per character at font 7), and the two panels share what is left, 2 : 3.
+  label_max = system("awk '!/^#/ && NF { if (length($2) > m) m = length($2) } END { print m + 0 }' '".f_ph."'") + 0
+  ph_bottom = 0.03 + 0.0115 * label_max
+  ph_bottom = ph_bottom < 0.12 ? 0.12 : ph_bottom > 0.45 ? 0.45 : ph_bottom
+  ph_split = 0.83 - 0.4 * (0.81 - ph_bottom)  # bottom of the share panel
   fig = 'phases'
   do for [ext in FIG_FORMATS] {
     reset
@@ -50,9 +56,9 @@ if (has_rows(f_ph)) {
     unset mxtics
     # top: share of each phase
     set tmargin at screen 0.83
-    set bmargin at screen 0.66
+    set bmargin at screen ph_split
     # y labels as screen labels: the automatic ylabel position differs between the pdf and png fonts
-    set label 97 'share [-]' at screen 0.035, screen 0.745 center rotate by 90 font ',10'
+    set label 97 'share [-]' at screen 0.035, screen 0.5 * (0.83 + ph_split) center rotate by 90 font ',10'
     set yrange [0:1]
     set ytics 0, 0.5, 1
     set mytics 5
@@ -72,12 +78,12 @@ if (has_rows(f_ph)) {
          '' using ($12/$6) title 'output' lt 6, \
          '' using ($13/$6) title 'other' lt 8
     # bottom: cost per particle and step
-    set tmargin at screen 0.64
-    set bmargin at screen 0.37
+    set tmargin at screen ph_split - 0.02
+    set bmargin at screen ph_bottom
     unset key
     set style histogram clustered gap 1
     unset label 97
-    set label 98 'wall/(N steps) [µs]' at screen 0.035, screen 0.505 center rotate by 90 font ',10'
+    set label 98 'wall/(N steps) [µs]' at screen 0.035, screen 0.5 * (ph_split - 0.02 + ph_bottom) center rotate by 90 font ',10'
     set ytics 0, us_step, us_max
     set mytics 2
     set yrange [0:1.25 * us_max]  # room for the case names above the bars
