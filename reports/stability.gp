@@ -42,7 +42,7 @@ do for [ext in FIG_FORMATS] {
   set key below maxrows 3 font ',10' samplen 2
   set arrow 1 from T_FLOOR, graph 0 to T_FLOOR, graph 1 nohead ls GATE
   plot dat('energy_ke.dat') using 1:2 with lines lt 1 title 'KE^*', \
-       (x >= T_FLOOR ? GATE_KE : NaN) with lines ls GATE lw 2.5 title 'gate: KE^* ≤ 10^{-10} for t^* ≥ 10'
+       (x >= T_FLOOR ? GATE_KE : NaN) with lines ls GATE lw 2.5 title 'gate: ≤ 10^{-10}, t^* ≥ 10'
   unset arrow 1
   unset multiplot
   load 'end_fig.gp'
