@@ -102,20 +102,18 @@ for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size
 done
 
 # The archive that carries the tier between machines (verification/run-archive, fvpm_verify --seed):
-# archived, then run again into an empty folder from the archive, the tier starts only the runs
-# the archive leaves out (those that write snapshots) and reports the same gate values.
+# archived, then run again into an empty folder from the archive, the tier starts no run, has the
+# snapshots the report's pages read, and reports the same gate values.
 bash "$src/verification/run-archive" "$out" "$tmp/archive" "$stand_in" > "$tmp/archive.log" 2>&1
 check archive_ok -- test $? -eq 0
-snap_runs=$(cd "$d/runs" && for r in */; do compgen -G "$r/snap_*" > /dev/null && echo "${r%/}"; done | sort)
-check archive_runs -- test "$(ls "$tmp/archive/vella_impact/runs" | wc -l)" -eq \
-  "$(( $(ls -d "$d"/runs/*/ | wc -l) - $(wc -w <<< "$snap_runs") ))"
+check archive_runs -- test "$(ls "$tmp/archive/vella_impact/runs" | wc -l)" -eq "$(ls -d "$d"/runs/*/ | wc -l)"
 check archive_no_checkpoint_of_finished -- test -z "$(find "$tmp/archive" -name checkpoint.bin)"
 FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$tmp/events_seeded "$verify" --tier regime --case vella_impact \
   --resume --seed "$tmp/archive" --out "$tmp/seeded" > "$tmp/log_seeded" 2>&1
 check seeded_tier_completes -- test $? -le 1
-check seeded_runs_only_unarchived -- test "$(awk '$2 == "start" { n = split($3, p, "/"); print p[n] }' \
-  "$tmp/events_seeded" | sort)" = "$snap_runs"
+check seeded_runs_none -- test ! -s "$tmp/events_seeded"
 check seeded_says_archive -- grep -q "reused from the archive" "$tmp/log_seeded"
+check seeded_snapshots -- diff -rq "$d/runs/margin_F2" "$tmp/seeded/vella_impact/runs/margin_F2" --exclude=log.txt
 gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
   perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); printf "%s %s\n", $_->{gate}, $_->{value} // "null" for @$j' < "$1"
 }
