@@ -13,10 +13,9 @@
 #include <random>
 #include <vector>
 
-#include <omp.h>
-
 #include "fvpm/geometry.hpp"
 #include "fvpm/neighbours.hpp"
+#include "thread_count.hpp"
 
 namespace {
 
@@ -68,8 +67,7 @@ void counters(benchmark::State& st, const Cloud& c, const fvpm::NeighbourList& n
 
 void BM_GeometryWithNeighbours(benchmark::State& st) {
   const Cloud& c = lattice(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(static_cast<int>(st.range(2)));
+  const fvpm::bench::ThreadCount threads(static_cast<int>(st.range(2)));
   fvpm::NeighbourList nb;
   fvpm::Geometry g;
   const fvpm::Solids none;
@@ -79,14 +77,12 @@ void BM_GeometryWithNeighbours(benchmark::State& st) {
     benchmark::DoNotOptimize(g.V.data());
     benchmark::ClobberMemory();
   }
-  omp_set_num_threads(saved);
   counters(st, c, nb, g);
 }
 
 void BM_GeometryOnly(benchmark::State& st) {
   const Cloud& c = lattice(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(static_cast<int>(st.range(2)));
+  const fvpm::bench::ThreadCount threads(static_cast<int>(st.range(2)));
   fvpm::NeighbourList nb;
   fvpm::Geometry g;
   const fvpm::Solids none;
@@ -96,7 +92,6 @@ void BM_GeometryOnly(benchmark::State& st) {
     benchmark::DoNotOptimize(g.V.data());
     benchmark::ClobberMemory();
   }
-  omp_set_num_threads(saved);
   counters(st, c, nb, g);
 }
 

@@ -5,12 +5,12 @@
 // Counters: particle-steps per second and the particle count. Error counters come from the
 // verification runs (speed-vs-error figures of the reports).
 #include <benchmark/benchmark.h>
-#include <omp.h>
 
 #include <cmath>
 
 #include "fvpm/integrator.hpp"
 #include "fvpm/setup.hpp"
+#include "thread_count.hpp"
 
 using namespace fvpm;
 
@@ -53,18 +53,16 @@ void time_steps(benchmark::State& state, int n_side, double R_over_dx, const Phy
 
 // Args: L/dx (N = (L/dx)^2), threads, viscous (0/1), 10 R/dx.
 void BM_Step(benchmark::State& state) {
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const fvpm::bench::ThreadCount threads(static_cast<int>(state.range(1)));
   PhysicsConfig cfg = config_with(state.range(2) ? viscous : bare);
   cfg.sigma = 1.0;
   time_steps(state, static_cast<int>(state.range(0)), 0.1 * static_cast<double>(state.range(3)), cfg);
-  omp_set_num_threads(2);
 }
 
 // Args: term (Term), at L/dx = 100, R/dx = 1, 1 thread.
 void BM_StepTerms(benchmark::State& state) {
-  omp_set_num_threads(1);
+  const fvpm::bench::ThreadCount one_thread(1);
   time_steps(state, 100, 1.0, config_with(static_cast<Term>(state.range(0))));
-  omp_set_num_threads(2);
 }
 
 }  // namespace

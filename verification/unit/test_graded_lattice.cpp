@@ -9,15 +9,18 @@
 #include "fvpm/scene.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
+#include "test_runs.hpp"
 
 using namespace fvpm;
+using fvpm::test::impact_case_scene;
+using fvpm::test::quiet_in_memory;
 
 namespace {
 
 // The vella_impact bath, 3 x 1 l_c at dx = 0.05 (60 x 20 cells), the body held above its surface
 // at x = axis; graded by `levels` beyond `beyond` from the axis.
 Scene graded_bath(int levels, double beyond, double axis) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  Scene s = impact_case_scene();
   s.drop.L = 3.0;
   s.drop.height = 1.0;
   s.drop.L_over_dx = 60;
@@ -30,7 +33,6 @@ Scene graded_bath(int levels, double beyond, double axis) {
   s.body.velocity_y = 0.0;
   s.drop.coarsen_levels = levels;
   s.drop.coarsen_beyond = beyond;
-  s.output.progress = false;
   validate_scene(s);
   return s;
 }
@@ -68,9 +70,7 @@ TEST_CASE("graded lattice: the supports cover the bath (free surface only on top
   Scene s = graded_bath(2, 0.3, 0.1);
   s.run.max_steps = 1;
   s.run.t_end = 100.0;
-  RunOptions quiet;
-  quiet.quiet = true;
-  const RunResult r = run_simulation(s, quiet);
+  const RunResult r = run_simulation(s, quiet_in_memory());
   int exposed = 0;
   for (int i = 0; i < r.state.size(); ++i)
     if (r.geometry.free_surface[i]) {

@@ -10,21 +10,18 @@
 #include "fvpm/physics.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
+#include "test_runs.hpp"
 
 using namespace fvpm;
+using fvpm::test::impact_case_scene;
+using fvpm::test::quiet_in_memory;
 
 namespace {
-
-RunOptions quiet_in_memory() {  // no output folder, no progress line
-  RunOptions o;
-  o.quiet = true;
-  return o;
-}
 
 constexpr double pi = std::numbers::pi;
 
 Scene bath_scene(double width, double height, int n_across) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  Scene s = impact_case_scene();
   s.drop.L = width;
   s.drop.height = height;
   s.drop.L_over_dx = n_across;
@@ -32,7 +29,6 @@ Scene bath_scene(double width, double height, int n_across) {
   s.walls.at(2).point_x = 0.5 * width;
   s.body = Scene::Body{};
   s.fluid.c0 = 20.0;
-  s.output.progress = false;
   validate_scene(s);
   return s;
 }

@@ -8,23 +8,20 @@
 #include "fvpm/integrator.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
+#include "test_runs.hpp"
 
 using namespace fvpm;
+using fvpm::test::impact_case_scene;
+using fvpm::test::quiet_in_memory;
 
 namespace {
-
-RunOptions quiet_in_memory() {  // no output folder, no progress line
-  RunOptions o;
-  o.quiet = true;
-  return o;
-}
 
 // A cylinder impact in a 2.5 x 1.25 bath (the vella_impact set-up, coarse): whole, or the half
 // x > 0. dx = 1/8 and every lattice coordinate are exact binary fractions, so the two lattices are
 // bit-identical mirror images (a last-bit difference would be amplified through the lattice's
 // tangent circle pairs, whose lens area grows as the square root of the overlap).
 Scene impact(bool half) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  Scene s = impact_case_scene();
   s.drop.L = half ? 1.25 : 2.5;
   s.drop.centre_x = half ? 0.625 : 0.0;
   s.drop.height = 1.25;
@@ -41,7 +38,6 @@ Scene impact(bool half) {
   s.body.velocity_y = -3.0;
   s.fluid.c0 = 36.0;
   s.run.max_steps = 300;
-  s.output.progress = false;
   validate_scene(s);
   return s;
 }
