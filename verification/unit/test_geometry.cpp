@@ -302,7 +302,7 @@ TEST_CASE("coincident centres", "[geometry]") {
     REQUIRE(s.g.free_surface[1] == 0);
     REQUIRE(s.closure() <= 1e-14);
   }
-  SECTION("a third particle overlapping the coincident pair (FAILS: closure 0.52 R)") {
+  SECTION("a third particle overlapping the coincident pair (regression: closure was 0.52 R)") {
     Setup s;
     s.add(0.0, 0.0, 1.0);
     s.add(0.0, 0.0, 1.0);
