@@ -187,86 +187,96 @@ int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& 
   return exit_ok;
 }
 
-}  // namespace
+// A repeatable option taking one value per flag, so a positional after it stays positional.
+void add_repeatable(CLI::App* cmd, const char* name, std::vector<std::string>& values, const char* help) {
+  cmd->add_option(name, values, help)
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
 
-int main(int argc, char** argv) {
-  CLI::App app{"fvpm: 2D finite volume particle method with surface tension"};
-  app.require_subcommand(1);
-
-  auto* info = app.add_subcommand("info", "build and run information");
-
+// The subcommands and the values their options fill.
+struct Commands {
+  CLI::App *info, *check, *keys, *checkpoint, *geometry, *run;
   std::string scene_path;
   std::vector<std::string> sets;
-  auto* check = app.add_subcommand("check", "validate a scene and print it resolved (TOML)");
-  check->add_option("scene", scene_path, "scene file (TOML)")->required();
-  check->add_option("--set", sets, "override a key, e.g. --set fluid.mu=0.01 (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)  // one value per flag, so a positional after it stays positional
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-
-  auto* keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
-
   std::string checkpoint_path;
-  auto* checkpoint = app.add_subcommand("checkpoint", "validate a checkpoint file and print what it holds");
-  checkpoint->add_option("file", checkpoint_path, "checkpoint file (fvpm run --checkpoint-every, --walltime)")
-      ->required();
-
   std::string cloud_path, out_path;
   std::vector<std::string> walls, discs;
-  auto* geometry = app.add_subcommand("geometry", "exact FVPM geometry of a particle cloud (CSV x,y,R)");
-  geometry->add_option("cloud", cloud_path, "CSV with header; columns x, y, R in any order")->required();
-  geometry->add_option("--wall", walls, "half-plane wall px,py,nx,ny (normal into the fluid; repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  geometry->add_option("--disc", discs, "rigid disc cx,cy,r (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  geometry->add_option("--out", out_path, "output CSV")->required();
-
   RunArgs run_args;
-  auto* run = app.add_subcommand("run", "run a scene; outputs go to --out");
-  run->add_option("scene", run_args.scene, "scene file (TOML)")->required();
-  run->add_option("--set", run_args.sets, "override a key, e.g. --set drop.L_over_dx=50 (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run->add_option("--out", run_args.out, "output folder")->required();
-  run->add_flag("--quiet", run_args.quiet, "no progress line or timer table");
-  run->add_option("--checkpoint-every", run_args.checkpoint_every, "write OUT/checkpoint.bin every N steps")
+};
+
+void add_geometry(CLI::App& app, Commands& c) {
+  c.geometry = app.add_subcommand("geometry", "exact FVPM geometry of a particle cloud (CSV x,y,R)");
+  c.geometry->add_option("cloud", c.cloud_path, "CSV with header; columns x, y, R in any order")->required();
+  add_repeatable(c.geometry, "--wall", c.walls, "half-plane wall px,py,nx,ny (normal into the fluid; repeatable)");
+  add_repeatable(c.geometry, "--disc", c.discs, "rigid disc cx,cy,r (repeatable)");
+  c.geometry->add_option("--out", c.out_path, "output CSV")->required();
+}
+
+void add_run(CLI::App& app, Commands& c) {
+  RunArgs& r = c.run_args;
+  c.run = app.add_subcommand("run", "run a scene; outputs go to --out");
+  c.run->add_option("scene", r.scene, "scene file (TOML)")->required();
+  add_repeatable(c.run, "--set", r.sets, "override a key, e.g. --set drop.L_over_dx=50 (repeatable)");
+  c.run->add_option("--out", r.out, "output folder")->required();
+  c.run->add_flag("--quiet", r.quiet, "no progress line or timer table");
+  c.run->add_option("--checkpoint-every", r.checkpoint_every, "write OUT/checkpoint.bin every N steps")
       ->check(CLI::PositiveNumber);
-  run->add_option("--restart", run_args.restart, "continue from this checkpoint (of the same resolved scene)");
-  run->add_option("--walltime", run_args.walltime,
-                  "stop with a checkpoint before this many wall-clock seconds (exit 5)")
+  c.run->add_option("--restart", r.restart, "continue from this checkpoint (of the same resolved scene)");
+  c.run->add_option("--walltime", r.walltime, "stop with a checkpoint before this many wall-clock seconds (exit 5)")
       ->check(CLI::PositiveNumber);
-  run->footer(
+  c.run->footer(
       "Exit codes: 0 done; 2 bad input (scene, particles inside a solid, refused checkpoint); 3 output not\n"
       "writable; 4 unstable; 5 stopped before --walltime; 130 SIGINT, 143 SIGTERM (128 + signal). On 5 and on\n"
       "a signal the step in progress is finished, OUT/checkpoint.bin and the outputs so far are written;\n"
       "continue with --restart OUT/checkpoint.bin.");
+}
 
+void add_commands(CLI::App& app, Commands& c) {
+  app.require_subcommand(1);
+  c.info = app.add_subcommand("info", "build and run information");
+  c.check = app.add_subcommand("check", "validate a scene and print it resolved (TOML)");
+  c.check->add_option("scene", c.scene_path, "scene file (TOML)")->required();
+  add_repeatable(c.check, "--set", c.sets, "override a key, e.g. --set fluid.mu=0.01 (repeatable)");
+  c.keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
+  c.checkpoint = app.add_subcommand("checkpoint", "validate a checkpoint file and print what it holds");
+  c.checkpoint->add_option("file", c.checkpoint_path, "checkpoint file (fvpm run --checkpoint-every, --walltime)")
+      ->required();
+  add_geometry(app, c);
+  add_run(app, c);
+}
+
+int dispatch(const Commands& c, int argc, char** argv) {
+  if (*c.info) return cmd_info();
+  if (*c.check) return cmd_check(c.scene_path, c.sets);
+  if (*c.keys) return cmd_keys();
+  if (*c.checkpoint) return cmd_checkpoint(c.checkpoint_path);
+  if (*c.geometry) {
+    std::string argv_text;
+    for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);
+    return cmd_geometry(c.cloud_path, c.walls, c.discs, c.out_path, argv_text);
+  }
+  if (*c.run) return cmd_run(c.run_args);
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fvpm: 2D finite volume particle method with surface tension"};
+  Commands commands;
+  add_commands(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? exit_ok : exit_bad_input;
   }
-
   try {
-    if (*info) return cmd_info();
-    if (*check) return cmd_check(scene_path, sets);
-    if (*keys) return cmd_keys();
-    if (*checkpoint) return cmd_checkpoint(checkpoint_path);
-    if (*geometry) {
-      std::string argv_text;
-      for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);
-      return cmd_geometry(cloud_path, walls, discs, out_path, argv_text);
-    }
-    if (*run) return cmd_run(run_args);
+    return dispatch(commands, argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "fvpm: internal error: " << e.what() << "\n";
     return 1;
   }
-  return 1;
 }

@@ -33,15 +33,7 @@ void copy_state(ParticleState& out, const ParticleState& y) {
   const int n = y.size();
   out.resize(n);
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    out.x[i] = y.x[i];
-    out.y[i] = y.y[i];
-    out.m[i] = y.m[i];
-    out.px[i] = y.px[i];
-    out.py[i] = y.py[i];
-    out.R[i] = y.R[i];
-    out.V_evolved[i] = y.V_evolved[i];
-  }
+  for (int i = 0; i < n; ++i) out.copy_particle(i, y, i);
   out.body = y.body;
 }
 

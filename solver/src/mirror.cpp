@@ -18,24 +18,12 @@ void select_ghost_sources(const ParticleState& s, double x0, double band, std::v
 void extend_with_ghosts(const ParticleState& s, double x0, const std::vector<int>& src, ParticleState& ext) {
   const int n = s.size(), g = static_cast<int>(src.size());
   ext.resize(n + g);
-  for (int i = 0; i < n; ++i) {
-    ext.x[i] = s.x[i];
-    ext.y[i] = s.y[i];
-    ext.m[i] = s.m[i];
-    ext.px[i] = s.px[i];
-    ext.py[i] = s.py[i];
-    ext.R[i] = s.R[i];
-    ext.V_evolved[i] = s.V_evolved[i];
-  }
+  for (int i = 0; i < n; ++i) ext.copy_particle(i, s, i);
   for (int k = 0; k < g; ++k) {
     const int i = src[k], e = n + k;
+    ext.copy_particle(e, s, i);  // then mirrored: x about x0, and the x momentum
     ext.x[e] = 2.0 * x0 - s.x[i];
-    ext.y[e] = s.y[i];
-    ext.m[e] = s.m[i];
     ext.px[e] = -s.px[i];
-    ext.py[e] = s.py[i];
-    ext.R[e] = s.R[i];
-    ext.V_evolved[e] = s.V_evolved[i];
   }
   ext.body = s.body;
 }

@@ -1,3 +1,5 @@
+// Physics: one stage's neighbours, geometry and primitives, and the assembly of its rates. The
+// transport velocity and the viscous term live in transport_velocity.cpp and viscous_term.cpp.
 #include "fvpm/physics.hpp"
 #include "fvpm/parallel.hpp"
 
@@ -7,7 +9,6 @@
 #include <limits>
 
 #include "fvpm/mirror.hpp"
-#include "fvpm/shifting.hpp"
 #include "fvpm/surface_tension.hpp"
 #include "fvpm/timestep.hpp"
 #include "fvpm/viscous.hpp"
@@ -224,38 +225,6 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
   t.surface_tension += t2 - t1;
 }
 
-// Transport velocity: u, plus the shifting velocity (shifting.hpp) if the scene enabled it, then
-// the wall-approach correction (walls.hpp) of that velocity summed over the faces of i, so that
-// shifting can never carry a centre into a solid faster than the fluid could.
-void Physics::transport_velocity(const ParticleState& s, StageWork& w) const {
-  const auto& P = w.prim;
-  const auto& G = w.geo;
-  const int n = s.size();
-  w.xdot = P.u;
-  w.ydot = P.v;
-  if (cfg_.shifting()) add_shifting_velocity({s.x, s.y, s.R, w.nbr, G, w.solids}, cfg_.shift_speed, w.xdot, w.ydot);
-  if (!w.solids.empty()) {
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i) {
-      const Vec2 ui(w.xdot[i], w.ydot[i]);
-      Vec2 x_dot = ui;
-      const double layer = cfg_.wall_layer > 0 ? cfg_.wall_layer : 0.5 * s.R[i];
-      for (int q = G.solid_face_offset[i]; q < G.solid_face_offset[i + 1]; ++q) {
-        const SolidFace& face = G.solid_faces[q];
-        x_dot += wall_approach_correction(ui, solid_velocity(w.solids, face.solid),
-                                          solid_normal_at(w.solids, face.solid, face.foot), face.distance, layer,
-                                          cfg_.wall_floor);
-      }
-      w.xdot[i] = x_dot.x();
-      w.ydot[i] = x_dot.y();
-    }
-  }
-  if (cfg_.mirror.enabled) {
-    copy_to_ghosts(w.xdot, w.n_real, w.ghost_src, -1.0);
-    copy_to_ghosts(w.ydot, w.n_real, w.ghost_src);
-  }
-}
-
 // AUSM+-up flux of every pair once (the slot of i for j > i), in the frame of the mean transport
 // velocity of the pair. Computing it from both sides would give exact negatives (flux.hpp), so
 // the result is bit-identical to the two-sided loop at half the flux evaluations.
@@ -325,62 +294,6 @@ void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vect
     r.px[i] += dpx;
     r.py[i] += dpy;
     r.V[i] = dV;
-  }
-}
-
-// Viscous stress at interparticle faces (method.md 6): least-squares gradients, then the
-// compact face gradient; tau_ij . beta_ij is antisymmetric, so momentum is conserved.
-void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const {
-  const auto& P = w.prim;
-  const int n = s.size();
-  w.grad.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    GradientLSQ lsq;
-    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
-      const int j = w.nbr.index[q];
-      if (!supports_overlap(s.x[j] - s.x[i], s.y[j] - s.y[i], s.R[i], s.R[j])) continue;  // skin pair
-      lsq.add(Vec2(s.x[j] - s.x[i], s.y[j] - s.y[i]), Vec2(P.u[j] - P.u[i], P.v[j] - P.v[i]));
-    }
-    // No-slip ghost point (method.md 6): the wall foot point with the wall velocity, placed no
-    // closer than the wall-distance floor of the shear stress (method.md 4.1), so a centre that
-    // comes very near a wall cannot make the gradient (and the explicit viscous step) blow up.
-    // A free-slip wall's ghost is the particle's mirror image (velocity reflected): zero normal
-    // derivative of the tangential velocity.
-    if (!w.solids.empty())
-      for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f) {
-        const SolidFace& face = w.geo.solid_faces[f];
-        const Vec2 ub = solid_velocity(w.solids, face.solid);
-        const Vec2 xi(s.x[i], s.y[i]), ui(P.u[i], P.v[i]);
-        if (solid_slips(w.solids, face.solid)) {
-          const Vec2 N = solid_normal_at(w.solids, face.solid, face.foot);
-          lsq.add(2.0 * (face.foot - xi), -2.0 * (ui - ub).dot(N) * N);
-          continue;
-        }
-        const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
-        const Vec2 r = face.distance >= floor ? Vec2(face.foot - xi) : Vec2((face.foot - xi) * (floor / face.distance));
-        lsq.add(r, ub - ui);
-      }
-    w.grad[i] = lsq.solve();
-  }
-  // A ghost's gradient is its source's, mirrored: x -> -x and u -> -u flip du/dy and dv/dx.
-  for (std::size_t k = 0; cfg_.mirror.enabled && k < w.ghost_src.size(); ++k) {
-    Mat2 G = w.grad[w.ghost_src[k]];
-    G(0, 1) = -G(0, 1);
-    G(1, 0) = -G(1, 0);
-    w.grad[w.n_real + k] = G;
-  }
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 xi(s.x[i], s.y[i]), ui(P.u[i], P.v[i]);
-    Vec2 f(0, 0);
-    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
-      const int j = w.nbr.index[q];
-      f += viscous_face_traction(w.grad[i], w.grad[j], xi, Vec2(s.x[j], s.y[j]), ui, Vec2(P.u[j], P.v[j]),
-                                 w.geo.beta[q], cfg_.mu);
-    }
-    r.px[i] += f.x();
-    r.py[i] += f.y();
   }
 }
 

@@ -46,70 +46,89 @@ int coarsen_level(const Scene::Drop& d, int a, int b, int n, int n_up, double dx
   return 0;
 }
 
+// What both lattices need: the spacing, the body to leave out and the jitter's random numbers.
+struct LatticeContext {
+  const Scene& scene;
+  double dx, L;
+  int n, n_up;
+  bool circle;
+  Vec2 body_c;
+  double body_r;  // lattice points closer than this to the body centre are left out; -1 = no body
+  std::mt19937_64 rng;
+
+  explicit LatticeContext(const Scene& sc)
+      : scene(sc), dx(lattice_spacing(sc)), L(sc.drop.L), n(sc.drop.L_over_dx),
+        n_up(sc.drop.shape == "rectangle" ? lattice_rows(sc) : n), circle(sc.drop.shape == "circle"),
+        body_c(sc.body.centre_x, sc.body.centre_y),
+        // Lattice points within dx/2 of the body are left out, as next to a wall.
+        body_r(sc.body.radius > 0 ? sc.body.radius + 0.5 * dx : -1.0), rng(sc.drop.seed) {}
+  bool in_body(const Vec2& p) const { return (p - body_c).norm() < body_r; }
+  // Explicit uniform in [-1, 1): std distributions are implementation-defined.
+  double uniform() { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; }
+};
+
+// Drop resting on a wall, laid in the wall frame: normal N into the fluid, tangent T = (N_y, -N_x)
+// (T = +x for a floor). Offsets from the base centre are (a + 1/2 - n/2) dx along T, exact
+// mirror images of each other, and (b + 1/2) dx along N, so a lattice centred at x = 0 on a
+// floor is bit-for-bit symmetric about x = 0.
+void lay_on_wall(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
+  const Scene& scene = c.scene;
+  if (scene.drop.on_wall >= static_cast<int>(scene.walls.size()))
+    throw std::invalid_argument("drop.on_wall = " + std::to_string(scene.drop.on_wall) + " names no [[wall]]");
+  const auto& w = scene.walls[scene.drop.on_wall];
+  const Vec2 N = Vec2(w.normal_x, w.normal_y).normalized(), T(N.y(), -N.x()), P0(w.point_x, w.point_y);
+  const Vec2 centre(scene.drop.centre_x, scene.drop.centre_y);
+  const Vec2 base = centre - (centre - P0).dot(N) * N;  // foot of the centre on the wall
+  const double dx = c.dx, L = c.L, t_axis = (c.body_c - base).dot(T), rho = scene.kernel.R_over_dx;
+  for (int a = 0; a < c.n; ++a)
+    for (int b = 0; b < c.n_up; ++b) {
+      const int B = 1 << coarsen_level(scene.drop, a, b, c.n, c.n_up, dx, t_axis);
+      if (a % B != 0 || b % B != 0) continue;  // one particle per block, laid at its first cell
+      // A block's particle sits mid-block along the wall, and so high that its support tops out
+      // where the finest particles' do: a flat free surface across the levels.
+      double t = (a + 0.5 * B - 0.5 * c.n) * dx, h = (b + 0.5 + (B - 1) * (1.0 - rho)) * dx;
+      if (c.circle && t * t + (h - 0.5 * L) * (h - 0.5 * L) > 0.25 * L * L) continue;
+      if (scene.drop.jitter > 0) {  // jitter <= 0.45 dx keeps every centre above the wall
+        t += scene.drop.jitter * dx * c.uniform();
+        h += scene.drop.jitter * dx * c.uniform();
+      }
+      const Vec2 p = base + t * T + h * N;
+      if (B == 1 ? c.in_body(p) : (p - c.body_c).norm() < scene.body.radius + 0.5 * B * dx) continue;
+      s.x.push_back(p.x());
+      s.y.push_back(p.y());
+      R.push_back(rho * B * dx);
+    }
+}
+
+// A free drop (or bath) centred on drop.centre.
+void lay_free(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
+  const Scene& scene = c.scene;
+  const double dx = c.dx, L = c.L;
+  for (int a = 0; a < c.n; ++a)
+    for (int b = 0; b < c.n_up; ++b) {
+      double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * c.n_up * dx;
+      if (c.circle && px * px + py * py > 0.25 * L * L) continue;
+      if (scene.drop.jitter > 0) {
+        px += scene.drop.jitter * dx * c.uniform();
+        py += scene.drop.jitter * dx * c.uniform();
+      }
+      if (c.in_body(Vec2(px + scene.drop.centre_x, py + scene.drop.centre_y))) continue;
+      s.x.push_back(px + scene.drop.centre_x);
+      s.y.push_back(py + scene.drop.centre_y);
+      R.push_back(scene.kernel.R_over_dx * dx);
+    }
+}
+
 }  // namespace
 
 ParticleState make_drop_lattice(const Scene& scene) {
-  const double dx = lattice_spacing(scene), L = scene.drop.L;
-  const int n = scene.drop.L_over_dx;
-  const bool circle = scene.drop.shape == "circle";
-  const bool rectangle = scene.drop.shape == "rectangle";
-  if (!circle && !rectangle && scene.drop.shape != "square")
+  if (scene.drop.shape != "circle" && scene.drop.shape != "rectangle" && scene.drop.shape != "square")
     throw std::invalid_argument("drop.shape '" + scene.drop.shape + "' is not square, circle or rectangle");
-  const int n_up = rectangle ? lattice_rows(scene) : n;
-  // Lattice points within dx/2 of the body are left out, as next to a wall.
-  const Vec2 body_c(scene.body.centre_x, scene.body.centre_y);
-  const double body_r = scene.body.radius > 0 ? scene.body.radius + 0.5 * dx : -1.0;
-  auto in_body = [&](const Vec2& p) { return (p - body_c).norm() < body_r; };
-  std::mt19937_64 rng(scene.drop.seed);
-  // Explicit uniform in [-1, 1): std distributions are implementation-defined.
-  auto uniform = [&] { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; };
+  LatticeContext c(scene);
   ParticleState s;
   std::vector<double> R;  // support radii: uniform, or by level on a graded lattice
-  if (scene.drop.on_wall >= 0) {
-    // Drop resting on a wall, laid in the wall frame: normal N into the fluid, tangent T = (N_y, -N_x)
-    // (T = +x for a floor). Offsets from the base centre are (a + 1/2 - n/2) dx along T, exact
-    // mirror images of each other, and (b + 1/2) dx along N, so a lattice centred at x = 0 on a
-    // floor is bit-for-bit symmetric about x = 0.
-    if (scene.drop.on_wall >= static_cast<int>(scene.walls.size()))
-      throw std::invalid_argument("drop.on_wall = " + std::to_string(scene.drop.on_wall) + " names no [[wall]]");
-    const auto& w = scene.walls[scene.drop.on_wall];
-    const Vec2 N = Vec2(w.normal_x, w.normal_y).normalized(), T(N.y(), -N.x()), P0(w.point_x, w.point_y);
-    const Vec2 c(scene.drop.centre_x, scene.drop.centre_y);
-    const Vec2 base = c - (c - P0).dot(N) * N;  // foot of the centre on the wall
-    const double t_axis = (body_c - base).dot(T), rho = scene.kernel.R_over_dx;
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n_up; ++b) {
-        const int B = 1 << coarsen_level(scene.drop, a, b, n, n_up, dx, t_axis);
-        if (a % B != 0 || b % B != 0) continue;  // one particle per block, laid at its first cell
-        // A block's particle sits mid-block along the wall, and so high that its support tops out
-        // where the finest particles' do: a flat free surface across the levels.
-        double t = (a + 0.5 * B - 0.5 * n) * dx, h = (b + 0.5 + (B - 1) * (1.0 - rho)) * dx;
-        if (circle && t * t + (h - 0.5 * L) * (h - 0.5 * L) > 0.25 * L * L) continue;
-        if (scene.drop.jitter > 0) {  // jitter <= 0.45 dx keeps every centre above the wall
-          t += scene.drop.jitter * dx * uniform();
-          h += scene.drop.jitter * dx * uniform();
-        }
-        const Vec2 p = base + t * T + h * N;
-        if (B == 1 ? in_body(p) : (p - body_c).norm() < scene.body.radius + 0.5 * B * dx) continue;
-        s.x.push_back(p.x());
-        s.y.push_back(p.y());
-        R.push_back(rho * B * dx);
-      }
-  } else {
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n_up; ++b) {
-        double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * n_up * dx;
-        if (circle && px * px + py * py > 0.25 * L * L) continue;
-        if (scene.drop.jitter > 0) {
-          px += scene.drop.jitter * dx * uniform();
-          py += scene.drop.jitter * dx * uniform();
-        }
-        if (in_body(Vec2(px + scene.drop.centre_x, py + scene.drop.centre_y))) continue;
-        s.x.push_back(px + scene.drop.centre_x);
-        s.y.push_back(py + scene.drop.centre_y);
-        R.push_back(scene.kernel.R_over_dx * dx);
-      }
-  }
+  if (scene.drop.on_wall >= 0) lay_on_wall(c, s, R);
+  else lay_free(c, s, R);
   const int N = static_cast<int>(s.x.size());
   s.R = std::move(R);
   s.m.assign(N, 0.0);

@@ -43,6 +43,12 @@ std::string run_key(const Scene& s, const SolverProgram& solver) {
   return resume_key(s) + (solver.stand_in ? fmt::format("stand_in_solver: {}\n", solver.path) : "");
 }
 
+// The seed archive's equivalent-sources.txt (run_resume.hpp), at the archive's top beside the cases.
+EquivalentSources equivalent_sources(const CaseContext& ctx) {
+  if (ctx.seed_dir().empty()) return {};
+  return load_equivalent_sources(ctx.seed_dir().parent_path() / "equivalent-sources.txt");
+}
+
 // One `fvpm run` of the scene in `dir` (fresh or from its checkpoint); its exit code.
 int run_process(const SolverProgram& solver, const std::filesystem::path& dir, const std::string& key, ResumeAction action) {
   mark_run_started(dir, key, action);
@@ -94,15 +100,15 @@ void read_back(const std::filesystem::path& dir, ImpactRun& run) {
     run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k], liquid * h[5][k]});
 }
 
-void run_impact(CaseContext& ctx, const SolverProgram& solver, ImpactRun& run) {
+void run_impact(CaseContext& ctx, const SolverProgram& solver, const EquivalentSources& eq, ImpactRun& run) {
   const auto dir = ctx.data_dir() / "runs" / run.tag;
   std::filesystem::create_directories(dir);
   const Scene s = impact_scene(run.in);
   write_file_atomic(dir / "scene.toml", s.to_toml());
   const std::string key = run_key(s, solver);
   const bool seeded = ctx.resume() && !ctx.seed_dir().empty() &&
-                      seed_from_archive(dir, ctx.seed_dir() / "runs" / run.tag, key);
-  const ResumeAction action = ctx.resume() ? resume_action(dir, key) : ResumeAction::fresh;
+                      seed_from_archive(dir, ctx.seed_dir() / "runs" / run.tag, key, eq);
+  const ResumeAction action = ctx.resume() ? resume_action(dir, key, eq) : ResumeAction::fresh;
   int rc = action == ResumeAction::reuse ? 0 : run_process(solver, dir, key, action);
   run.resumed = action == ResumeAction::reuse ? "reused" : action == ResumeAction::restart ? "continued" : "";
   if (seeded) run.resumed += " from the archive";
@@ -135,7 +141,8 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
 
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs) {
-  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, solver, r); });
+  const EquivalentSources eq = equivalent_sources(ctx);
+  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, solver, eq, r); });
 }
 
 }  // namespace fvpm::verify

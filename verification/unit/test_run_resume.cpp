@@ -108,3 +108,37 @@ TEST_CASE("resume: an archived folder replaces a local one only when it is the s
   CHECK(seed_from_archive(dir, archived, key));
   CHECK(resume_action(dir, key) == ResumeAction::reuse);
 }
+
+TEST_CASE("resume: a build proven equivalent takes over the runs of the one it replaced", "[resume]") {
+  test::TempDir tmp("fvpm_test_equivalent");
+  const std::string a = "0123456789abcdef", b = "fedcba9876543210", c = "00000000000000aa", d = "11111111111111bb";
+  const auto key_of = [](const std::string& hash) {
+    return "scene_hash: 2b1a6833e4140aff\nsource_hash: " + hash + "\ncompiler: GCC 12.2.0\n";
+  };
+  const EquivalentSources eq({{a, b}, {b, c}});  // two refactors in a row
+  CHECK(eq.equivalent(a, c));
+  CHECK(eq.equivalent(c, a));
+  CHECK_FALSE(eq.equivalent(a, d));
+  CHECK(same_run(key_of(a), key_of(c), eq));
+  CHECK_FALSE(same_run(key_of(a), key_of(d), eq));
+  CHECK_FALSE(same_run(key_of(a), key_of(c), EquivalentSources{}));
+  // Only the source hash may differ: another scene or compiler is another run.
+  std::string other_scene = key_of(a);
+  other_scene.replace(other_scene.find("2b1a"), 4, "3b1a");
+  CHECK_FALSE(same_run(other_scene, key_of(c), eq));
+
+  const auto dir = tmp.path / "run";
+  std::filesystem::create_directories(dir);
+  mark_run_started(dir, key_of(a), ResumeAction::fresh);
+  mark_run_ended(dir, 0);
+  CHECK(resume_action(dir, key_of(b), eq) == ResumeAction::reuse);
+  CHECK(resume_action(dir, key_of(b)) == ResumeAction::fresh);
+  CHECK(resume_action(dir, key_of(d), eq) == ResumeAction::fresh);
+
+  const auto file = tmp.path / "equivalent-sources.txt";
+  std::ofstream(file) << "# earlier later evidence\n\n" << a << " " << b << "  2026-12-22: 8 runs identical\n";
+  CHECK(load_equivalent_sources(file).equivalent(b, a));
+  CHECK_FALSE(load_equivalent_sources(tmp.path / "absent.txt").equivalent(a, b));
+  std::ofstream(file, std::ios::app) << a << " not-a-hash\n";
+  CHECK_THROWS_WITH(load_equivalent_sources(file), Catch::Contains("equivalent-sources.txt:4"));
+}

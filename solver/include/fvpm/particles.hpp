@@ -23,6 +23,11 @@ struct ParticleState {
   void resize(int n) {
     x.resize(n); y.resize(n); m.resize(n); px.resize(n); py.resize(n); R.resize(n); V_evolved.resize(n);
   }
+  // Particle `to` becomes a copy of particle `from` of `src` (every per-particle field).
+  void copy_particle(int to, const ParticleState& src, int from) {
+    x[to] = src.x[from]; y[to] = src.y[from]; m[to] = src.m[from]; px[to] = src.px[from]; py[to] = src.py[from];
+    R[to] = src.R[from]; V_evolved[to] = src.V_evolved[from];
+  }
 };
 
 struct Primitives {

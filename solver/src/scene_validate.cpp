@@ -1,0 +1,127 @@
+// validate_scene: every key against its table entry (scene_keys.cpp), then the checks that span
+// several keys. A scene that passes can be set up: no later stage meets an impossible input.
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "scene_keys.hpp"
+
+namespace fvpm {
+
+using namespace scene_detail;
+
+namespace {
+
+// Every key's value against its kind and allowed values, as if it had been read from a file.
+void check_fields(Scene& s, const std::string& source) {
+  for (const auto& b : scene_bindings()) {
+    const Ref r = b.ref(s);
+    store(r, from_field(r), b.allowed, b.units, source, b.key, true);
+  }
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    auto& w = s.walls[k];
+    for (const auto& b : wall_bindings()) {
+      const Ref r = b.ref(w);
+      store(r, from_field(r), b.allowed, b.units, source, fmt::format("{}.{}.{}", wall_section, k, b.key), true);
+    }
+    // A zero normal has no direction: the wall would be undefined.
+    if (w.normal_x == 0.0 && w.normal_y == 0.0)
+      fail(source, fmt::format("{}.{}.normal", wall_section, k),
+           fmt::format("({}, {})", shortest(w.normal_x), shortest(w.normal_y)), "must be non-zero", "");
+  }
+}
+
+// A body must lie wholly in the fluid side of every wall (the geometry cannot represent solids
+// that touch).
+void check_body_clear_of_walls(const Scene& s, const std::string& source) {
+  if (!(s.body.radius > 0)) return;
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const auto& w = s.walls[k];
+    const double nn = std::hypot(w.normal_x, w.normal_y);
+    const double d = ((s.body.centre_x - w.point_x) * w.normal_x + (s.body.centre_y - w.point_y) * w.normal_y) / nn;
+    if (!(d > s.body.radius))
+      fail(source, "body.centre", fmt::format("({}, {})", shortest(s.body.centre_x), shortest(s.body.centre_y)),
+           fmt::format("the body (radius {}) reaches {}.{} (centre {} m from it): solids must not touch",
+                       shortest(s.body.radius), wall_section, k, shortest(d)),
+           "");
+  }
+}
+
+// A symmetry line mirrors the whole scene: the body sits on it and moves along it, every wall
+// is its own mirror image near the line (horizontal) or stands on the modelled side (vertical).
+void check_symmetry(const Scene& s, const std::string& source) {
+  if (!s.symmetry.enabled) return;
+  if (s.body.radius > 0 && s.body.centre_x != s.symmetry.x)
+    fail(source, "body.centre_x", shortest(s.body.centre_x),
+         fmt::format("must equal symmetry.x = {} (the body is centred on the mirror line)", shortest(s.symmetry.x)), "m");
+  if (s.body.radius > 0 && (s.body.motion != "vertical" || s.body.velocity_x != 0.0))
+    fail(source, "body.motion", "\"" + s.body.motion + "\"",
+         "must be \"vertical\" with body.velocity_x = 0 on a symmetry line", "");
+  if (s.gravity.g_x != 0.0)
+    fail(source, "gravity.g_x", shortest(s.gravity.g_x), "must be 0 with a symmetry line (along it only)", "m/s^2");
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const auto& w = s.walls[k];
+    const bool horizontal = w.normal_x == 0.0;
+    const bool vertical_on_side = w.normal_y == 0.0 && w.point_x > s.symmetry.x && w.normal_x < 0.0;
+    if (!horizontal && !vertical_on_side)
+      fail(source, fmt::format("{}.{}.normal_x", wall_section, k), shortest(w.normal_x),
+           "with a symmetry line a wall must be horizontal (normal_x = 0) or vertical on the modelled side "
+           "(point_x > symmetry.x, normal_x < 0, normal_y = 0)", "");
+  }
+}
+
+// Graded lattice: blocks laid in a wall's frame, graded away from a body.
+void check_graded_lattice(const Scene& s, const std::string& source) {
+  if (s.drop.coarsen_levels <= 0) return;
+  const std::string levels = std::to_string(s.drop.coarsen_levels);
+  if (s.drop.on_wall < 0)
+    fail(source, "drop.coarsen_levels", levels, "needs a drop on a wall (drop.on_wall >= 0)", "");
+  if (!(s.body.radius > 0))
+    fail(source, "drop.coarsen_levels", levels, "needs a [body]: the lattice is graded away from its axis", "");
+  if (s.drop.jitter > 0)
+    fail(source, "drop.coarsen_levels", levels, "cannot be combined with drop.jitter > 0", "");
+  if (s.drop.shape != "rectangle")
+    fail(source, "drop.coarsen_levels", levels, "needs drop.shape = \"rectangle\" (a bath)", "");
+  if (!(s.drop.coarsen_beyond > 0))
+    fail(source, "drop.coarsen_beyond", shortest(s.drop.coarsen_beyond), "must be > 0 when drop.coarsen_levels > 0", "m");
+}
+
+// The fluid the drop keys lay out: on an existing wall, with at least one row, and covered by the
+// support circles.
+void check_drop(const Scene& s, const std::string& source) {
+  // A drop on a wall needs that wall.
+  if (s.drop.on_wall >= static_cast<int>(s.walls.size()))
+    fail(source, "drop.on_wall", std::to_string(s.drop.on_wall),
+         fmt::format("must name a [[wall]] (index 0..{}) or be -1", static_cast<int>(s.walls.size()) - 1), "");
+  check_graded_lattice(s, source);
+  // A bath lower than half a lattice spacing has no row of particles: the fluid would be empty.
+  if (s.drop.shape == "rectangle" && s.drop.height > 0 &&
+      std::lround(s.drop.height / (s.drop.L / s.drop.L_over_dx)) < 1)  // as lattice_rows()
+    fail(source, "drop.height", shortest(s.drop.height),
+         fmt::format("the bath has no lattice row (height < dx/2 = {} m): the fluid is empty",
+                     shortest(0.5 * s.drop.L / s.drop.L_over_dx)),
+         "");
+  // Every point must lie inside some support circle, or the fluid has holes that the geometry
+  // reports as free surface. A square lattice needs R > dx/sqrt2; displacing every particle by up
+  // to jitter*dx per coordinate moves the worst point away by up to sqrt2*jitter*dx more.
+  const double need = 1.0 / std::sqrt(2.0) + std::sqrt(2.0) * s.drop.jitter;
+  if (s.kernel.R_over_dx < need)
+    fail(source, "kernel.R_over_dx", shortest(s.kernel.R_over_dx),
+         fmt::format("must be >= {} when drop.jitter = {} (lattice coverage needs R/dx >= 1/sqrt2 + sqrt2*jitter)",
+                     shortest(need), shortest(s.drop.jitter)),
+         "");
+}
+
+}  // namespace
+
+void validate_scene(const Scene& scene) {
+  Scene s = scene;  // the bindings hand out mutable references; read them from a copy
+  const std::string& source = s.source.empty() ? std::string("<scene>") : s.source;
+  check_fields(s, source);
+  check_body_clear_of_walls(s, source);
+  check_symmetry(s, source);
+  check_drop(s, source);
+}
+
+}  // namespace fvpm
