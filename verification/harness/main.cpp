@@ -117,8 +117,57 @@ void add_options(CLI::App& app, Options& o) {
                "interrupted ones from their checkpoints (vella_impact)");
   app.add_option("--seed", o.seed_dir,
                  "with --resume: an archive of run folders (DIR/<case>/runs/<run>/, `make regime-archive`); a run "
-                 "starts from its archived copy when that holds the same scene and build and is further along")
+                 "starts from its archived copy when that holds the same scene and build (or a build that "
+                 "DIR/equivalent-sources.txt shows to compute the same numbers) and is further along")
       ->check(CLI::ExistingDirectory);
+}
+
+// The registered cases by name (registry order depends on link order; sorted, runs are
+// reproducible); none if a name is registered twice.
+std::optional<std::vector<CaseInfo>> sorted_cases() {
+  auto cases = case_registry();
+  std::sort(cases.begin(), cases.end(), [](const CaseInfo& a, const CaseInfo& b) { return a.name < b.name; });
+  for (std::size_t i = 1; i < cases.size(); ++i)
+    if (cases[i].name == cases[i - 1].name) {
+      fmt::print(stderr, "fvpm_verify: case '{}' is registered twice\n", cases[i].name);
+      return std::nullopt;
+    }
+  return cases;
+}
+
+// The options that need each other; false after printing why not.
+bool options_consistent(const Options& o) {
+  if (o.out_dir.empty()) {
+    fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
+    return false;
+  }
+  if (!o.seed_dir.empty() && !o.resume) {
+    fmt::print(stderr, "fvpm_verify: --seed '{}' needs --resume (a seeded run is a resumed one)\n", o.seed_dir);
+    return false;
+  }
+  return true;
+}
+
+// Runs the cases in order, rewriting results.json after each; every gate's result.
+std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Options& o) {
+  const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
+  const fs::path out = o.out_dir;
+  fs::create_directories(out);
+  if (const auto hint = busy_machine_hint(current_machine_load())) fmt::print(stderr, "fvpm_verify: {}\n", *hint);
+  std::vector<GateResult> all;
+  for (const auto& c : to_run) {
+    fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
+    std::fflush(stdout);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume, o.seed_dir);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
+    std::fflush(stdout);
+    all.insert(all.end(), got.begin(), got.end());
+    write_results(out, all, o.tier_name);
+  }
+  if (all.empty()) write_results(out, all, o.tier_name);  // still leave a (empty) results.json
+  return all;
 }
 
 }  // namespace
@@ -132,50 +181,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every command-line error is 2
   }
-
-  // Registry order depends on link order; sort by name so runs are reproducible.
-  auto cases = case_registry();
-  std::sort(cases.begin(), cases.end(), [](const CaseInfo& a, const CaseInfo& b) { return a.name < b.name; });
-  for (std::size_t i = 1; i < cases.size(); ++i)
-    if (cases[i].name == cases[i - 1].name) {
-      fmt::print(stderr, "fvpm_verify: case '{}' is registered twice\n", cases[i].name);
-      return 2;
-    }
-
+  const auto cases = sorted_cases();
+  if (!cases) return 2;
   if (o.list) {
-    for (const auto& c : cases) fmt::print("{:<24} {}\n", c.name, c.description);
+    for (const auto& c : *cases) fmt::print("{:<24} {}\n", c.name, c.description);
     return 0;
   }
-  if (o.out_dir.empty()) {
-    fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
-    return 2;
-  }
-  if (!o.seed_dir.empty() && !o.resume) {
-    fmt::print(stderr, "fvpm_verify: --seed '{}' needs --resume (a seeded run is a resumed one)\n", o.seed_dir);
-    return 2;
-  }
-  const auto to_run = select_cases(cases, o.selected);
+  if (!options_consistent(o)) return 2;
+  const auto to_run = select_cases(*cases, o.selected);
   if (!to_run) return 2;
 
-  const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
-  const fs::path out = o.out_dir;
-  fs::create_directories(out);
-  if (const auto hint = busy_machine_hint(current_machine_load())) fmt::print(stderr, "fvpm_verify: {}\n", *hint);
-
-  std::vector<GateResult> all;
-  for (const auto& c : *to_run) {
-    fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
-    std::fflush(stdout);
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume, o.seed_dir);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
-    std::fflush(stdout);
-    all.insert(all.end(), got.begin(), got.end());
-    write_results(out, all, o.tier_name);
-  }
-  if (all.empty()) write_results(out, all, o.tier_name);  // still leave a (empty) results.json
-
+  const std::vector<GateResult> all = run_cases(*to_run, o);
   const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
   const auto failed = static_cast<long>(all.size()) - passed;
   fmt::print("{} passed, {} failed\n", passed, failed);
