@@ -140,32 +140,64 @@ std::vector<double> energy_row(const ImpactRun& r) {
 
 constexpr double pair_force_window = 0.02;  // [sqrt(l_c/g)]: ~1/30 of an impact, ~13 acoustic periods 2r/c0 at R = 0.03
 
-// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): one table row per run and
-// its trajectory with depth scaled by the classifier's sink centre depth and velocity by the impact
-// speed, so that radii an order of magnitude apart share the axes.
+// One row of paper_pairs.dat: the run's outcome, depths and cost.
+std::vector<double> pair_table_row(const ImpactRun& r) {
+  return {r.in.R,        r.in.F,    outcome_is(r, "floats"), outcome_is(r, "sinks"), r.max_depth,
+          sink_centre_depth(r.in), depth_fraction(r), r.t_decided, double(r.particles), double(r.steps),
+          r.wall_seconds, double(r.in.coarsen_levels)};
+}
+
+// A run's trajectory with depth scaled by the classifier's sink centre depth and velocity by the
+// impact speed, so that radii an order of magnitude apart share the axes; one NaN row if it has none.
+Rows pair_trajectory_block(const ImpactRun& r) {
+  const std::vector<double> G = net_work(r.trajectory, r.in.W), F_mean = centred_mean(r.trajectory, kForce, pair_force_window);
+  Rows block;
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    const auto& row = r.trajectory[k];
+    block.push_back({row[0], row[1], row[1] / sink_centre_depth(r.in), row[2] / r.in.F, row[3], G[k], row[5], F_mean[k]});
+  }
+  return block.empty() ? Rows{std::vector<double>(8, NAN)} : block;
+}
+
+void print_pair_energy(const ImpactRun& r) {
+  if (r.trajectory.empty() || !r.error.empty()) return;
+  const ImpactEnergy e = impact_energy(r.trajectory, r.in.W, r.in.F, r.in.R, r.in.theta_deg * pi / 180.0);
+  std::printf("  vella_impact: %s energy to the deepest point %.4f l_c: 1/2 W F^2 = %.4f; liquid's work %.4f (model %.4f), "
+              "gravity %.4f, body KE left %.4f, residual %.2e; liquid KE peak %.4f, at that point %.4f\n",
+              r.tag.c_str(), e.depth, e.impact_energy, e.liquid_work, e.liquid_work_model, e.gravity_work, e.body_KE,
+              e.residual, e.liquid_KE_peak, e.liquid_KE);
+}
+
+// The fixed-angle model's force and net work along its path, once per radius (infinite bath).
+void write_pair_model(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs, const Impact& in) {
+  const double theta = in.theta_deg * pi / 180.0;
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  for (const ImpactRun* r : pairs) {
+    const std::string name = fmt::format("R{}", r->in.R);
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    Rows rows;
+    for (const auto& c : static_force_curve(r->in.R, theta))  // from the flat-interface state on
+      rows.push_back({c[1], c[2], fixed_angle_work(c[1], r->in.R, theta) - in.W * (c[1] + r->in.R)});
+    blocks.push_back(rows);
+    names.push_back(name);
+  }
+  write_blocks(ctx.data_dir() / "paper_pair_model.dat", {"centre_depth", "force_y", "net_work"}, blocks,
+               {fmt::format("fixed-angle model, theta = {} deg, W = {}, infinite bath, from first touch", in.theta_deg, in.W)},
+               names);
+}
+
+// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): a table row, the
+// trajectory and the energy budget per run, and the model's force along its path per radius.
 void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
   Rows table, energy;
   std::vector<Rows> blocks;
   std::vector<std::string> names;
   for (const ImpactRun* r : pairs) {
-    table.push_back({r->in.R, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
-                     sink_centre_depth(r->in), depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps),
-                     r->wall_seconds, double(r->in.coarsen_levels)});
-    Rows block;
-    const std::vector<double> G = net_work(r->trajectory, r->in.W), F_mean = centred_mean(r->trajectory, kForce, pair_force_window);
-    for (std::size_t k = 0; k < r->trajectory.size(); ++k) {
-      const auto& row = r->trajectory[k];
-      block.push_back({row[0], row[1], row[1] / sink_centre_depth(r->in), row[2] / r->in.F, row[3], G[k], row[5], F_mean[k]});
-    }
-    blocks.push_back(block.empty() ? Rows{std::vector<double>(8, NAN)} : block);
+    table.push_back(pair_table_row(*r));
+    blocks.push_back(pair_trajectory_block(*r));
     energy.push_back(energy_row(*r));
-    if (!r->trajectory.empty() && r->error.empty()) {
-      const ImpactEnergy e = impact_energy(r->trajectory, r->in.W, r->in.F, r->in.R, r->in.theta_deg * pi / 180.0);
-      std::printf("  vella_impact: %s energy to the deepest point %.4f l_c: 1/2 W F^2 = %.4f; liquid's work %.4f (model %.4f), "
-                  "gravity %.4f, body KE left %.4f, residual %.2e; liquid KE peak %.4f, at that point %.4f\n",
-                  r->tag.c_str(), e.depth, e.impact_energy, e.liquid_work, e.liquid_work_model, e.gravity_work, e.body_KE,
-                  e.residual, e.liquid_KE_peak, e.liquid_KE);
-    }
+    print_pair_energy(*r);
     names.push_back(fmt::format("R{}_F{}", r->in.R, r->in.F));
   }
   const Impact& in = pairs.front()->in;
@@ -183,22 +215,7 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
               {"R", "F", "impact_energy", "depth", "body_KE", "gravity_work", "liquid_work", "liquid_work_model",
                "residual", "liquid_KE_peak", "liquid_KE"},
               energy, {note, "energies in sigma l_c up to the deepest centre depth; depths below the initial surface"});
-  // The fixed-angle model's force and net work along its path, per radius (infinite bath).
-  std::vector<Rows> model_blocks;
-  std::vector<std::string> model_names;
-  for (const ImpactRun* r : pairs) {
-    const std::string name = fmt::format("R{}", r->in.R);
-    if (std::find(model_names.begin(), model_names.end(), name) != model_names.end()) continue;
-    const double theta = in.theta_deg * pi / 180.0;
-    Rows rows;
-    for (const auto& c : static_force_curve(r->in.R, theta))  // from the flat-interface state on
-      rows.push_back({c[1], c[2], fixed_angle_work(c[1], r->in.R, theta) - in.W * (c[1] + r->in.R)});
-    model_blocks.push_back(rows);
-    model_names.push_back(name);
-  }
-  write_blocks(ctx.data_dir() / "paper_pair_model.dat", {"centre_depth", "force_y", "net_work"}, model_blocks,
-               {fmt::format("fixed-angle model, theta = {} deg, W = {}, infinite bath, from first touch", in.theta_deg, in.W)},
-               model_names);
+  write_pair_model(ctx, pairs, in);
 }
 
 // ---- the tier's runs ----
