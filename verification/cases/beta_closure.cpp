@@ -428,31 +428,32 @@ void print_log(std::size_t n_configs, int particles, const RingCheck& ring, cons
                quick ? std::string("(full tier only)") : fmt::format("{:.4g}", gs.err_wall[e]));
 }
 
-}  // namespace
-
-FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
-  const bool quick = ctx.quick();
-  const std::vector<Config> configs = make_configs(quick);
+// Every cloud's metrics, merged into the gates' maxima, with the per-cloud and per-particle rows.
+struct Survey {
   Metrics all;
   double lattice_inv_max = 0;  // invariance on exact lattices (own gate: tangent pairs, see toml)
   RingCheck ring;
   ClosureRows closure;
   Rows summary;
   int plot_config = -1;
+};
+
+Survey survey(const std::vector<Config>& configs) {
+  Survey s;
   for (size_t ci = 0; ci < configs.size(); ++ci) {
     const Config& cf = configs[ci];
-    const Metrics m = measure(cf, int(ci), closure, ring);
-    merge(all, lattice_inv_max, cf, m);
-    summary.push_back({double(ci), double(cf.cloud.size()), double(m.n_free), m.closure, m.antisym, m.area_bi, m.area_rows,
-                       double(m.fs_mismatch), double(m.arc_count_mismatch), std::max(m.E_err, m.E_err_lattice), m.tr.V,
-                       m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta, m.A, m.perimeter, m.area_rows_bound});
-    if (cf.name == "sq_disc_jit_R1_wall_disc") plot_config = static_cast<int>(ci);
+    const Metrics m = measure(cf, int(ci), s.closure, s.ring);
+    merge(s.all, s.lattice_inv_max, cf, m);
+    s.summary.push_back({double(ci), double(cf.cloud.size()), double(m.n_free), m.closure, m.antisym, m.area_bi,
+                         m.area_rows, double(m.fs_mismatch), double(m.arc_count_mismatch), std::max(m.E_err, m.E_err_lattice),
+                         m.tr.V, m.tr.E, m.tr.beta, m.rot.V, m.rot.E, m.rot.beta, m.A, m.perimeter, m.area_rows_bound});
+    if (cf.name == "sq_disc_jit_R1_wall_disc") s.plot_config = static_cast<int>(ci);
   }
-  const GammaStudy gs = gamma_study(quick);
+  return s;
+}
 
-  // ---- data files (before the gates) ----
-  const auto& dir = ctx.data_dir();
-  const std::string tier = std::string("tier: ") + (quick ? "quick" : "full");
+void write_survey(const std::filesystem::path& dir, const std::vector<Config>& configs, const Survey& s,
+                  const std::string& tier) {
   std::vector<std::string> names;
   for (size_t ci = 0; ci < configs.size(); ++ci) names.push_back(fmt::format("config {} = {}", ci, configs[ci].name));
   names.insert(names.begin(), {"beta_closure: per-cloud metrics", tier,
@@ -462,16 +463,15 @@ FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface,
               {"config", "N", "n_free", "closure", "antisym", "area_bi_rel", "area_rows_rel", "fs_mismatch",
                "arc_count_mismatch", "E_err", "tr_V", "tr_E", "tr_beta", "rot_V", "rot_E", "rot_beta", "area_m2",
                "perimeter_m", "area_rows_bound"},
-              summary, names);
-  write_table(dir / "closure.dat", {"particle", "config", "residual", "residual_plot"}, closure.rows,
+              s.summary, names);
+  write_table(dir / "closure.dat", {"particle", "config", "residual", "residual_plot"}, s.closure.rows,
               {"closure residual |sum_j beta_ij + sum_b beta_ib + E_i| / R_i per particle, all clouds", tier,
                "residual_plot = max(residual, 1e-18) so exact zeros show on a log axis"});
-  if (plot_config >= 0) write_cloud_plot(dir, configs[plot_config], tier);
-  write_gamma(dir, gs, quick, tier);
+  if (s.plot_config >= 0) write_cloud_plot(dir, configs[s.plot_config], tier);
+}
 
-  print_log(configs.size(), closure.particle_offset, ring, all, lattice_inv_max, gs, quick);
-
-  // ---- gates ----
+void gate_survey(CaseContext& ctx, const Survey& s, const GammaStudy& gs) {
+  const Metrics& all = s.all;
   ctx.gate("closure_residual", all.closure);
   ctx.gate("antisymmetry", all.antisym);
   ctx.gate("volume_sum_vs_boundary", all.area_bi);
@@ -480,15 +480,29 @@ FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface,
   ctx.gate("exposed_arc_count_mismatch", all.arc_count_mismatch);
   ctx.gate("exposed_vector_vs_ref", all.E_err);
   ctx.gate("exposed_vector_lattice", all.E_err_lattice);
-  ctx.gate("lattice_ring_mismatches", ring.count > 0 ? ring.mismatch : std::nan(""));
+  ctx.gate("lattice_ring_mismatches", s.ring.count > 0 ? s.ring.mismatch : std::nan(""));
   ctx.gate("translation_V", all.tr.V);
   ctx.gate("translation_E", all.tr.E);
   ctx.gate("translation_beta", all.tr.beta);
   ctx.gate("rotation_V", all.rot.V);
   ctx.gate("rotation_E", all.rot.E);
   ctx.gate("rotation_beta", all.rot.beta);
-  ctx.gate("invariance_lattice", lattice_inv_max);
+  ctx.gate("invariance_lattice", s.lattice_inv_max);
   ctx.gate("gamma_quad_status", gs.gsl_status);
   ctx.gate("gamma_err_smallest_eps", gs.err_max.back());
   ctx.gate("gamma_observed_order", gs.order);
+}
+
+}  // namespace
+
+FVPM_CASE(beta_closure, "exact top-hat geometry: closure, volumes, free surface, gamma vs quadrature") {
+  const bool quick = ctx.quick();
+  const std::vector<Config> configs = make_configs(quick);
+  const Survey s = survey(configs);
+  const GammaStudy gs = gamma_study(quick);
+  const std::string tier = std::string("tier: ") + (quick ? "quick" : "full");
+  write_survey(ctx.data_dir(), configs, s, tier);  // the data files before the gates
+  write_gamma(ctx.data_dir(), gs, quick, tier);
+  print_log(configs.size(), s.closure.particle_offset, s.ring, s.all, s.lattice_inv_max, gs, quick);
+  gate_survey(ctx, s, gs);
 }
