@@ -6,27 +6,32 @@
 
 namespace fvpm::verify {
 
-Scene impact_scene(const Impact& c) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
-  const double r = c.R, dx = 2.0 * r / c.two_r_over_dx;
+namespace {
+
+// The bath: width, depth and side walls; with a symmetry line, the half x > 0 only.
+void lay_bath(Scene& s, const Impact& c, double dx) {
   s.drop.L = c.width;
   s.drop.L_over_dx = static_cast<int>(std::lround(c.width / dx));
   s.drop.height = c.depth;
   s.walls.at(1).point_x = -0.5 * c.width;
   s.walls.at(2).point_x = 0.5 * c.width;
   if (c.free_slip_side_walls) s.walls.at(1).kind = s.walls.at(2).kind = "free_slip";
-  if (c.symmetry) {
-    // The half x > 0: a mirror line through the axis, the lattice from x = 0 at exactly dx (a whole
-    // number of columns; the half-width rounds to it), the side wall at its edge.
-    const int columns = static_cast<int>(std::lround(0.5 * c.width / dx));
-    s.drop.L = columns * dx;
-    s.drop.L_over_dx = columns;
-    s.drop.centre_x = 0.5 * s.drop.L;
-    s.walls.at(2).point_x = s.drop.L;
-    s.walls.erase(s.walls.begin() + 1);  // the left wall
-    s.symmetry.enabled = true;
-    s.symmetry.x = 0.0;
-  }
+  if (!c.symmetry) return;
+  // A mirror line through the axis, the lattice from x = 0 at exactly dx (a whole number of
+  // columns; the half-width rounds to it), the side wall at its edge.
+  const int columns = static_cast<int>(std::lround(0.5 * c.width / dx));
+  s.drop.L = columns * dx;
+  s.drop.L_over_dx = columns;
+  s.drop.centre_x = 0.5 * s.drop.L;
+  s.walls.at(2).point_x = s.drop.L;
+  s.walls.erase(s.walls.begin() + 1);  // the left wall
+  s.symmetry.enabled = true;
+  s.symmetry.x = 0.0;
+}
+
+// The impact: the body above the surface at speed F, the liquid's viscosity from Re, the output.
+void set_impact(Scene& s, const Impact& c, double dx) {
+  const double r = c.R;
   s.body.radius = r;
   s.body.centre_y = c.depth + dx + r;  // bottom one dx above the lattice top: clear of every centre
   s.body.velocity_y = -c.F;
@@ -42,6 +47,10 @@ Scene impact_scene(const Impact& c) {
   // A history row every 20 steps at 2r/dx <= 8, and at the same interval in time when finer (the
   // step falls with dx). Output only: the classifier watches every step.
   s.output.history_every = 20 * std::max(1, c.two_r_over_dx / 8);
+}
+
+// The variants: a prescribed push, a release from rest, graded particles, the bath alone.
+void set_variant(Scene& s, const Impact& c) {
   if (c.push_speed > 0) {
     s.body.density = 0.0;  // prescribed motion
     s.body.velocity_y = -c.push_speed;
@@ -56,12 +65,22 @@ Scene impact_scene(const Impact& c) {
   }
   if (c.body && c.coarsen_levels > 0) {  // laid out from the body's axis
     s.drop.coarsen_levels = c.coarsen_levels;
-    s.drop.coarsen_beyond = c.coarsen_beyond_r * r;
+    s.drop.coarsen_beyond = c.coarsen_beyond_r * c.R;
   }
   if (!c.body) {
     s.body = Scene::Body{};
     s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
   }
+}
+
+}  // namespace
+
+Scene impact_scene(const Impact& c) {
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  const double dx = 2.0 * c.R / c.two_r_over_dx;
+  lay_bath(s, c, dx);
+  set_impact(s, c, dx);
+  set_variant(s, c);
   validate_scene(s);
   return s;
 }
