@@ -3,6 +3,7 @@
 // bath-size check, the paper's pair and the band run at 2r/dx = 16, and the paper's sinking run
 // against resolution and radius; their tables and gates. Every run is an `fvpm run` process
 // (harness/impact_run.hpp); how and why: reference/README.md "vella_impact".
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -48,8 +49,16 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
   if (ends.first && ends.second) given = {as_trial(*ends.first), as_trial(*ends.second)};
   if (ends_bracket(given)) b.runs = {*ends.first, *ends.second};
   const RunTrials run = [&](const std::vector<double>& F) {
+    // A round's runs cost about what the bisection's longest so far did (those near F_c decide
+    // last). Costlier waiting runs get a process first, so the bisection with the longest runs
+    // (W = 1.0) is not left running alone at the tier's end; it changes no run's numbers.
+    double expected = 0;
+    for (const ImpactRun& r : b.runs) expected = std::max(expected, r.wall_seconds);
     std::vector<ImpactRun> batch;
-    for (double f : F) batch.push_back(make_run(base, f, tag));
+    for (double f : F) {
+      batch.push_back(make_run(base, f, tag));
+      batch.back().expected_seconds = expected;
+    }
     std::vector<ImpactRun*> jobs;
     for (ImpactRun& r : batch) jobs.push_back(&r);
     run_all(ctx, jobs);

@@ -142,7 +142,8 @@ double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty()
 
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs) {
   const EquivalentSources eq = equivalent_sources(ctx);
-  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, solver, eq, r); });
+  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, solver, eq, r); },
+               [](const ImpactRun& r) { return r.expected_seconds; });
 }
 
 }  // namespace fvpm::verify

@@ -16,6 +16,7 @@ struct ImpactRun {
   Impact in;
   std::string tag, outcome = "error", evidence, error;
   std::string resumed;  // --resume: "reused" or "continued"; empty: run whole
+  double expected_seconds = 0;  // scheduling only (run_impacts): the costliest waiting run starts first
   double t_decided = -1, max_depth = 0, wall_seconds = 0;
   long steps = 0;
   int particles = 0;
@@ -39,8 +40,9 @@ struct SolverProgram {
 // Runs every run of `runs`, starting them in the order given, and fills in what each read back
 // (or its error). At most two `fvpm run` processes run at once, whoever calls (the machine has two
 // cores and each run is serial at these sizes), so independent callers running side by side share
-// them first come, first served. A run stopped by SIGINT or SIGTERM stops the whole program (exit
-// 130 / 143): the user asked to stop, and --resume continues from the checkpoints.
+// them: the waiting run with the largest expected_seconds first, then first come, first served. A
+// run stopped by SIGINT or SIGTERM stops the whole program (exit 130 / 143): the user asked to
+// stop, and --resume continues from the checkpoints.
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs);
 
 }  // namespace fvpm::verify

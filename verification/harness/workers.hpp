@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace fvpm::verify {
@@ -16,24 +18,28 @@ namespace fvpm::verify {
 // A limit on how many jobs run at once, shared by callers that do not know of each other: the
 // impact case's independent bisections each submit their rounds, and at most two solver processes
 // (the machine's two cores) run at any time, so a core left idle by one bisection's short run goes
-// to another's. Jobs start in the order they were ticketed (first come, first served), which keeps
-// a batch's longest-first order and lets no caller starve.
+// to another's. When a slot frees, the waiting job with the highest priority (an estimated cost)
+// starts, ties in the order they were ticketed: so a batch's longest-first order holds, and a chain
+// of long runs (one bisection's rounds, each waiting for the last) is not queued behind rounds of
+// short ones, which would leave one core idle at its end. No caller starves: the callers submit a
+// finite number of jobs.
 class Slots {
  public:
   explicit Slots(int slots) : free_(slots) {}
   Slots(const Slots&) = delete;
   Slots& operator=(const Slots&) = delete;
 
-  std::uint64_t ticket() {
+  std::uint64_t ticket(double priority = 0.0) {
     std::lock_guard<std::mutex> lock(m_);
+    waiting_.emplace(-priority, next_ticket_);
     return next_ticket_++;
   }
-  // Blocks until `ticket` is the oldest waiting one and a slot is free, then takes the slot.
+  // Blocks until `ticket` is the first waiting one and a slot is free, then takes the slot.
   void acquire(std::uint64_t ticket) {
     std::unique_lock<std::mutex> lock(m_);
-    cv_.wait(lock, [&] { return serving_ == ticket && free_ > 0; });
+    cv_.wait(lock, [&] { return free_ > 0 && waiting_.begin()->second == ticket; });
     --free_;
-    ++serving_;
+    waiting_.erase(waiting_.begin());
     cv_.notify_all();
   }
   void release() {
@@ -48,23 +54,30 @@ class Slots {
   std::mutex m_;
   std::condition_variable cv_;
   int free_;
-  std::uint64_t next_ticket_ = 0, serving_ = 0;
+  std::uint64_t next_ticket_ = 0;
+  std::set<std::pair<double, std::uint64_t>> waiting_;  // (-priority, ticket): the first starts next
 };
 
 // Runs every job in its own thread, each holding one of `slots` while it runs; returns when all are
-// done. The jobs are ticketed here, in the order given, before any starts.
-template <class Job, class Fn>
-void run_on_slots(const std::vector<Job*>& jobs, Slots& slots, Fn&& fn) {
+// done. The jobs are ticketed here, in the order given and with priority(job), before any starts.
+template <class Job, class Fn, class Priority>
+void run_on_slots(const std::vector<Job*>& jobs, Slots& slots, Fn&& fn, Priority&& priority) {
+  std::vector<std::uint64_t> tickets;
+  for (Job* job : jobs) tickets.push_back(slots.ticket(priority(*job)));
   std::vector<std::thread> threads;
-  for (Job* job : jobs) {
-    const std::uint64_t t = slots.ticket();
-    threads.emplace_back([&slots, &fn, job, t] {
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    threads.emplace_back([&slots, &fn, job = jobs[k], t = tickets[k]] {
       slots.acquire(t);
       fn(*job);
       slots.release();
     });
-  }
   for (auto& t : threads) t.join();
+}
+
+// The same, every job at the same priority: they start in the order given.
+template <class Job, class Fn>
+void run_on_slots(const std::vector<Job*>& jobs, Slots& slots, Fn&& fn) {
+  run_on_slots(jobs, slots, fn, [](const Job&) { return 0.0; });
 }
 
 // Runs `jobs` at most `workers` at a time, starting them in the order given.

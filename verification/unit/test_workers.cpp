@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <stdexcept>
@@ -70,6 +71,40 @@ TEST_CASE("Slots: one slot runs a batch's jobs one at a time in the order given"
   run_on_slots(jobs, slots, [&](int& id) { occ.run(id); });
   CHECK(occ.most.load() == 1);
   CHECK(occ.started == ids);
+}
+
+TEST_CASE("Slots: the waiting job with the highest priority starts first, ties in the order given", "[workers]") {
+  Slots slots(1);
+  Occupancy occ;
+  std::vector<int> ids{0, 1, 2, 3};
+  const std::vector<double> priority{0.0, 5.0, 1.0, 5.0};
+  std::vector<int*> jobs;
+  for (int& id : ids) jobs.push_back(&id);
+  run_on_slots(jobs, slots, [&](int& id) { occ.run(id); }, [&](const int& id) { return priority[id]; });
+  CHECK(occ.most.load() == 1);
+  CHECK(occ.started == std::vector<int>{1, 3, 2, 0});
+}
+
+TEST_CASE("Slots: a costly job ticketed later overtakes a waiting cheap one of another caller", "[workers]") {
+  Slots slots(1);
+  const std::uint64_t blocker = slots.ticket();
+  slots.acquire(blocker);  // the slot is busy while both callers ticket
+  const std::uint64_t cheap = slots.ticket(1.0), costly = slots.ticket(100.0);
+  std::mutex m;
+  std::vector<std::string> started;
+  const auto job = [&](std::uint64_t t, const char* name) {
+    slots.acquire(t);
+    {
+      std::lock_guard<std::mutex> lock(m);
+      started.push_back(name);
+    }
+    slots.release();
+  };
+  std::thread a(job, cheap, "cheap"), b(job, costly, "costly");
+  slots.release();
+  a.join();
+  b.join();
+  CHECK(started == std::vector<std::string>{"costly", "cheap"});
 }
 
 TEST_CASE("Slots: as many slots as jobs lets them all run", "[workers]") {
