@@ -100,26 +100,40 @@ void read_back(const std::filesystem::path& dir, ImpactRun& run) {
     run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k], liquid * h[5][k]});
 }
 
-void run_impact(CaseContext& ctx, const SolverProgram& solver, const EquivalentSources& eq, ImpactRun& run) {
-  const auto dir = ctx.data_dir() / "runs" / run.tag;
-  std::filesystem::create_directories(dir);
+// Where a run stands before it runs: its folder holds its scene and, with --resume, whatever this
+// build (or an equivalent one) already did there, taken from the archive when that is further on.
+struct Prepared {
+  std::filesystem::path dir;
+  std::string key;
+  ResumeAction action = ResumeAction::fresh;
+  bool seeded = false;
+};
+
+Prepared prepare(CaseContext& ctx, const SolverProgram& solver, const EquivalentSources& eq, const ImpactRun& run) {
+  Prepared p;
+  p.dir = ctx.data_dir() / "runs" / run.tag;
+  std::filesystem::create_directories(p.dir);
   const Scene s = impact_scene(run.in);
-  write_file_atomic(dir / "scene.toml", s.to_toml());
-  const std::string key = run_key(s, solver);
-  const bool seeded = ctx.resume() && !ctx.seed_dir().empty() &&
-                      seed_from_archive(dir, ctx.seed_dir() / "runs" / run.tag, key, eq);
-  const ResumeAction action = ctx.resume() ? resume_action(dir, key, eq) : ResumeAction::fresh;
-  int rc = action == ResumeAction::reuse ? 0 : run_process(solver, dir, key, action);
-  run.resumed = action == ResumeAction::reuse ? "reused" : action == ResumeAction::restart ? "continued" : "";
-  if (seeded) run.resumed += " from the archive";
+  write_file_atomic(p.dir / "scene.toml", s.to_toml());
+  p.key = run_key(s, solver);
+  p.seeded = ctx.resume() && !ctx.seed_dir().empty() && seed_from_archive(p.dir, ctx.seed_dir() / "runs" / run.tag, p.key, eq);
+  p.action = ctx.resume() ? resume_action(p.dir, p.key, eq) : ResumeAction::fresh;
+  return p;
+}
+
+// Runs the solver unless the run is finished already, then reads back what it wrote (or the error).
+void run_impact(const SolverProgram& solver, const Prepared& p, ImpactRun& run) {
+  int rc = p.action == ResumeAction::reuse ? 0 : run_process(solver, p.dir, p.key, p.action);
+  run.resumed = p.action == ResumeAction::reuse ? "reused" : p.action == ResumeAction::restart ? "continued" : "";
+  if (p.seeded) run.resumed += " from the archive";
   // A checkpoint fvpm refuses (exit 2: damaged, say) would be refused on every resume: start afresh.
-  if (action == ResumeAction::restart && rc == 2) {
-    rc = run_process(solver, dir, key, ResumeAction::fresh);
+  if (p.action == ResumeAction::restart && rc == 2) {
+    rc = run_process(solver, p.dir, p.key, ResumeAction::fresh);
     run.resumed = "its checkpoint refused, run afresh";
   }
   try {
-    if (rc != 0) throw std::runtime_error(fmt::format("fvpm run exited with status {} (see {})", rc, (dir / "log.txt").string()));
-    read_back(dir, run);
+    if (rc != 0) throw std::runtime_error(fmt::format("fvpm run exited with status {} (see {})", rc, (p.dir / "log.txt").string()));
+    read_back(p.dir, run);
   } catch (const std::exception& e) {
     run.error = e.what();
   }
@@ -140,10 +154,23 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
 
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
 
+// A finished run is read back at once: it needs no solver process, so a resumed bisection replays
+// its finished rounds without queuing behind other callers' runs of hours.
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs) {
   const EquivalentSources eq = equivalent_sources(ctx);
-  run_on_slots(runs, solver_processes, [&](ImpactRun& r) { run_impact(ctx, solver, eq, r); },
-               [](const ImpactRun& r) { return r.expected_seconds; });
+  std::vector<Prepared> prepared(runs.size());
+  std::vector<std::size_t> to_run;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    prepared[k] = prepare(ctx, solver, eq, *runs[k]);
+    if (prepared[k].action == ResumeAction::reuse)
+      run_impact(solver, prepared[k], *runs[k]);
+    else
+      to_run.push_back(k);
+  }
+  std::vector<std::size_t*> jobs;
+  for (std::size_t& k : to_run) jobs.push_back(&k);
+  run_on_slots(jobs, solver_processes, [&](std::size_t& k) { run_impact(solver, prepared[k], *runs[k]); },
+               [&](const std::size_t& k) { return runs[k]->expected_seconds; });
 }
 
 }  // namespace fvpm::verify
