@@ -171,7 +171,7 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   }
 }
 
-// Regime tier: every bisection, side by side (run_concurrently), sharing the two solver processes;
+// Regime tier: every bisection, side by side (run_impact_callers), sharing the two solver processes;
 // each one's runs, and so its bracket, are the same as when run alone.
 // - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
 //   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
@@ -213,7 +213,7 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, 
     const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
     out.small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
   });
-  run_concurrently(bisections);
+  run_impact_callers(bisections);
 }
 
 std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const Impact& base) const {

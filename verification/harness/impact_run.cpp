@@ -173,4 +173,6 @@ void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vecto
                [&](const std::size_t& k) { return runs[k]->expected_seconds; });
 }
 
+void run_impact_callers(const std::vector<std::function<void()>>& callers) { run_concurrently(callers, &solver_processes); }
+
 }  // namespace fvpm::verify

@@ -3,6 +3,7 @@
 // vella_impact case reads back from it: the outcome, its evidence and the body's trajectory. Each
 // run lives in CASE_DATA/runs/TAG; with --resume a finished run of the same scene and build is read
 // back as it stands and an interrupted one continues from its checkpoint (harness/run_resume.hpp).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,10 @@ struct SolverProgram {
 // run stopped by SIGINT or SIGTERM stops the whole program (exit 130 / 143): the user asked to
 // stop, and --resume continues from the checkpoints.
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs);
+
+// Runs `callers` side by side, each calling run_impacts: no run starts before every caller has
+// asked for its first or returned, so the first processes go to the runs with the largest
+// expected_seconds whichever caller reached them first.
+void run_impact_callers(const std::vector<std::function<void()>>& callers);
 
 }  // namespace fvpm::verify

@@ -31,13 +31,15 @@ class Slots {
 
   std::uint64_t ticket(double priority = 0.0) {
     std::lock_guard<std::mutex> lock(m_);
+    if (unsettled_caller_ == this) settle_locked();
     waiting_.emplace(-priority, next_ticket_);
     return next_ticket_++;
   }
-  // Blocks until `ticket` is the first waiting one and a slot is free, then takes the slot.
+  // Blocks until `ticket` is the first waiting one, a slot is free and every expected caller has
+  // asked for one or finished, then takes the slot.
   void acquire(std::uint64_t ticket) {
     std::unique_lock<std::mutex> lock(m_);
-    cv_.wait(lock, [&] { return free_ > 0 && waiting_.begin()->second == ticket; });
+    cv_.wait(lock, [&] { return unsettled_ == 0 && free_ > 0 && waiting_.begin()->second == ticket; });
     --free_;
     waiting_.erase(waiting_.begin());
     cv_.notify_all();
@@ -50,12 +52,35 @@ class Slots {
     cv_.notify_all();
   }
 
+  // Callers that start side by side (run_concurrently): no job starts until each has ticketed its
+  // first job or returned, so the first slots go to the costliest of their first jobs, not to the
+  // caller that happened to ask first (a resumed bisection that had fewer finished runs to read).
+  // A caller thread announces itself with `arrive` before its work and `leave` after it.
+  void expect_callers(int n) {
+    std::lock_guard<std::mutex> lock(m_);
+    unsettled_ += n;
+  }
+  void arrive() { unsettled_caller_ = this; }
+  void leave() {
+    if (unsettled_caller_ != this) return;
+    std::lock_guard<std::mutex> lock(m_);
+    settle_locked();
+  }
+
  private:
+  void settle_locked() {
+    unsettled_caller_ = nullptr;
+    --unsettled_;
+    cv_.notify_all();
+  }
+
   std::mutex m_;
   std::condition_variable cv_;
   int free_;
+  int unsettled_ = 0;  // expected callers that have neither ticketed nor returned
   std::uint64_t next_ticket_ = 0;
   std::set<std::pair<double, std::uint64_t>> waiting_;  // (-priority, ticket): the first starts next
+  static inline thread_local Slots* unsettled_caller_ = nullptr;  // this thread's, until it tickets
 };
 
 // Runs every job in its own thread, each holding one of `slots` while it runs; returns when all are
@@ -87,10 +112,33 @@ void run_on_workers(const std::vector<Job*>& jobs, int workers, Fn&& fn) {
   run_on_slots(jobs, slots, fn);
 }
 
+// Marks a caller thread of Slots::expect_callers for its lifetime.
+class SlotCaller {
+ public:
+  explicit SlotCaller(Slots* slots) : slots_(slots) {
+    if (slots_) slots_->arrive();
+  }
+  ~SlotCaller() {
+    if (slots_) slots_->leave();
+  }
+  SlotCaller(const SlotCaller&) = delete;
+  SlotCaller& operator=(const SlotCaller&) = delete;
+
+ private:
+  Slots* slots_;
+};
+
 // Runs each task in its own thread and waits for all (tasks that share Slots for their heavy work).
-inline void run_concurrently(const std::vector<std::function<void()>>& tasks) {
+// With `slots`, none of their jobs starts before every task has ticketed one or returned
+// (Slots::expect_callers), so the first to start are the costliest.
+inline void run_concurrently(const std::vector<std::function<void()>>& tasks, Slots* slots = nullptr) {
+  if (slots) slots->expect_callers(static_cast<int>(tasks.size()));
   std::vector<std::thread> threads;
-  for (const auto& task : tasks) threads.emplace_back(task);
+  for (const auto& task : tasks)
+    threads.emplace_back([slots, &task] {
+      const SlotCaller caller(slots);
+      task();
+    });
   for (auto& t : threads) t.join();
 }
 

@@ -107,6 +107,30 @@ TEST_CASE("Slots: a costly job ticketed later overtakes a waiting cheap one of a
   CHECK(started == std::vector<std::string>{"costly", "cheap"});
 }
 
+TEST_CASE("Slots: callers started side by side start no job before each has asked or returned", "[workers]") {
+  Slots slots(1);
+  std::mutex m;
+  std::vector<std::string> started;
+  const auto submit = [&](const char* name, double priority) {
+    std::vector<std::string> job{name};
+    std::vector<std::string*> jobs{&job[0]};
+    run_on_slots(jobs, slots, [&](std::string& n) {
+      std::lock_guard<std::mutex> lock(m);
+      started.push_back(n);
+    }, [&](const std::string&) { return priority; });
+  };
+  // The cheap caller asks at once, the costly one after a while (a bisection with more finished
+  // runs to read back), and a third returns without asking.
+  run_concurrently({[&] { submit("cheap", 1.0); },
+                    [&] {
+                      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+                      submit("costly", 100.0);
+                    },
+                    [] {}},
+                   &slots);
+  CHECK(started == std::vector<std::string>{"costly", "cheap"});
+}
+
 TEST_CASE("Slots: as many slots as jobs lets them all run", "[workers]") {
   Slots slots(3);
   Occupancy occ;
