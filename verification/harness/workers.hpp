@@ -2,6 +2,7 @@
 // Independent jobs on a limited number of workers. The cases use it for independent simulation runs
 // (each serial inside, or a separate process), so results never depend on which worker took a job
 // or when.
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -52,20 +53,40 @@ class Slots {
     cv_.notify_all();
   }
 
-  // Callers that start side by side (run_concurrently): no job starts until each has ticketed its
-  // first job or returned, so the first slots go to the costliest of their first jobs, not to the
-  // caller that happened to ask first (a resumed bisection that had fewer finished runs to read).
-  // A caller thread announces itself with `arrive` before its work and `leave` after it.
+  // Callers that run side by side (run_concurrently): no job starts while one of them is between
+  // batches (has none waiting or running, and has not returned), so a free slot goes to the
+  // costliest job of all of theirs, not to the caller that asked first: at the start, a resumed
+  // bisection with fewer finished runs to read back; after a round, any other bisection's waiting
+  // round, ahead of the next round of the one that has just finished. The wait is the callers'
+  // own work between batches (milliseconds). A caller thread announces itself with `arrive`
+  // before its work and `leave` after it.
   void expect_callers(int n) {
     std::lock_guard<std::mutex> lock(m_);
     unsettled_ += n;
   }
-  void arrive() { unsettled_caller_ = this; }
+  void arrive() {
+    caller_of_ = this;
+    unsettled_caller_ = this;
+  }
   void leave() {
+    if (caller_of_ == this) caller_of_ = nullptr;
     if (unsettled_caller_ != this) return;
     std::lock_guard<std::mutex> lock(m_);
     settle_locked();
   }
+  // Whether this thread is one of the expected callers.
+  bool is_caller() const { return caller_of_ == this; }
+  // The last job of a caller's batch: its slot frees and, in the same step, the caller is between
+  // batches again (it marks itself with `between_batches` once it has joined the batch).
+  void release_last_of_caller() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      ++free_;
+      ++unsettled_;
+    }
+    cv_.notify_all();
+  }
+  void between_batches() { unsettled_caller_ = this; }
 
  private:
   void settle_locked() {
@@ -77,26 +98,34 @@ class Slots {
   std::mutex m_;
   std::condition_variable cv_;
   int free_;
-  int unsettled_ = 0;  // expected callers that have neither ticketed nor returned
+  int unsettled_ = 0;  // expected callers between batches (none waiting or running) and not returned
   std::uint64_t next_ticket_ = 0;
   std::set<std::pair<double, std::uint64_t>> waiting_;  // (-priority, ticket): the first starts next
-  static inline thread_local Slots* unsettled_caller_ = nullptr;  // this thread's, until it tickets
+  static inline thread_local Slots* caller_of_ = nullptr;         // this thread is an expected caller
+  static inline thread_local Slots* unsettled_caller_ = nullptr;  // ... and between batches
 };
 
 // Runs every job in its own thread, each holding one of `slots` while it runs; returns when all are
 // done. The jobs are ticketed here, in the order given and with priority(job), before any starts.
 template <class Job, class Fn, class Priority>
 void run_on_slots(const std::vector<Job*>& jobs, Slots& slots, Fn&& fn, Priority&& priority) {
+  if (jobs.empty()) return;
+  const bool caller = slots.is_caller();
   std::vector<std::uint64_t> tickets;
   for (Job* job : jobs) tickets.push_back(slots.ticket(priority(*job)));
+  std::atomic<std::size_t> left{jobs.size()};
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < jobs.size(); ++k)
-    threads.emplace_back([&slots, &fn, job = jobs[k], t = tickets[k]] {
+    threads.emplace_back([&slots, &fn, &left, caller, job = jobs[k], t = tickets[k]] {
       slots.acquire(t);
       fn(*job);
-      slots.release();
+      if (--left == 0 && caller)
+        slots.release_last_of_caller();
+      else
+        slots.release();
     });
   for (auto& t : threads) t.join();
+  if (caller) slots.between_batches();
 }
 
 // The same, every job at the same priority: they start in the order given.
@@ -129,8 +158,8 @@ class SlotCaller {
 };
 
 // Runs each task in its own thread and waits for all (tasks that share Slots for their heavy work).
-// With `slots`, none of their jobs starts before every task has ticketed one or returned
-// (Slots::expect_callers), so the first to start are the costliest.
+// With `slots`, no job of theirs starts while a task is between batches (Slots::expect_callers), so
+// the costliest waiting job starts first.
 inline void run_concurrently(const std::vector<std::function<void()>>& tasks, Slots* slots = nullptr) {
   if (slots) slots->expect_callers(static_cast<int>(tasks.size()));
   std::vector<std::thread> threads;

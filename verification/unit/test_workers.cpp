@@ -131,6 +131,29 @@ TEST_CASE("Slots: callers started side by side start no job before each has aske
   CHECK(started == std::vector<std::string>{"costly", "cheap"});
 }
 
+TEST_CASE("Slots: a caller between rounds keeps its place ahead of cheaper waiting jobs", "[workers]") {
+  Slots slots(1);
+  std::mutex m;
+  std::vector<std::string> started;
+  const auto submit = [&](std::string name, double priority) {
+    std::vector<std::string*> jobs{&name};
+    run_on_slots(jobs, slots, [&](std::string& n) {
+      std::lock_guard<std::mutex> lock(m);
+      started.push_back(n);
+    }, [&](const std::string&) { return priority; });
+  };
+  // A bisection of costly rounds, which works out its next round after each (the sleep), beside a
+  // cheap one whose run waits all the while.
+  run_concurrently({[&] {
+                      submit("costly round 1", 100.0);
+                      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+                      submit("costly round 2", 100.0);
+                    },
+                    [&] { submit("cheap", 1.0); }},
+                   &slots);
+  CHECK(started == std::vector<std::string>{"costly round 1", "costly round 2", "cheap"});
+}
+
 TEST_CASE("Slots: as many slots as jobs lets them all run", "[workers]") {
   Slots slots(3);
   Occupancy occ;
