@@ -266,8 +266,8 @@ void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) 
   // The paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r: 7,623
   // particles, ~40,000 steps, the longest runs of the tier). The paper leaves R open; at R = 0.2 its
   // sinking run floats, held by the slamming resistance pi R F^2 sigma that the quasi-static model
-  // lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 8-17% above the
-  // model (reference/README.md "Small R").
+  // lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 10-59% above the
+  // model, growing with W (reference/README.md "The regime tier as a whole").
   for (ImpactRun* r : {&t.small_float, &t.small_sink}) r->in = small_R_impact(base, base.W);
   t.small_float.in.F = t.paper_float.in.F;
   t.small_sink.in.F = t.paper_sink.in.F;
