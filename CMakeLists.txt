@@ -26,7 +26,7 @@ file(GLOB FVPM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*.c
 # The build's identity (run_info: `fvpm info`, summary.json, CSV provenance): the solver's source
 # hash and the git revision, both taken at every build by solver/build_id.cmake. Its header changes
 # only when they do, so a build after a commit recompiles run_info.cpp alone; the harness reuses a
-# finished run only when the source hash matches (fvpm_verify --resume).
+# finished run only when the source hash matches (harness/run_folder.hpp).
 set(FVPM_BUILD_ID_HEADER ${CMAKE_BINARY_DIR}/generated/fvpm_build_id.hpp)
 add_custom_target(fvpm_build_id
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${FVPM_BUILD_ID_HEADER}
@@ -89,7 +89,12 @@ add_test(NAME report_quick COMMAND bash ${CMAKE_SOURCE_DIR}/reports/make-report
          ${CMAKE_BINARY_DIR}/verification-quick ${CMAKE_BINARY_DIR}/reports-quick)
 set_tests_properties(report_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED quick_data)
 # The regime tier's bisections, tables, gates and pages on a stand-in solver with a known boundary
-# (verification/stand_in/), in seconds: the tier itself takes ~16 h and does not run in CI.
-add_test(NAME regime_logic COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_in/regime_logic.sh
-         $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR})
-set_tests_properties(regime_logic PROPERTIES TIMEOUT 300)
+# (verification/stand_in/), in minutes: the tier itself takes ~16 h on 2 cores. Once through the
+# local executor and once through Slurm, on a single-node cluster the test starts on localhost.
+add_test(NAME regime_local COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_in/regime_logic.sh
+         $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR} local)
+add_test(NAME regime_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_in/regime_logic.sh
+         $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR} slurm)
+set_tests_properties(regime_local regime_slurm PROPERTIES TIMEOUT 600)
+# The test cluster listens on fixed ports: never two of it at once.
+set_tests_properties(regime_slurm PROPERTIES RESOURCE_LOCK slurm_ports)

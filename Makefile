@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify regime regime-archive regime-status report bench fuzz debug-compare clean
+.PHONY: all deps configure build test verify regime regime-status report bench fuzz debug-compare clean
 
 all: build
 
@@ -29,25 +29,19 @@ verify: build
 
 # The vella_impact regime diagram: critical F by bisection at R = 0.03 and W = 0.2, 0.36, 0.6, 1.0,
 # the R = 0.2 bisections and bath-size check, the radius / resolution study and the R = 0.05
-# bisection, with the full tier (~16 h on 2 cores, estimated: an overnight run), plus the stability
-# case's slow runs (L/dx = 100, the impact's CFL scan; 20.5 min); gates
-# into build/regime/results.json, figures into build/regime-report/. --resume: stopped (Ctrl-C) or
-# killed, it continues where it was when run again; runs this build finished are reused. The cases
-# run in the order named: vella_impact (resumable) first. Runs archived in $(REGIME_ARCHIVE) (by
-# `make regime-archive`, on this or another machine, for the same scene and build) are taken from
-# there when further along than the local ones; `make regime REGIME_ARCHIVE=` runs without it.
-REGIME_ARCHIVE ?= verification/archive/regime
+# bisection, with the full tier (~32 h of single-core solver time), plus the stability case's slow
+# runs (L/dx = 100, the impact's CFL scan; 20.5 min); gates into build/regime/results.json, figures
+# into build/regime-report/. Stopped (Ctrl-C, SIGTERM) or killed, the same command continues every
+# run from its checkpoint and reads back the finished ones. Where the solver runs go:
+#   make regime                                       this machine, one run per core
+#   make regime EXECUTOR="--executor slurm --partition P --time 2:00:00"   one Slurm job per run
+# (fvpm_verify --help, "Solver processes"; README "The regime tier").
+EXECUTOR ?=
 regime: build
-	@status=0; $(BUILD)/fvpm_verify --tier regime --resume $(if $(wildcard $(REGIME_ARCHIVE)),--seed $(REGIME_ARCHIVE)) \
-	   --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
+	@status=0; $(BUILD)/fvpm_verify --tier regime $(EXECUTOR) --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
+	 [ $$status -ge 128 ] && exit $$status; \
 	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
 	 exit $$status
-
-# Copies the regime tier's finished and interrupted solver runs into $(REGIME_ARCHIVE), to commit:
-# the tier takes longer than one sitting, and the archive carries it to the next machine
-# (verification/archive/README.md).
-regime-archive:
-	@bash verification/run-archive $(BUILD)/regime $(REGIME_ARCHIVE) $(BUILD)/fvpm
 
 # Where a running or stopped `make regime` stands: one line per solver run (verification/run-status).
 regime-status:

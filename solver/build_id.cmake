@@ -1,7 +1,7 @@
 # Writes OUT with the build's identity, read by solver/src/run_info.cpp:
 #   FVPM_SOURCE_HASH  the SHA-256 (16 hex digits) of the solver's sources, solver/**/*.cpp and *.hpp,
 #                     names and contents: it names the code that made a result even with
-#                     uncommitted edits, and the harness's --resume reuses a run only when it matches;
+#                     uncommitted edits, and the harness reuses a run folder only when it matches;
 #   FVPM_GIT_REVISION HEAD (12 digits), or "unknown" outside a git checkout.
 # Run at every build by CMakeLists.txt (target fvpm_build_id):
 #   cmake -DSOURCE_DIR=<repo> -DOUT=<header> -P solver/build_id.cmake

@@ -1,7 +1,10 @@
 // Output files: atomic writes, folder checks, CSV tables.
 #include "fvpm/output.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -15,9 +18,15 @@ namespace fvpm {
 
 namespace fs = std::filesystem;
 
-void write_file_atomic(const fs::path& path, const std::string& content) {
+fs::path temporary_name(const fs::path& path) {
+  static std::atomic<unsigned long> count{0};
   fs::path tmp = path;
-  tmp += ".tmp";
+  tmp += fmt::format(".tmp.{}.{}", ::getpid(), count++);
+  return tmp;
+}
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  const fs::path tmp = temporary_name(path);
   // stdio rather than iostreams: every failing call sets errno, so the message can say why.
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));

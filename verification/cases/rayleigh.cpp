@@ -247,26 +247,26 @@ Plan plan(bool quick) {
   return p;
 }
 
-// Every run on two workers: the relaxations first (prerequisites), then the released drops; cost
-// ~ (L/dx)^3 t. Then the fits.
+// Every run on two workers: the relaxations, then the released drops that start from them, the
+// costliest first (cost ~ (L/dx)^3 t), so the two workers finish together. Then the fits.
 void run_plan(CaseContext& ctx, const Plan& p, std::map<int, Relaxed>& relaxed, std::vector<EllipseRun>& runs) {
-  for (int n : p.res) relaxed[n].n = n;
-  runs.resize(p.specs.size());
-  std::vector<CostedJob> jobs;
-  std::map<int, int> relax_job;
-  auto cost = [](int n, double t) { return std::pow(n / 25.0, 3) * t; };
+  std::vector<Relaxed*> relaxations;
   for (int n : p.res) {
-    relax_job[n] = static_cast<int>(jobs.size());
-    Relaxed* rx = &relaxed[n];  // map nodes are stable; no map access from the workers
-    jobs.push_back({fmt::format("relax {}", n), cost(n, t_relax) + 1e3, -1, [&ctx, rx] { relax(ctx, *rx, t_relax); }});
+    relaxed[n].n = n;
+    relaxations.push_back(&relaxed[n]);  // map nodes are stable; no map access from the workers
   }
+  std::sort(relaxations.begin(), relaxations.end(), [](const Relaxed* a, const Relaxed* b) { return a->n > b->n; });
+  run_on_workers(relaxations, 2, [&ctx](Relaxed& rx) { relax(ctx, rx, t_relax); });
+  runs.resize(p.specs.size());
+  std::vector<EllipseRun*> released;
   for (size_t k = 0; k < p.specs.size(); ++k) {
     runs[k].spec = p.specs[k];
     runs[k].relaxed = &relaxed[p.specs[k].n];
-    jobs.push_back({p.specs[k].tag, cost(p.specs[k].n, p.specs[k].t_end_star * 1.15), relax_job[p.specs[k].n],
-                    [&ctx, &runs, k] { run_ellipse(ctx, runs[k]); }});
+    released.push_back(&runs[k]);
   }
-  run_costed_jobs(jobs, 2);
+  auto cost = [](const EllipseRun* r) { return std::pow(r->spec.n / 25.0, 3) * r->spec.t_end_star; };
+  std::stable_sort(released.begin(), released.end(), [&](const EllipseRun* a, const EllipseRun* b) { return cost(a) > cost(b); });
+  run_on_workers(released, 2, [&ctx](EllipseRun& er) { run_ellipse(ctx, er); });
   for (int n : p.res) {
     const Relaxed& rx = relaxed[n];
     std::printf("  rayleigh relax L/dx = %d: R = %.6f, rho = M/(pi R^2) = %.6f, tau = %.6f s, KE* = %.2e, "

@@ -3,7 +3,7 @@
 // on either side of a wide margin, the paper's pair at W = 0.36, and the critical Froude number
 // by bisection against the quasi-static models of harness/vella_model.hpp.
 // Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact.toml).
-// Every run is a separate `fvpm run` process, two at a time (harness/impact_run.hpp); gates:
+// Every run is a separate `fvpm run` process through the executor (harness/impact_run.hpp); gates:
 // reference/vella_impact.toml; how and why: reference/README.md "vella_impact".
 // The case body: plan the tier's runs, run them, bisect (the regime tier's part is
 // vella_impact_regime.cpp), write the report's tables, gate.
@@ -482,9 +482,16 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
     plan_full_statics(t, base);
   }
   if (ctx.regime()) plan_regime(t, ctx, base);
-  run_all(ctx, run_order(t, ctx));
+  std::vector<ImpactRun*> runs = run_order(t, ctx);
   Boundaries bounds;
-  if (ctx.regime()) bisect_boundaries(ctx, base, t, bounds, {&t.fine_band});
+  if (ctx.regime()) {
+    // The R = 0.03 pair starts its weight's bisection, which runs it; the rest run beside them.
+    std::erase_if(runs, [&](const ImpactRun* r) { return r == &t.small_float || r == &t.small_sink; });
+    runs.insert(runs.begin() + 2, &t.fine_band);
+    bisect_boundaries(ctx, base, t, bounds, runs);
+  } else {
+    run_all(ctx, runs);
+  }
 
   write_regime_data(ctx, base, t, bounds);
   write_blocks(ctx.data_dir() / "trajectories.dat", trajectory_columns, {trajectory_block(t.slow), trajectory_block(t.fast)},

@@ -39,6 +39,7 @@ struct TierRuns {
 // A bisection's runs as the case keeps them (regime tables, report pages); the bracketing itself is
 // harness/bisection.hpp.
 struct Bisection {
+  std::string tag;                   // its runs are tagged TAG_F<F> (reference/vella_impact_regime.csv)
   double W = 0, lo = NAN, hi = NAN;  // NaN: no clean boundary (reported, gates fail)
   std::vector<ImpactRun> runs;
   Rows progress;  // {wall seconds so far, lo, hi}: the bracket against its cost (work-precision page)
@@ -61,7 +62,7 @@ struct Boundaries {
 
 // This build's fvpm, or the stand-in FVPM_VERIFY_SOLVER names (verification/stand_in/).
 const SolverProgram& solver();
-// Runs them with solver(), two processes at a time (harness/impact_run.hpp).
+// Runs them with solver() through the case's executor (harness/impact_run.hpp).
 void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs);
 // The base scene at the paper's small radius, on its graded bath, at weight W.
 Impact small_R_impact(const Impact& base, double W);
@@ -77,8 +78,8 @@ std::string scene_note(const Impact& at);
 
 // The 2r/dx = 16 pair and band run, and the radius study's runs.
 void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base);
-// Every bisection, side by side; `beside` runs in the same pool.
-void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, Boundaries& out,
+// Every bisection, side by side, each as soon as its inputs exist; `beside` runs in the same pool.
+void bisect_boundaries(CaseContext& ctx, const Impact& base, TierRuns& t, Boundaries& out,
                        const std::vector<ImpactRun*>& beside);
 // The regime tier's tables (reports/vella_impact.gp) and log lines.
 void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs);

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -17,7 +19,6 @@
 #include "harness/bisection.hpp"
 #include "harness/impact_energy.hpp"
 #include "harness/vella_model.hpp"
-#include "harness/workers.hpp"
 
 namespace fvpm::verify::vella {
 
@@ -44,21 +45,14 @@ Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
                  double width = 0.02, std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
   Bisection b;
+  b.tag = tag;
   b.W = base.W;
   std::vector<Trial> given;
   if (ends.first && ends.second) given = {as_trial(*ends.first), as_trial(*ends.second)};
   if (ends_bracket(given)) b.runs = {*ends.first, *ends.second};
   const RunTrials run = [&](const std::vector<double>& F) {
-    // A round's runs cost about what the bisection's longest so far did (those near F_c decide
-    // last). Costlier waiting runs get a process first, so the bisection with the longest runs
-    // (W = 1.0) is not left running alone at the tier's end; it changes no run's numbers.
-    double expected = 0;
-    for (const ImpactRun& r : b.runs) expected = std::max(expected, r.wall_seconds);
     std::vector<ImpactRun> batch;
-    for (double f : F) {
-      batch.push_back(make_run(base, f, tag));
-      batch.back().expected_seconds = expected;
-    }
+    for (double f : F) batch.push_back(make_run(base, f, tag));
     std::vector<ImpactRun*> jobs;
     for (ImpactRun& r : batch) jobs.push_back(&r);
     run_all(ctx, jobs);
@@ -171,28 +165,27 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   }
 }
 
-// Regime tier: every bisection, side by side (run_impact_callers), sharing the two solver processes;
-// each one's runs, and so its bracket, are the same as when run alone.
+// Regime tier: every bisection side by side, each starting as soon as its own inputs exist (no
+// barrier), sharing the executor's places with the runs that need no bisection; each one's runs,
+// and so its bracket, are the same as when run alone.
 // - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
 //   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
 //   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36; reference/README.md
-//   "Small R"). W = 0.36 starts from the full tier's pair, the other weights from regime_start.
+//   "Small R"). W = 0.36 starts from the full tier's pair (it runs them first), the other weights
+//   from regime_start.
 // - R = 0.2: F_c at W = 0.36 (the excess over the model against R) and W = 0.6 (the bath-size
 //   check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies 2.5x above the
 //   model (reference/README.md "Why the boundary lies above the model").
 // - F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond 3 r; 4,175
 //   particles, ~10 min a run): the test of the slamming explanation. The excess of F_c over the
 //   quasi-static model for the same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts
-//   at [1.1, 1.3] x the model (hand runs bisected F_c to [3.501, 3.541] = 1.21-1.22 x; bisect()
-//   moves an end that is on the wrong side): three pairs to 2%.
-// `beside`: runs that need no bisection's result (the 2r/dx = 16 band run). They run in the same
-// pool: a run of hours then holds one process while the bisections share the other, where run
-// before them it would leave the other idle.
-void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, Boundaries& out,
+//   at [1.1, 1.3] x the model; bisect() moves an end that is on the wrong side.
+// `beside`: the tier's runs that no bisection needs, longest first, run in the same pool.
+void bisect_boundaries(CaseContext& ctx, const Impact& base, TierRuns& t, Boundaries& out,
                        const std::vector<ImpactRun*>& beside) {
   const double theta = base.theta_deg * pi / 180.0;
   std::vector<std::function<void()>> bisections;
-  for (ImpactRun* r : beside) bisections.push_back([&ctx, r] { run_all(ctx, {r}); });
+  bisections.push_back([&ctx, &beside] { run_all(ctx, beside); });
   out.at_R003.resize(std::size(regime_start));
   for (std::size_t k = 0; k < out.at_R003.size(); ++k)
     bisections.push_back([&, k] {
@@ -200,7 +193,10 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, 
       const Impact in = small_R_impact(base, p.W);
       const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
       std::pair<const ImpactRun*, const ImpactRun*> ends{};
-      if (p.W == t.small_float.in.W) ends = {&t.small_float, &t.small_sink};
+      if (p.W == t.small_float.in.W) {
+        run_all(ctx, {&t.small_float, &t.small_sink});
+        ends = {&t.small_float, &t.small_sink};
+      }
       out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
     });
   out.at_R02.resize(std::size(weights_R02));
@@ -213,7 +209,9 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, const TierRuns& t, 
     const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
     out.small_R = bisect(ctx, in, 1.1 * Fm, 1.3 * Fm, fmt::format("bisect_R{}_W{}", in.R, in.W));
   });
-  run_impact_callers(bisections);
+  std::vector<std::thread> threads;
+  for (const auto& task : bisections) threads.emplace_back(task);
+  for (auto& th : threads) th.join();
 }
 
 std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const Impact& base) const {
@@ -301,8 +299,31 @@ void print_boundaries(const Impact& base, const Boundaries& bounds) {
                 bounds.enlarged.lo, bounds.enlarged.hi);
 }
 
+// Every bisection's F_c against the bracket the tier measured before (reference/
+// vella_impact_regime.csv, with its revision and command): the largest relative change of the
+// midpoint. NaN when a bisection found no boundary or has no stored bracket.
+double largest_change_from_reference(const CaseContext& ctx, const Boundaries& bounds) {
+  std::map<std::string, double> stored;
+  for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime.csv"))
+    stored[r.at("bisection")] = 0.5 * (std::stod(r.at("lo")) + std::stod(r.at("hi")));
+  std::vector<const Bisection*> all{&bounds.enlarged, &bounds.small_R};
+  for (const auto* set : {&bounds.at_R003, &bounds.at_R02})
+    for (const Bisection& b : *set) all.push_back(&b);
+  double largest = 0;
+  for (const Bisection* b : all) {
+    const auto it = stored.find(b->tag);
+    const double change = it == stored.end() ? NAN : b->Fc() / it->second - 1.0;
+    std::printf("  vella_impact: %s: F_c %.4f, stored %.4f: %+.2f%%\n", b->tag.c_str(), b->Fc(),
+                it == stored.end() ? NAN : it->second, 100.0 * change);
+    largest = std::isfinite(change) ? std::max(largest, std::abs(change)) : NAN;
+    if (std::isnan(largest)) break;
+  }
+  return largest;
+}
+
 void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
   const double theta = base.theta_deg * pi / 180.0;
+  ctx.gate("Fc_vs_reference", largest_change_from_reference(ctx, bounds));
   ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx), outcome_is(t.fine_float, "floats"));
   ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx), outcome_is(t.fine_sink, "sinks"));
   gate_band_at_res16(ctx, base, t);

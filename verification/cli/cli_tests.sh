@@ -69,7 +69,7 @@ expect good_run 0 "" -- "$fvpm" run "$scene" --set run.t_end=0.01 --set drop.L_o
 for f in scene.toml history.csv final.csv summary.json run.pvd; do
   [ -s "$tmp/ok/$f" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL good run lacks $f"; }
 done
-ls "$tmp/ok" | grep -q '\.tmp$' && { fail=$((fail + 1)); echo "FAIL temporary files left"; } || pass=$((pass + 1))
+ls "$tmp/ok" | grep -q '\.tmp\(\.\|$\)' && { fail=$((fail + 1)); echo "FAIL temporary files left"; } || pass=$((pass + 1))
 # --- checkpoint and restart ---
 small=(--set drop.L_over_dx=8 --set run.max_steps=40 --quiet)
 ck=$tmp/ck
@@ -128,7 +128,7 @@ csv_whole() {  # csv_whole FILE [ROWS]: every row as wide as the header, ends in
 }
 whole() {  # whole FILE: a final-name output file is complete; temporaries (*.tmp) may be anything
   case ${1##*/} in
-    *.tmp) ;;
+    *.tmp | *.tmp.*) ;;
     scene.toml) "$fvpm" check "$1" >/dev/null 2>&1 ;;
     checkpoint.bin) "$fvpm" checkpoint "$1" >/dev/null 2>&1 ;;
     summary.json) ends_in_newline "$1" && [ "$(tail -n 1 "$1")" = "}" ] ;;
@@ -142,7 +142,7 @@ all_whole() {  # all_whole DIR: names the first incomplete or unexpected file
   local f
   for f in "$1"/* "$1"/.[!.]*; do
     [ -e "$f" ] || continue
-    case $f in *.tmp) temporaries=$((temporaries + 1)) ;; esac
+    case $f in *.tmp | *.tmp.*) temporaries=$((temporaries + 1)) ;; esac
     whole "$f" || { echo "FAIL after SIGKILL: $f is not whole"; return 1; }
   done
 }

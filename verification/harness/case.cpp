@@ -2,6 +2,8 @@
 // so every tolerance is reviewable in one place with its reason and source.
 #include "harness/case.hpp"
 
+#include <memory>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +11,8 @@
 
 #include <fmt/core.h>
 #include <toml++/toml.h>
+
+#include "harness/executor.hpp"
 
 namespace fvpm::verify {
 
@@ -43,14 +47,18 @@ bool compare(double value, const std::string& op, double threshold) {
 }  // namespace
 
 CaseContext::CaseContext(std::string case_name, Tier tier, std::filesystem::path out_dir,
-                         std::filesystem::path reference_file, bool resume, std::filesystem::path seed)
+                         std::filesystem::path reference_file, Executor* executor)
     : name_(std::move(case_name)),
       tier_(tier),
-      resume_(resume),
+      executor_(executor),
       data_dir_(std::move(out_dir) / name_),
-      reference_file_(std::move(reference_file)),
-      seed_dir_(seed.empty() ? seed : std::move(seed) / name_) {
+      reference_file_(std::move(reference_file)) {
   std::filesystem::create_directories(data_dir_);
+}
+
+Executor& CaseContext::executor() const {
+  static const std::unique_ptr<Executor> local = make_executor({});
+  return executor_ ? *executor_ : *local;
 }
 
 bool CaseContext::gate(const std::string& gate_name, double value) {

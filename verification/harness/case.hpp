@@ -25,20 +25,22 @@ struct GateResult {
   bool pass = false;
 };
 
+class Executor;
+
 class CaseContext {
  public:
+  // `executor`: where the case's solver processes run (fvpm_verify's --executor options); none: a
+  // local one with the defaults.
   CaseContext(std::string case_name, Tier tier, std::filesystem::path out_dir,
-              std::filesystem::path reference_file, bool resume = false, std::filesystem::path seed = {});
+              std::filesystem::path reference_file, Executor* executor = nullptr);
   const std::string& name() const { return name_; }
   Tier tier() const { return tier_; }
   bool quick() const { return tier_ == Tier::quick; }
   bool regime() const { return tier_ == Tier::regime; }
-  // fvpm_verify --resume: reuse the finished solver runs in the data folder and continue the
-  // interrupted ones (harness/run_resume.hpp).
-  bool resume() const { return resume_; }
-  // fvpm_verify --seed DIR: this case's archived run folders, DIR/<case> (harness/run_resume.hpp,
-  // seed_from_archive); empty without --seed.
-  const std::filesystem::path& seed_dir() const { return seed_dir_; }
+  // Runs the case's solver processes (harness/executor.hpp).
+  Executor& executor() const;
+  // The folder of the reference files (reference/): tables a case reads beside its <case>.toml.
+  std::filesystem::path reference_dir() const { return reference_file_.parent_path(); }
   // Folder for this case's data files: <out>/<case>/ (created).
   const std::filesystem::path& data_dir() const { return data_dir_; }
   // Evaluate gate `gate_name` (looked up in the reference file) on `value`; returns pass.
@@ -54,8 +56,8 @@ class CaseContext {
  private:
   std::string name_;
   Tier tier_;
-  bool resume_;
-  std::filesystem::path data_dir_, reference_file_, seed_dir_;
+  Executor* executor_;
+  std::filesystem::path data_dir_, reference_file_;
   std::vector<GateResult> results_;
 };
 

@@ -1,13 +1,13 @@
 #include "harness/impact_run.hpp"
 
-#include <sys/wait.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <future>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,50 +15,51 @@
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/scene.hpp"
-#include "harness/run_resume.hpp"
-#include "harness/workers.hpp"
+#include "harness/executor.hpp"
+#include "harness/run_folder.hpp"
 
 namespace fvpm::verify {
 
 namespace {
 
 // Every impact run writes a checkpoint this often [steps], so an interrupted tier loses at most a
-// few minutes of each run on --resume (a checkpoint is 0.1-2 MB, milliseconds to write).
+// few minutes of each run when it continues (a checkpoint is 0.1-2 MB, milliseconds to write).
 constexpr int checkpoint_every = 2000;
 
 std::mutex print_mutex;
 
-// The exit code of a std::system call; a process killed by a signal counts as 128 + signal.
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
-
-void stop_if_interrupted(int code, const std::filesystem::path& dir) {
-  if (code != 130 && code != 143) return;
-  std::lock_guard<std::mutex> lock(print_mutex);
-  std::printf("  vella_impact: interrupted (exit %d in %s); rerun with --resume to continue\n", code, dir.c_str());
-  std::fflush(stdout);
-  std::_Exit(code);
-}
+// Times a run that a signal of someone else's stopped (preemption, a time limit) is continued.
+constexpr int max_continues = 20;
 
 std::string run_key(const Scene& s, const SolverProgram& solver) {
   return resume_key(s) + (solver.stand_in ? fmt::format("stand_in_solver: {}\n", solver.path) : "");
 }
 
-// The seed archive's equivalent-sources.txt (run_resume.hpp), at the archive's top beside the cases.
-EquivalentSources equivalent_sources(const CaseContext& ctx) {
-  if (ctx.seed_dir().empty()) return {};
-  return load_equivalent_sources(ctx.seed_dir().parent_path() / "equivalent-sources.txt");
+// The solver's own exit status, which it leaves in the folder; a launcher that lost it (a job
+// killed outright) reports its own status instead.
+int solver_exit(const std::filesystem::path& dir, int launcher_status) {
+  std::ifstream f(dir / "solver_exit");
+  int code = 0;
+  if (f >> code) return code;
+  return launcher_status != 0 ? launcher_status : 127;
 }
 
-// One `fvpm run` of the scene in `dir` (fresh or from its checkpoint); its exit code.
-int run_process(const SolverProgram& solver, const std::filesystem::path& dir, const std::string& key, ResumeAction action) {
+// One `fvpm run` of the scene in `dir` (fresh or from its checkpoint) through the executor; its
+// exit status.
+// `placed` is called once the executor has given the run its place.
+int run_process(Executor& ex, const SolverProgram& solver, const std::filesystem::path& dir, const std::string& key,
+                ResumeAction action, const std::function<void()>& placed = {}) {
+  if (const int signal = ex.stopping()) return 128 + signal;  // the folder stays as the last run left it
   mark_run_started(dir, key, action);
-  const bool restart = action == ResumeAction::restart;
-  const std::string cmd = fmt::format(
-      "'{}' run '{}' --out '{}' --quiet --checkpoint-every {}{} {} '{}' 2>&1", solver.path, (dir / "scene.toml").string(),
-      dir.string(), checkpoint_every, restart ? fmt::format(" --restart '{}'", (dir / "checkpoint.bin").string()) : "",
-      restart ? ">>" : ">", (dir / "log.txt").string());
-  const int rc = exit_code(std::system(cmd.c_str()));
-  stop_if_interrupted(rc, dir);
+  std::filesystem::remove(dir / "solver_exit");
+  if (action == ResumeAction::fresh) std::filesystem::remove(dir / "log.txt");
+  SolverCommand c{{solver.path, "run", (dir / "scene.toml").string(), "--out", dir.string(), "--quiet",
+                   "--checkpoint-every", std::to_string(checkpoint_every)},
+                  dir};
+  if (action == ResumeAction::restart) c.argv.insert(c.argv.end(), {"--restart", (dir / "checkpoint.bin").string()});
+  const int launched = ex.run(c, placed);
+  if (ex.stopping() && !std::filesystem::exists(dir / "solver_exit")) return launched;  // stopped before it started
+  const int rc = solver_exit(dir, launched);
   mark_run_ended(dir, rc);
   return rc;
 }
@@ -100,37 +101,46 @@ void read_back(const std::filesystem::path& dir, ImpactRun& run) {
     run.trajectory.push_back({h[0][k], datum - h[1][k], -h[2][k], h[3][k], h[4][k], liquid * h[5][k]});
 }
 
-// Where a run stands before it runs: its folder holds its scene and, with --resume, whatever this
-// build (or an equivalent one) already did there, taken from the archive when that is further on.
+
+// Where a run stands before it runs: its folder holds its scene and whatever this build already
+// did there.
 struct Prepared {
   std::filesystem::path dir;
   std::string key;
   ResumeAction action = ResumeAction::fresh;
-  bool seeded = false;
 };
 
-Prepared prepare(CaseContext& ctx, const SolverProgram& solver, const EquivalentSources& eq, const ImpactRun& run) {
+Prepared prepare(const CaseContext& ctx, const SolverProgram& solver, const ImpactRun& run) {
   Prepared p;
   p.dir = ctx.data_dir() / "runs" / run.tag;
-  std::filesystem::create_directories(p.dir);
-  const Scene s = impact_scene(run.in);
+  Scene s = impact_scene(run.in);
+  s.run.threads = ctx.executor().options().threads_per_run;  // not in the key: a run's numbers do not depend on it
   write_file_atomic(p.dir / "scene.toml", s.to_toml());
   p.key = run_key(s, solver);
-  p.seeded = ctx.resume() && !ctx.seed_dir().empty() && seed_from_archive(p.dir, ctx.seed_dir() / "runs" / run.tag, p.key, eq);
-  p.action = ctx.resume() ? resume_action(p.dir, p.key, eq) : ResumeAction::fresh;
+  p.action = resume_action(p.dir, p.key);
   return p;
 }
 
+// A run stopped by a signal that the harness did not send, with a checkpoint to go on from.
+bool continuable(const Executor& ex, const std::filesystem::path& dir, int rc) {
+  return rc >= 128 && !ex.stopping() && std::filesystem::exists(dir / "checkpoint.bin");
+}
+
 // Runs the solver unless the run is finished already, then reads back what it wrote (or the error).
-void run_impact(const SolverProgram& solver, const Prepared& p, ImpactRun& run) {
-  int rc = p.action == ResumeAction::reuse ? 0 : run_process(solver, p.dir, p.key, p.action);
+void run_impact(Executor& ex, const SolverProgram& solver, const Prepared& p, ImpactRun& run,
+                const std::function<void()>& placed) {
+  int rc = p.action == ResumeAction::reuse ? 0 : run_process(ex, solver, p.dir, p.key, p.action, placed);
   run.resumed = p.action == ResumeAction::reuse ? "reused" : p.action == ResumeAction::restart ? "continued" : "";
-  if (p.seeded) run.resumed += " from the archive";
-  // A checkpoint fvpm refuses (exit 2: damaged, say) would be refused on every resume: start afresh.
+  for (int k = 0; k < max_continues && continuable(ex, p.dir, rc); ++k) {
+    run.resumed = fmt::format("continued after exit {}", rc);
+    rc = run_process(ex, solver, p.dir, p.key, ResumeAction::restart);
+  }
+  // A checkpoint fvpm refuses (exit 2: damaged, say) would be refused on every rerun: start afresh.
   if (p.action == ResumeAction::restart && rc == 2) {
-    rc = run_process(solver, p.dir, p.key, ResumeAction::fresh);
+    rc = run_process(ex, solver, p.dir, p.key, ResumeAction::fresh);
     run.resumed = "its checkpoint refused, run afresh";
   }
+  if (ex.stopping()) return;  // the harness is stopping; the rerun continues this run
   try {
     if (rc != 0) throw std::runtime_error(fmt::format("fvpm run exited with status {} (see {})", rc, (p.dir / "log.txt").string()));
     read_back(p.dir, run);
@@ -140,7 +150,28 @@ void run_impact(const SolverProgram& solver, const Prepared& p, ImpactRun& run) 
   report(run);
 }
 
-Slots solver_processes{2};
+// One run with its folder locked: a second caller of the same folder waits, then reads it back.
+// `placed` is set once the run has its executor place, or needs none.
+void locked_run(CaseContext& ctx, const SolverProgram& solver, ImpactRun& run, std::promise<void>& placed) {
+  std::once_flag once;
+  const std::function<void()> tell = [&] { std::call_once(once, [&] { placed.set_value(); }); };
+  try {
+    const auto dir = ctx.data_dir() / "runs" / run.tag;
+    std::filesystem::create_directories(dir);
+    const RunLock lock(dir, [&](const std::string& holder) {
+      std::lock_guard<std::mutex> l(print_mutex);
+      std::printf("  vella_impact: %s: waiting: %s\n", run.tag.c_str(), holder.c_str());
+      std::fflush(stdout);
+    });
+    const Prepared p = prepare(ctx, solver, run);
+    if (p.action == ResumeAction::reuse) tell();
+    run_impact(ctx.executor(), solver, p, run, tell);
+  } catch (const std::exception& e) {
+    run.error = e.what();
+    report(run);
+  }
+  tell();
+}
 
 }  // namespace
 
@@ -154,25 +185,16 @@ ImpactRun make_run(const Impact& base, double F, const std::string& tag) {
 
 double outcome_is(const ImpactRun& r, const char* what) { return r.error.empty() && r.outcome == what ? 1.0 : 0.0; }
 
-// A finished run is read back at once: it needs no solver process, so a resumed bisection replays
-// its finished rounds without queuing behind other callers' runs of hours.
+// Each run in its own thread; the next thread starts once the last has its place, so a call's runs
+// take their places in the order given (longest first, as the cases list them).
 void run_impacts(CaseContext& ctx, const SolverProgram& solver, const std::vector<ImpactRun*>& runs) {
-  const EquivalentSources eq = equivalent_sources(ctx);
-  std::vector<Prepared> prepared(runs.size());
-  std::vector<std::size_t> to_run;
+  std::vector<std::promise<void>> placed(runs.size());
+  std::vector<std::thread> threads;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    prepared[k] = prepare(ctx, solver, eq, *runs[k]);
-    if (prepared[k].action == ResumeAction::reuse)
-      run_impact(solver, prepared[k], *runs[k]);
-    else
-      to_run.push_back(k);
+    threads.emplace_back([&, k] { locked_run(ctx, solver, *runs[k], placed[k]); });
+    placed[k].get_future().wait();
   }
-  std::vector<std::size_t*> jobs;
-  for (std::size_t& k : to_run) jobs.push_back(&k);
-  run_on_slots(jobs, solver_processes, [&](std::size_t& k) { run_impact(solver, prepared[k], *runs[k]); },
-               [&](const std::size_t& k) { return runs[k]->expected_seconds; });
+  for (auto& t : threads) t.join();
 }
-
-void run_impact_callers(const std::vector<std::function<void()>>& callers) { run_concurrently(callers, &solver_processes); }
 
 }  // namespace fvpm::verify

@@ -1,10 +1,13 @@
 // fvpm_verify: runs the registered verification cases and writes <out>/results.json.
-// Exit status: 0 all gates passed, 1 a gate failed (or none ran), 2 bad command line.
+// Exit status: 0 all gates passed, 1 a gate failed (or none ran), 2 bad command line, 130 / 143
+// stopped by SIGINT / SIGTERM (the runs in flight stopped at their checkpoints; the same command
+// continues them).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,8 +17,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "harness/busy_machine.hpp"
+#include "fvpm/output.hpp"
 #include "harness/case.hpp"
+#include "harness/executor.hpp"
 
 namespace fs = std::filesystem;
 using namespace fvpm::verify;
@@ -27,20 +31,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(); }
 
-// Rewritten after every case (tmp + rename), so a crash or timeout later keeps what already ran.
+// Rewritten after every case (a temporary file renamed over it), so a crash or timeout later keeps what already ran.
 void write_results(const fs::path& out, const std::vector<GateResult>& results, const std::string& tier) {
   Json j = Json::array();
   for (const auto& r : results)
     j.push_back({{"case", r.case_name}, {"gate", r.gate}, {"value", number_or_null(r.value)},
                  {"op", r.op}, {"threshold", number_or_null(r.threshold)}, {"pass", r.pass},
                  {"why", r.why}, {"source", r.source}, {"tier", tier}});
-  const fs::path tmp = out / "results.json.tmp";
-  {
-    std::ofstream f(tmp);
-    f << j.dump(2) << '\n';
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, out / "results.json");
+  fvpm::write_file_atomic(out / "results.json", j.dump(2) + "\n");
   // The same gates as a Markdown table, for README.md's gates section.
   std::string md = "| case | gate | value | op | threshold | result | why |\n|---|---|---|---|---|---|---|\n";
   auto cell = [](std::string t) {
@@ -50,19 +48,14 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
   for (const auto& r : results)
     md += fmt::format("| {} | {} | {:.4g} | {} | {:.4g} | {} | {} |\n", r.case_name, r.gate, r.value,
                       r.op == "<=" ? "&le;" : r.op == ">=" ? "&ge;" : r.op, r.threshold, r.pass ? "PASS" : "FAIL", cell(r.why));
-  {
-    std::ofstream f(out / "results.md.tmp");
-    f << md;
-    if (!f) throw std::runtime_error("cannot write " + (out / "results.md.tmp").string());
-  }
-  fs::rename(out / "results.md.tmp", out / "results.md");
+  fvpm::write_file_atomic(out / "results.md", md);
 }
 
 // One case's gates; an exception from the case, or no gate at all, is a failed gate "ran".
 std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& reference_dir,
-                                 bool resume, const fs::path& seed) {
+                                 Executor& executor) {
   try {
-    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), resume, seed);
+    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), &executor);
     try {
       c.run(ctx);
       // A case that states no gate verifies nothing; count that as a failure, not a pass.
@@ -79,8 +72,8 @@ std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& o
   }
 }
 
-// Cases named with --case run in the order named, once each (`make regime` puts the case it can
-// resume first); without --case every case runs, by name. An unknown name is an error (nothing).
+// Cases named with --case run in the order named, once each (`make regime` puts its longest
+// case first); without --case every case runs, by name. An unknown name is an error (nothing).
 std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& cases, const std::vector<std::string>& selected) {
   auto find = [&](const std::string& name) {
     return std::find_if(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; });
@@ -99,12 +92,39 @@ std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& c
 
 // The command line.
 struct Options {
-  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference", seed_dir;
+  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference";
   std::vector<std::string> selected;
-  bool list = false, resume = false;
+  bool list = false;
+  ExecutorOptions executor;
 };
 
+// Where the solver processes of a case run (vella_impact; the other cases run in this process).
+void add_executor_options(CLI::App& app, ExecutorOptions& e) {
+  const char* group = "Solver processes";
+  app.add_option("--executor", e.kind, "local (this machine) or slurm (one Slurm job per run)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->group(group);
+  app.add_option("--jobs", e.jobs, "runs in flight at once (default: local, cores / threads per run; slurm, 64)")
+      ->check(CLI::NonNegativeNumber)
+      ->group(group);
+  app.add_option("--threads-per-run", e.threads_per_run, "OpenMP threads of each solver run (Slurm: --cpus-per-task)")
+      ->check(CLI::PositiveNumber)
+      ->group(group);
+  app.add_option("--launcher", e.launcher,
+                 "slurm: the command that runs one job and waits for it; {cmd} the solver command as words, "
+                 "{cmd_string} as one word, {threads}, {name}, {dir}, {log}")
+      ->capture_default_str()
+      ->group(group);
+  app.add_option("--partition", e.partition, "slurm: the partition (SBATCH_PARTITION, SLURM_PARTITION)")->group(group);
+  app.add_option("--account", e.account, "slurm: the account (SBATCH_ACCOUNT, SLURM_ACCOUNT)")->group(group);
+  app.add_option("--time", e.time_limit,
+                 "slurm: each job's time limit (SBATCH_TIMELIMIT, SLURM_TIMELIMIT); a run stopped at it continues from "
+                 "its checkpoint in the next job")
+      ->group(group);
+}
+
 void add_options(CLI::App& app, Options& o) {
+  add_executor_options(app, o.executor);
   app.add_option("--tier", o.tier_name,
                  "quick (minutes, ctest), full (paper resolutions) or regime (full plus the regime-diagram sweeps)")
       ->check(CLI::IsMember({"quick", "full", "regime"}));
@@ -112,14 +132,6 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--case", o.selected, "run only these cases, in this order (repeatable); default all, by name");
   app.add_option("--reference", o.reference_dir, "folder of <case>.toml reference files");
   app.add_flag("--list", o.list, "list the registered cases and exit");
-  app.add_flag("--resume", o.resume,
-               "reuse the solver runs in --out that this build finished for the same scene, and continue "
-               "interrupted ones from their checkpoints (vella_impact)");
-  app.add_option("--seed", o.seed_dir,
-                 "with --resume: an archive of run folders (DIR/<case>/runs/<run>/, `make regime-archive`); a run "
-                 "starts from its archived copy when that holds the same scene and build (or a build that "
-                 "DIR/equivalent-sources.txt shows to compute the same numbers) and is further along")
-      ->check(CLI::ExistingDirectory);
 }
 
 // The registered cases by name (registry order depends on link order; sorted, runs are
@@ -141,26 +153,23 @@ bool options_consistent(const Options& o) {
     fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
     return false;
   }
-  if (!o.seed_dir.empty() && !o.resume) {
-    fmt::print(stderr, "fvpm_verify: --seed '{}' needs --resume (a seeded run is a resumed one)\n", o.seed_dir);
-    return false;
-  }
   return true;
 }
 
 // Runs the cases in order, rewriting results.json after each; every gate's result.
-std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Options& o) {
+std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Options& o, Executor& executor) {
   const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
   const fs::path out = o.out_dir;
   fs::create_directories(out);
-  if (const auto hint = busy_machine_hint(current_machine_load())) fmt::print(stderr, "fvpm_verify: {}\n", *hint);
+  fmt::print("fvpm_verify: solver processes: {}\n", executor.describe());
   std::vector<GateResult> all;
   for (const auto& c : to_run) {
     fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, o.resume, o.seed_dir);
+    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, executor);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (executor.stopping()) return {};  // what the case saw after the stop is not a result
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
     std::fflush(stdout);
     all.insert(all.end(), got.begin(), got.end());
@@ -191,7 +200,16 @@ int main(int argc, char** argv) {
   const auto to_run = select_cases(*cases, o.selected);
   if (!to_run) return 2;
 
-  const std::vector<GateResult> all = run_cases(*to_run, o);
+  std::unique_ptr<Executor> executor;
+  try {
+    executor = make_executor(o.executor);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "fvpm_verify: {}\n", e.what());
+    return 2;
+  }
+  watch_signals(*executor);  // before any thread starts: every thread inherits the blocked signals
+  const std::vector<GateResult> all = run_cases(*to_run, o, *executor);
+  if (const int signal = executor->stopping()) return 128 + signal;
   const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
   const auto failed = static_cast<long>(all.size()) - passed;
   fmt::print("{} passed, {} failed\n", passed, failed);

@@ -4,6 +4,10 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "fvpm/output.hpp"
+
 namespace fvpm::verify {
 
 namespace {
@@ -39,8 +43,7 @@ void write_file(const std::filesystem::path& path, const std::vector<std::string
         throw std::invalid_argument(path.string() + ": row has " + std::to_string(row.size()) +
                                     " values for " + std::to_string(columns.size()) + " columns");
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
+  const std::filesystem::path tmp = temporary_name(path);
   {
     std::ofstream f(tmp);
     for (const auto& c : comments) f << "# " << c << '\n';
@@ -69,6 +72,40 @@ void write_blocks(const std::filesystem::path& path, const std::vector<std::stri
                   const std::vector<Rows>& blocks, const std::vector<std::string>& comments,
                   const std::vector<std::string>& block_names) {
   write_file(path, columns, blocks, comments, block_names);
+}
+
+namespace {
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> fields(1);
+  for (char ch : line)
+    if (ch == ',')
+      fields.emplace_back();
+    else
+      fields.back().push_back(ch);
+  return fields;
+}
+}  // namespace
+
+std::vector<Record> read_csv_records(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  std::vector<std::string> names;
+  std::vector<Record> records;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> fields = split_commas(line);
+    if (names.empty()) {
+      names = fields;
+      continue;
+    }
+    if (fields.size() != names.size())
+      throw std::runtime_error(fmt::format("{}:{}: {} fields for {} columns", path.string(), number, fields.size(), names.size()));
+    Record r;
+    for (std::size_t k = 0; k < names.size(); ++k) r[names[k]] = fields[k];
+    records.push_back(std::move(r));
+  }
+  return records;
 }
 
 }  // namespace fvpm::verify

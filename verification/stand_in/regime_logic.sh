@@ -1,31 +1,85 @@
 #!/usr/bin/env bash
-# The regime tier's logic in seconds (`make regime` takes ~16 h and has never run in CI): fvpm_verify
-# --tier regime --case vella_impact with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose
-# float/sink boundary F_syn(W, R, bath) is known. Checks that every bisection brackets F_syn within
-# its width; that the side-by-side bisections never run more than two solver processes, nor a run
-# twice; that every regime gate is reported; that --resume never reuses a stand-in run for the
-# solver's; that run-status sees every run and shows the brackets the case wrote; that make-report
-# makes the regime tier's pages; and that a tier seeded from an archive of its runs reports the
-# same gates, and that run-archive keeps the furthest copy of an interrupted run.
+# The regime tier's logic in seconds (`make regime` takes ~16 h on 2 cores): fvpm_verify --tier
+# regime --case vella_impact with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose float/sink
+# boundary F_syn(W, R, bath) is known, through one executor:
+#   local  this machine, --jobs 2;
+#   slurm  a single-node Slurm cluster that the test starts on localhost (verification/slurm/
+#          local-cluster) and stops again, exactly its own daemons.
+# Both check that every bisection brackets F_syn within its width; that never more runs are in
+# flight than --jobs allows, and no run starts twice; that no bisection waits for the runs it does
+# not need; that a run stopped by a signal the harness did not send (a preemption; under Slurm an
+# scancel) continues from its checkpoint; that a SIGTERM to fvpm_verify stops every run in flight
+# at its checkpoint and leaves nothing running, and the same command then continues them to the
+# same gates; and that two fvpm_verify started at once on one folder run every run once and agree.
+# local also checks the gates reported, run-status, the report pages and a failing bisection.
 # The gate values are the stand-in's and are not checked.
-# Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR
+# Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR [local|slurm]
 set -u
-verify=$1 src=$2
+verify=$1 src=$2 mode=${3:-local}
 stand_in=$src/verification/stand_in/fvpm
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-out=$tmp/regime
+tmp=$(mktemp -d)
+cluster=""
+cleanup() {
+  [ -n "$cluster" ] && bash "$src/verification/slurm/local-cluster" stop "$cluster" >/dev/null 2>&1
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
 pass=0 fail=0
 check() {  # check NAME -- command...: passes when the command succeeds
   local name=$1; shift 2
   if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $name"; fi
 }
+executor=(--jobs 2)
+if [ "$mode" = slurm ]; then
+  if ! bash "$src/verification/slurm/local-cluster" check; then
+    echo "regime_logic: slurm: the local cluster cannot start here (see above)"; exit 1
+  fi
+  chmod 755 "$tmp"  # munged wants every folder above its socket searchable
+  cluster=$tmp/cluster
+  eval "$(bash "$src/verification/slurm/local-cluster" start "$cluster")" || { echo "regime_logic: slurm: no cluster"; exit 1; }
+  # srun returns as its task ends; the default launcher (sbatch --wait) polls every few seconds.
+  # The duplicate submission below goes through the default.
+  executor=(--executor slurm --jobs 2 --launcher 'srun --quiet -n1 -c{threads} {cmd}')
+fi
+# tier OUT EVENTS [fvpm_verify options]: the regime tier of vella_impact on the stand-in. It
+# becomes fvpm_verify, so run it in the background (`tier ... &`: $! is then fvpm_verify's pid) or
+# in a subshell.
+tier() {
+  local out=$1 events=$2
+  shift 2
+  FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$events exec "$verify" --tier regime --case vella_impact --out "$out" \
+    "${executor[@]}" "$@"
+}
+gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
+  perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); printf "%s %s\n", $_->{gate}, $_->{value} // "null" for @$j' < "$1"
+}
+most_at_once() {  # most_at_once EVENTS: the largest number of runs in flight at one time
+  sort -n "$1" | awk '$2 == "start" || $2 == "restart" { n++ } $2 == "end" || $2 == "stop" { n-- } n > m { m = n } END { print m + 0 }'
+}
+wait_for_event() {  # wait_for_event EVENTS REGEX SECONDS: until a line matches
+  local k
+  for ((k = 0; k < $3 * 20; k++)); do grep -Eq -- "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
+  return 1
+}
 
-FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$tmp/events "$verify" --tier regime --case vella_impact --out "$out" \
-  > "$tmp/log" 2>&1
+# ---- one whole tier, with a preemption: the run margin_F2 takes 3 s and is stopped once with
+# SIGTERM (local: to the solver process; Slurm: scancel of its job), as a preemption would ----
+out=$tmp/regime
+FVPM_STAND_IN_SLOW=margin_F2 FVPM_STAND_IN_SECONDS=3 tier "$out" "$tmp/events" > "$tmp/log" 2>&1 &
+tier_pid=$!
+if wait_for_event "$tmp/events" ' start .*/margin_F2 ' 60; then
+  sleep 0.3
+  read -r _ _ _ pid job < <(grep ' start .*/margin_F2 ' "$tmp/events" | head -1)
+  if [ "$mode" = slurm ]; then scancel "$job"; else kill -TERM "$pid"; fi
+fi
+wait "$tier_pid"
 rc=$?
 # 0 or 1 (gates fail on the stand-in's numbers); anything else is a crash or a refused option.
 check tier_completes -- test "$rc" -le 1
 check stand_in_named -- grep -q "the runs use the stand-in $stand_in" "$tmp/log"
+check preempted_run_stopped -- grep -q ' stop .*/margin_F2 ' "$tmp/events"
+check preempted_run_continued -- grep -q ' restart .*/margin_F2 ' "$tmp/events"
+check preempted_run_says_so -- grep -q 'margin_F2: .*continued after exit 143' "$tmp/log"
 
 # brackets FILE LO HI WIDTH W R BATH: every row's [lo, hi] contains F_syn (to 1e-4: a scene's
 # half-width is a lattice row short of half the bath) and is at most WIDTH of its midpoint wide.
@@ -51,17 +105,88 @@ check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
 check bath_size -- brackets "$d/bath_size.dat" 3 4 0.01 0.6 0.2 '$1'
 check four_weights -- test "$(awk '!/^#/ && NF' "$d/boundary_R0.03.dat" | wc -l)" -eq 4
 
-# Side by side, never more than two at once; no run started twice.
-check two_at_once -- test "$(sort -n "$tmp/events" | awk '{ n += ($2 == "start") ? 1 : -1; if (n > m) m = n } END { print m }')" -eq 2
+# Never more than --jobs in flight (local: exactly that many at the busiest; Slurm may hold fewer);
+# no run started afresh twice; every start or restart ended or stopped.
+most=$(most_at_once "$tmp/events")
+if [ "$mode" = local ]; then check two_at_once -- test "$most" -eq 2; else check at_most_two -- test "$most" -ge 1 -a "$most" -le 2; fi
 check no_run_twice -- test -z "$(awk '$2 == "start" { print $3 }' "$tmp/events" | sort | uniq -d)"
-check all_runs_ended -- test "$(grep -c ' start ' "$tmp/events")" -eq "$(grep -c ' end ' "$tmp/events")"
+check all_runs_ended -- test "$(grep -cE ' (start|restart) ' "$tmp/events")" -eq "$(grep -cE ' (end|stop) ' "$tmp/events")"
+# No barrier: a bisection's first run starts before the last of the runs it does not need ends.
+first_bisection=$(awk '$2 == "start" && $3 ~ /\/bisect_/ { print $1 }' "$tmp/events" | sort -g | head -1)
+last_other=$(awk '$2 == "end" && $3 ~ /\/(margin|pair|static|study|band|bath_at_rest|paper_(float|sink)($| |_graded|_R0.03_res))/ { print $1 }' \
+  "$tmp/events" | sort -g | tail -1)
+check no_barrier -- awk -v a="${first_bisection:-inf}" -v b="${last_other:-0}" 'BEGIN { exit !(a < b) }'
 
+# A stand-in run's key names the stand-in, so a tier with the solver runs it again.
+check key_names_stand_in -- grep -q "^stand_in_solver: $stand_in\$" "$d/runs/paper_sink_R0.03_res16/resume.key"
+
+# The same command again: every run is read back from its folder, none starts, same gates.
+(tier "$out" "$tmp/events_again") > "$tmp/log_again" 2>&1
+check rerun_completes -- test $? -le 1
+check rerun_starts_nothing -- test ! -s "$tmp/events_again"
+check rerun_same_gates -- test "$(gate_values "$out/results.json")" = "$(gate_values "$tmp/regime/results.json")"
+cp "$out/results.json" "$tmp/reference_results.json"
+
+# ---- a clean stop: SIGTERM to fvpm_verify while two 3-second runs are in flight ----
+stopped=$tmp/stopped
+FVPM_STAND_IN_SECONDS=3 tier "$stopped" "$tmp/events_stop" > "$tmp/log_stop" 2>&1 &
+tier_pid=$!
+for ((k = 0; k < 600; k++)); do [ "$(cat "$tmp/events_stop" 2>/dev/null | grep -c ' start ')" -ge 2 ] && break; sleep 0.05; done
+sleep 0.3
+t0=$(date +%s.%N)
+kill -TERM "$tier_pid"
+wait "$tier_pid"
+rc=$?
+t1=$(date +%s.%N)
+check stop_exit_143 -- test "$rc" -eq 143
+check stop_within_10s -- awk -v a="$t0" -v b="$t1" 'BEGIN { exit !(b - a < 10) }'
+in_flight=$(awk '$2 == "start" { s[$3] = 1 } $2 == "end" { delete s[$3] } END { for (r in s) print r }' "$tmp/events_stop")
+check stop_had_runs_in_flight -- test -n "$in_flight"
+all_checkpointed=1
+for r in $in_flight; do [ -f "$r/checkpoint.bin" ] || all_checkpointed=0; done
+check stop_checkpoints -- test "$all_checkpointed" = 1
+check stop_said_so -- grep -q "stopping .* run(s) in flight at their checkpoints" "$tmp/log_stop"
+if [ "$mode" = slurm ]; then
+  check stop_leaves_no_job -- test -z "$(squeue -h -o %i)"
+else
+  check stop_leaves_no_process -- test -z "$(for r in $in_flight; do
+    p=$(awk -v r="$r" '$3 == r && $2 == "start" { print $4 }' "$tmp/events_stop"); kill -0 "$p" 2>/dev/null && echo "$p"; done)"
+fi
+(tier "$stopped" "$tmp/events_stop") > "$tmp/log_continue" 2>&1
+check continue_completes -- test $? -le 1
+for r in $in_flight; do
+  check "continues_$(basename "$r")" -- grep -q " restart $r " "$tmp/events_stop"
+done
+check continue_same_gates -- test "$(gate_values "$stopped/results.json")" = "$(gate_values "$tmp/reference_results.json")"
+
+# ---- a duplicate submission: two fvpm_verify on one folder at once (Slurm: the default launcher) ----
+[ "$mode" = slurm ] && executor=(--executor slurm --jobs 2)
+dup=$tmp/duplicate
+tier "$dup" "$tmp/events_dup" > "$tmp/log_dup1" 2>&1 &
+first=$!
+(tier "$dup" "$tmp/events_dup") > "$tmp/log_dup2" 2>&1
+rc2=$?
+wait "$first"
+rc1=$?
+check duplicate_both_complete -- test "$rc1" -le 1 -a "$rc2" -le 1
+check duplicate_no_run_twice -- test -z "$(awk '$2 == "start" { print $3 }' "$tmp/events_dup" | sort | uniq -d)"
+check duplicate_one_waited -- grep -qh "waiting: .*run.lock is held by pid" "$tmp/log_dup1" "$tmp/log_dup2"
+check duplicate_same_gates -- test "$(gate_values "$dup/results.json")" = "$(gate_values "$tmp/reference_results.json")"
+
+if [ "$mode" = slurm ]; then
+  echo "regime_logic (slurm): $pass passed, $fail failed"
+  [ "$fail" -eq 0 ] || { echo "--- fvpm_verify:"; tail -30 "$tmp/log"; }
+  [ "$fail" -eq 0 ]
+  exit
+fi
+
+# ---- local only: gates, run-status, report pages, a failing bisection ----
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
 for g in Fc_vs_model_R0.03_W0.2 Fc_vs_model_R0.03_W0.36 Fc_vs_model_R0.03_W0.6 Fc_vs_model_R0.03_W1 \
          boundary_decreasing_in_W bath_Fc_change_W0.6 model_excess_falls_with_R paper_floats_R0.03_res16 \
          paper_sinks_R0.03_res16 Fc_in_band_R0.03_W0.36_res16 sink_run_depth_resolution_R0.2 \
-         sink_run_depth_grows_as_R_falls; do
+         sink_run_depth_grows_as_R_falls Fc_vs_reference; do
   check "gate_$g" -- grep -qw -- "$g" <<< "$gates"
 done
 # The 2r/dx = 16 band gate is 1 exactly when the run at the band's upper edge sinks, i.e. when
@@ -71,9 +196,6 @@ band_F=${band_run##*_F}
 band_expected=$(awk -v F="${band_F:-nan}" -v Fs="$("$stand_in" synthetic-Fc 0.36 0.03 4)" 'BEGIN { print (Fs < F) ? 1 : 0 }')
 check band_gate_value -- test -n "$band_run" -a "$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>);
   for (@$j) { print $_->{value} if $_->{gate} eq "Fc_in_band_R0.03_W0.36_res16" }' < "$out/results.json")" = "$band_expected"
-
-# A stand-in run's key names the stand-in, so fvpm_verify --resume with the solver runs it again.
-check key_names_stand_in -- grep -q "^stand_in_solver: $stand_in\$" "$d/runs/paper_sink_R0.03_res16/resume.key"
 
 # run-status: every run of the tier finished (the run list ends at the first blank line); and the
 # brackets it shows from the finished bisection runs are the ones the case wrote.
@@ -92,6 +214,17 @@ for W in 0.2 0.6 1; do
     "$(file_bracket "$d/boundary_R0.03.dat" 1 "$W" 3 4)"
 done
 check status_bracket_R0.05 -- test "$(status_bracket bisect_R0.05_W0.36)" = "$(file_bracket "$d/small_R.dat" 1 0.05 3 4)"
+# A folder a caller holds shows as running, with the holder.
+held=$d/runs/margin_F10
+flock -o "$held/run.lock" sleep 60 &
+holder=$!
+sleep 0.3
+check status_finished_while_held -- test "$(bash "$src/verification/run-status" "$out" "$stand_in" | awk '$1 == "margin_F10" { print $2 }')" = finished
+rm "$held/exit_status"
+check status_held -- test "$(bash "$src/verification/run-status" "$out" "$stand_in" | awk '$1 == "margin_F10" { print $2 }')" = running
+kill "$holder"
+wait "$holder" 2>/dev/null
+echo 0 > "$held/exit_status"
 
 # The regime tier's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
@@ -101,53 +234,12 @@ for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
 
-# The archive that carries the tier between machines (verification/run-archive, fvpm_verify --seed):
-# archived, then run again into an empty folder from the archive, the tier starts no run, has the
-# snapshots the report's pages read, and reports the same gate values.
-bash "$src/verification/run-archive" "$out" "$tmp/archive" "$stand_in" > "$tmp/archive.log" 2>&1
-check archive_ok -- test $? -eq 0
-check archive_runs -- test "$(ls "$tmp/archive/vella_impact/runs" | wc -l)" -eq "$(ls -d "$d"/runs/*/ | wc -l)"
-check archive_no_checkpoint_of_finished -- test -z "$(find "$tmp/archive" -name checkpoint.bin)"
-FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$tmp/events_seeded "$verify" --tier regime --case vella_impact \
-  --resume --seed "$tmp/archive" --out "$tmp/seeded" > "$tmp/log_seeded" 2>&1
-check seeded_tier_completes -- test $? -le 1
-check seeded_runs_none -- test ! -s "$tmp/events_seeded"
-check seeded_says_archive -- grep -q "reused from the archive" "$tmp/log_seeded"
-check seeded_snapshots -- diff -rq "$d/runs/margin_F2" "$tmp/seeded/vella_impact/runs/margin_F2" --exclude=log.txt
-gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
-  perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); printf "%s %s\n", $_->{gate}, $_->{value} // "null" for @$j' < "$1"
-}
-check seeded_same_gates -- test "$(gate_values "$out/results.json")" = "$(gate_values "$tmp/seeded/results.json")"
-
-# run-archive with interrupted runs, on real checkpoints of a tiny drop (steps 2 and 4): it keeps an
-# interrupted run's checkpoint, never replaces an archived copy by a folder less far along, and
-# keeps only the summary and history of a finished run.
-fvpm=$(dirname "$verify")/fvpm
-for n in 3 5; do
-  "$fvpm" run "$src/verification/cases/laplace.toml" --set drop.L_over_dx=10 --set run.max_steps=$n --quiet \
-    --checkpoint-every 2 --out "$tmp/drop$n" > /dev/null 2>&1
-done
-ck=$tmp/ckdata/case/runs/r
-mkdir -p "$ck"
-printf 'a key\n' > "$ck/resume.key"
-cp "$tmp/drop5/checkpoint.bin" "$ck/"
-archived_step() { "$fvpm" checkpoint "$tmp/ckarch/case/runs/r/checkpoint.bin" | sed -n 's/.* step \([0-9]*\),.*/\1/p'; }
-bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
-check archive_interrupted -- test "$(archived_step)" = 4
-cp "$tmp/drop3/checkpoint.bin" "$ck/"
-bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
-check archive_keeps_further_along -- test "$(archived_step)" = 4
-echo 0 > "$ck/exit_status"
-cp "$tmp/drop5/summary.json" "$tmp/drop5/history.csv" "$ck/"
-bash "$src/verification/run-archive" "$tmp/ckdata" "$tmp/ckarch" "$fvpm" > /dev/null
-check archive_finished -- test -f "$tmp/ckarch/case/runs/r/history.csv" -a ! -f "$tmp/ckarch/case/runs/r/checkpoint.bin"
-
 # A bisection whose runs fail (the W = 1 one here) costs that gate only: the tier still completes,
 # the gate fails with no value, the monotonicity gate counts the gap, the other brackets stand,
 # and the pages are still made.
 bad=$tmp/regime_failing
 FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_FAIL=bisect_R0.03_W1_ "$verify" --tier regime --case vella_impact \
-  --out "$bad" > "$tmp/log_failing" 2>&1
+  --jobs 2 --out "$bad" > "$tmp/log_failing" 2>&1
 check failing_run_tier_completes -- test $? -eq 1
 gate_of() {  # gate_of NAME: "value pass" of a gate in $bad/results.json (value "null" when it has none)
   perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>);
@@ -164,6 +256,6 @@ check status_shows_failed -- test "$(bash "$src/verification/run-status" "$bad" 
 bash "$src/reports/make-report" "$bad" "$tmp/report_failing" > "$tmp/report_failing.log" 2>&1
 check failing_run_report_ok -- test $? -eq 0 -a -s "$tmp/report_failing/vella_impact_regime_R0.03.png"
 
-echo "regime_logic: $pass passed, $fail failed"
+echo "regime_logic (local): $pass passed, $fail failed"
 [ "$fail" -eq 0 ] || { echo "--- fvpm_verify:"; tail -40 "$tmp/log"; echo "--- make-report:"; cat "$tmp/report.log"; }
 [ "$fail" -eq 0 ]

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -221,7 +223,7 @@ TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]
   const fs::path path = dir.path / "checkpoint.bin";
   write_checkpoint(path, sample_state(), 7);
   CHECK(read_checkpoint(path, 7).step == 12);
-  CHECK_FALSE(fs::exists(dir.path / "checkpoint.bin.tmp"));
+  CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);  // no temporary left
   const std::string bytes = test::slurp(path);
   write_file_atomic(path, bytes.substr(0, bytes.size() - 1));
   REQUIRE_THROWS_WITH(read_checkpoint(path, 7), Catch::Contains(path.string() + ": truncated checkpoint"));

@@ -1,6 +1,8 @@
 // Output files: atomic writes, folder checks, CSV and VTK text.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -36,7 +38,6 @@ TEST_CASE("output: atomic write creates, replaces, and leaves no .tmp", "[output
   CHECK(slurp(f) == "second, longer content\n");
   fvpm::write_file_atomic(f, "");
   CHECK(slurp(f).empty());
-  CHECK_FALSE(fs::exists(d.path / "a.csv.tmp"));
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(d.path)) entries += e.is_regular_file() ? 1 : 0;
   CHECK(entries == 1);
@@ -51,7 +52,15 @@ TEST_CASE("output: atomic write failure names the path and the OS error", "[outp
   const fs::path folder = d.path / "target";
   fs::create_directories(folder / "child");
   CHECK_THROWS_WITH(fvpm::write_file_atomic(folder, "x"), Catch::Contains(folder.string()));
-  CHECK_FALSE(fs::exists(d.path / "target.tmp"));
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(d.path)) entries += 1;
+  CHECK(entries == 1);  // the folder "target" alone: no temporary left beside it
+}
+
+TEST_CASE("output: temporary names differ per call and name the process", "[output]") {
+  const fs::path a = fvpm::temporary_name("x.csv"), b = fvpm::temporary_name("x.csv");
+  CHECK(a != b);
+  CHECK(a.string().find(".tmp." + std::to_string(::getpid()) + ".") != std::string::npos);
 }
 
 TEST_CASE("output: ensure_output_dir creates folders and names the bad one", "[output]") {

@@ -8,7 +8,11 @@
 
 namespace fvpm {
 
-// Writes content to `path.tmp` in the same folder, flushes and checks it, then renames it over
+// A temporary name beside `path`, unique to this process and call (path.tmp.PID.N), so writers
+// side by side never share one.
+std::filesystem::path temporary_name(const std::filesystem::path& path);
+
+// Writes content to a temporary_name in the same folder, flushes and checks it, then renames it over
 // `path`. On failure removes the tmp file and throws std::runtime_error naming the path and the
 // OS error.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
