@@ -58,7 +58,7 @@ add_library(fvpm_harness STATIC ${FVPM_HARNESS_SOURCES})
 target_include_directories(fvpm_harness PUBLIC ${CMAKE_SOURCE_DIR}/verification)
 target_link_libraries(fvpm_harness PUBLIC fvpm_core GSL::gsl)
 target_compile_definitions(fvpm_harness PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*.cpp)
+file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*/*.cpp)
 add_executable(fvpm_verify ${CMAKE_SOURCE_DIR}/verification/harness/main.cpp ${FVPM_CASE_SOURCES})
 target_link_libraries(fvpm_verify PRIVATE fvpm_harness CLI11::CLI11)
 # Cases that run the solver as separate processes (vella_impact) call the `fvpm` built here.

@@ -1,11 +1,11 @@
 # reports/common.gp - shared style for every report figure. Loaded by reports/make-report before
-# reports/<case>.gp, with these variables already set:
+# verification/cases/<case>/figures.gp, with these variables already set:
 #   data_dir   = '<DATA_DIR>/<case>'  (what the case wrote with write_table / write_blocks)
 #   out_dir    = '<OUT_DIR>'          (figures go here as <case>_<fig>.pdf and .png)
 #   case_name  = '<case>'
 #   reports_dir = this folder (on the load path, so `load 'begin_fig.gp'` works from anywhere)
 #
-# HOW TO WRITE reports/<case>.gp
+# HOW TO WRITE verification/cases/<case>/figures.gp
 # One figure = one `do for [ext in FIG_FORMATS]` loop around ordinary gnuplot commands; the body
 # runs once with pdfcairo and once with pngcairo, so one plot command yields both files
 # (multiplot works too, which `replot` would not). Name the figure in `fig` before the loop.

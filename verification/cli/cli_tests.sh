@@ -23,7 +23,7 @@ check() {  # check NAME -- command...: passes when the command succeeds
   local name=$1; shift 2
   if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $name"; fi
 }
-scene=$src/verification/cases/laplace.toml
+scene=$src/verification/cases/laplace/laplace.toml
 # The build names its solver sources (solver/build_id.cmake): 16 hex digits, never "unknown".
 check source_hash -- bash -c "'$fvpm' info | grep -Eq '^source hash: +[0-9a-f]{16}\$'"
 expect unknown_key 2 "unknown_key.toml:3: .*'fluid.viscosity'" -- "$fvpm" check "$here/bad_scenes/unknown_key.toml"

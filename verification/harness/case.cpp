@@ -1,4 +1,4 @@
-// CaseContext: gates are evaluated against reference/<case>.toml, never against numbers in code,
+// CaseContext: gates are evaluated against verification/cases/<case>/gates.toml, never against numbers in code,
 // so every tolerance is reviewable in one place with its reason and source.
 #include "harness/case.hpp"
 
@@ -55,6 +55,8 @@ CaseContext::CaseContext(std::string case_name, Tier tier, std::filesystem::path
       reference_file_(std::move(reference_file)) {
   std::filesystem::create_directories(data_dir_);
 }
+
+std::filesystem::path CaseContext::reference_dir() { return FVPM_SOURCE_DIR "/reference"; }
 
 Executor& CaseContext::executor() const {
   static const std::unique_ptr<Executor> local = make_executor({});

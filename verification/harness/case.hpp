@@ -39,13 +39,14 @@ class CaseContext {
   bool regime() const { return tier_ == Tier::regime; }
   // Runs the case's solver processes (harness/executor.hpp).
   Executor& executor() const;
-  // The folder of the reference files (reference/): tables a case reads beside its <case>.toml.
-  std::filesystem::path reference_dir() const { return reference_file_.parent_path(); }
+  // The folder of stored reference data (the source tree's reference/): measured tables a case's
+  // gates compare with.
+  static std::filesystem::path reference_dir();
   // Folder for this case's data files: <out>/<case>/ (created).
   const std::filesystem::path& data_dir() const { return data_dir_; }
   // Evaluate gate `gate_name` (looked up in the reference file) on `value`; returns pass.
   bool gate(const std::string& gate_name, double value);
-  // A number stored in reference/<case>.toml under [reference] (analytic or published values).
+  // A number stored in verification/cases/<case>/gates.toml under [reference] (analytic or published values).
   double reference_value(const std::string& key) const;
   // The threshold of gate `gate_name`, for a case that places a run at the edge of a gate's band.
   double gate_threshold(const std::string& gate_name) const;

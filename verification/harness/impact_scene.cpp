@@ -76,7 +76,7 @@ void set_variant(Scene& s, const Impact& c) {
 }  // namespace
 
 Scene impact_scene(const Impact& c) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact.toml");
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/vella_impact/vella_impact.toml");
   const double dx = 2.0 * c.R / c.two_r_over_dx;
   lay_bath(s, c, dx);
   set_impact(s, c, dx);

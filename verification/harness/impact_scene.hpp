@@ -1,5 +1,5 @@
 #pragma once
-// The cylinder-impact scene of the vella_impact case (verification/cases/vella_impact.toml, paper
+// The cylinder-impact scene of the vella_impact case (verification/cases/vella_impact/vella_impact.toml, paper
 // section IV.D) for one configuration; shared by the vella_impact and stability cases so that both
 // run the same set-up. Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1.
 #include "fvpm/scene.hpp"

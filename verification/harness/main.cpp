@@ -52,10 +52,10 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
 }
 
 // One case's gates; an exception from the case, or no gate at all, is a failed gate "ran".
-std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& reference_dir,
+std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& cases_dir,
                                  Executor& executor) {
   try {
-    CaseContext ctx(c.name, tier, out, reference_dir / (c.name + ".toml"), &executor);
+    CaseContext ctx(c.name, tier, out, cases_dir / c.name / "gates.toml", &executor);
     try {
       c.run(ctx);
       // A case that states no gate verifies nothing; count that as a failure, not a pass.
@@ -92,7 +92,7 @@ std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& c
 
 // The command line.
 struct Options {
-  std::string tier_name = "quick", out_dir, reference_dir = FVPM_SOURCE_DIR "/reference";
+  std::string tier_name = "quick", out_dir, cases_dir = FVPM_SOURCE_DIR "/verification/cases";
   std::vector<std::string> selected;
   bool list = false;
   ExecutorOptions executor;
@@ -130,7 +130,7 @@ void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"quick", "full", "regime"}));
   app.add_option("--out", o.out_dir, "output folder: <out>/<case>/ data and <out>/results.json");
   app.add_option("--case", o.selected, "run only these cases, in this order (repeatable); default all, by name");
-  app.add_option("--reference", o.reference_dir, "folder of <case>.toml reference files");
+  app.add_option("--cases", o.cases_dir, "folder of the case folders, each with its gates.toml")->capture_default_str();
   app.add_flag("--list", o.list, "list the registered cases and exit");
 }
 
@@ -167,7 +167,7 @@ std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Opt
     fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<GateResult> got = run_case(c, tier, out, o.reference_dir, executor);
+    const std::vector<GateResult> got = run_case(c, tier, out, o.cases_dir, executor);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (executor.stopping()) return {};  // what the case saw after the stop is not a result
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
@@ -182,7 +182,7 @@ std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Opt
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"fvpm verification harness: runs cases, evaluates gates from reference/<case>.toml"};
+  CLI::App app{"fvpm verification harness: runs cases, evaluates gates from verification/cases/<case>/gates.toml"};
   Options o;
   add_options(app, o);
   try {

@@ -1,5 +1,5 @@
 #pragma once
-// Data files for gnuplot (reports/<case>.gp reads them from <out>/<case>/):
+// Data files for gnuplot (verification/cases/<case>/figures.gp reads them from <out>/<case>/):
 //   # comment lines (provenance, parameters)
 //   # col1 col2 ...            (column names; gnuplot skips '#' lines, scripts use column numbers)
 //   rows, whitespace separated, every number printed with %.17g (round-trips exactly)

@@ -28,7 +28,8 @@ Scene case_scene(const std::string& file, std::vector<std::string> sets) {
   // The caller's settings come last, so they override these.
   for (const char* s : {"run.max_steps=60", "output.history_every=7", "output.progress=false"})
     sets.insert(sets.begin(), s);
-  return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/" + file, sets);
+  const std::string name = file.substr(0, file.find('.'));  // laplace.toml: verification/cases/laplace/
+  return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/" + name + "/" + file, sets);
 }
 
 RunResult run(const Scene& scene, const fs::path& out, long stop_at_step = -1, const fs::path& restart = {}) {

@@ -16,7 +16,7 @@ inline RunOptions quiet_in_memory() {
 
 // The case's scene with progress off; the caller edits it and calls validate_scene.
 inline Scene impact_case_scene() {
-  return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/vella_impact.toml", {"output.progress=false"});
+  return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/vella_impact/vella_impact.toml", {"output.progress=false"});
 }
 
 }  // namespace fvpm::test

@@ -1,6 +1,6 @@
-# reports/stability.gp - figures of the stability case (issue 8 hard cases; conventions:
-# reports/common.gp). Data: verification/cases/stability.cpp. Gate values drawn here mirror
-# reference/stability.toml: energy rise <= 1e-3 E_s(0), KE* <= 1e-10 from t* = 10, |eps_p| within
+# verification/cases/stability/figures.gp - figures of the stability case (issue 8 hard cases; conventions:
+# reports/common.gp). Data: verification/cases/stability/stability.cpp. Gate values drawn here mirror
+# verification/cases/stability/gates.toml: energy rise <= 1e-3 E_s(0), KE* <= 1e-10 from t* = 10, |eps_p| within
 # 2x of the plain lattice, CFL margin >= 1.2 x the default, L/dx = 100: |eps_p| <= 0.25%.
 # Figures whose data are absent (impact: full tier; hires: regime tier) are skipped.
 # Units: rho0 = sigma = L = 1 (laplace.toml), so energies per unit depth are in J/m = sigma L.

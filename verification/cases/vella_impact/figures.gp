@@ -1,7 +1,7 @@
-# reports/vella_impact.gp - figures of the vella_impact case: a horizontal cylinder released onto a
+# verification/cases/vella_impact/figures.gp - figures of the vella_impact case: a horizontal cylinder released onto a
 # liquid bath floats or sinks (Moghimi & Quinlan 2018, section IV.D, Figs. 16-17; Vella & Metcalfe
-# 2007). Data: verification/cases/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
-# sqrt(l_c/g) = 1 s. Gate values drawn here mirror reference/vella_impact.toml.
+# 2007). Data: verification/cases/vella_impact/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
+# sqrt(l_c/g) = 1 s. Gate values drawn here mirror verification/cases/vella_impact/gates.toml.
 
 FS_RED = '#d00000'
 INNER_C = '#6a9fcf'

@@ -1,5 +1,5 @@
-# reports/beta_closure.gp - figures of the beta_closure case (conventions: reports/common.gp).
-# Gate values drawn here mirror reference/beta_closure.toml (closure_residual <= 1e-12,
+# verification/cases/beta_closure/figures.gp - figures of the beta_closure case (conventions: reports/common.gp).
+# Gate values drawn here mirror verification/cases/beta_closure/gates.toml (closure_residual <= 1e-12,
 # gamma_err_smallest_eps <= 6e-3 m at eps = 2e-3 m).
 
 # --- 1. the plotted cloud: supports, free-surface particles, exposed arcs, solids ---

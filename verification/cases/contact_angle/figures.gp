@@ -1,7 +1,7 @@
-# reports/contact_angle.gp - figures of the contact_angle case: square drop on a wall relaxing to
+# verification/cases/contact_angle/figures.gp - figures of the contact_angle case: square drop on a wall relaxing to
 # its equilibrium contact angle (Moghimi & Quinlan 2018, section IV.C, Figs. 14-15; conventions:
-# reports/common.gp). Data: verification/cases/contact_angle.cpp. Gate values drawn here mirror
-# reference/contact_angle.toml: |theta - theta_e| <= 1.5 deg at L/dx = 50, 3 deg at L/dx = 25 and
+# reports/common.gp). Data: verification/cases/contact_angle/contact_angle.cpp. Gate values drawn here mirror
+# verification/cases/contact_angle/gates.toml: |theta - theta_e| <= 1.5 deg at L/dx = 50, 3 deg at L/dx = 25 and
 # in the sweep (L/dx = 20, with particle shifting), 5 deg in the quick tier (L/dx = 12).
 # Blocks are named Ldx<N>_theta<deg> (shapes.dat, circles.dat, history.dat); the figure set adapts
 # to the tier (quick: Ldx12_theta60 and Ldx12_theta120; full: L/dx = 50 and 25, plus the sweep).

@@ -2,9 +2,9 @@
 // 16-17; Vella & Metcalfe 2007): the quiescent bath (well-balanced gravity), float/sink outcomes
 // on either side of a wide margin, the paper's pair at W = 0.36, and the critical Froude number
 // by bisection against the quasi-static models of harness/vella_model.hpp.
-// Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact.toml).
+// Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact/vella_impact.toml).
 // Every run is a separate `fvpm run` process through the executor (harness/impact_run.hpp); gates:
-// reference/vella_impact.toml; how and why: reference/README.md "vella_impact".
+// verification/cases/vella_impact/gates.toml; how and why: reference/README.md "vella_impact".
 // The case body: plan the tier's runs, run them, bisect (the regime tier's part is
 // vella_impact_regime.cpp), write the report's tables, gate.
 #include <algorithm>
@@ -17,7 +17,7 @@
 
 #include <fmt/format.h>
 
-#include "cases/vella_impact.hpp"
+#include "cases/vella_impact/vella_impact.hpp"
 #include "harness/case.hpp"
 #include "harness/impact_energy.hpp"
 #include "harness/impact_run.hpp"
@@ -101,7 +101,7 @@ Rows static_force_curve(double R, double theta) {
   return rows;
 }
 
-// The regime diagram's tables at one radius (reports/vella_impact.gp "regime", "regime_R0.03"):
+// The regime diagram's tables at one radius (verification/cases/vella_impact/figures.gp "regime", "regime_R0.03"):
 // runs<suffix>.dat, every run with its outcome, and boundary<suffix>.dat, the bisected brackets with
 // the models' F_c at that R.
 void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impact& at,
@@ -187,7 +187,7 @@ void write_pair_model(CaseContext& ctx, const std::vector<const ImpactRun*>& pai
                names);
 }
 
-// The paper's pair at each radius (reports/vella_impact.gp "paper_pairs"): a table row, the
+// The paper's pair at each radius (verification/cases/vella_impact/figures.gp "paper_pairs"): a table row, the
 // trajectory and the energy budget per run, and the model's force along its path per radius.
 void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pairs) {
   Rows table, energy;
@@ -317,7 +317,7 @@ std::vector<ImpactRun*> run_order(TierRuns& t, const CaseContext& ctx) {
   return runs;
 }
 
-// ---- tables for reports/vella_impact.gp ----
+// ---- tables for verification/cases/vella_impact/figures.gp ----
 
 // The regime diagrams (runs, bisected brackets, models), the bisections' cost and the bath-size
 // check. Quick and full tiers write the runs they have; the bisection tables are the regime tier's.
@@ -429,7 +429,7 @@ void write_static_releases(CaseContext& ctx, const Impact& base, const std::vect
   write_blocks(ctx.data_dir() / "static_release_trajectories.dat", trajectory_columns, blocks, {note}, names);
 }
 
-// ---- gates (reference/vella_impact.toml) ----
+// ---- gates (verification/cases/vella_impact/gates.toml) ----
 
 void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double static_F_max) {
   const double theta = base.theta_deg * pi / 180.0;

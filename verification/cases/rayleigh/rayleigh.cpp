@@ -2,7 +2,7 @@
 // (Oh = 0.0166), its final state is deformed by the paper's eq. (21) and released. The period of the
 // n = 2 mode is compared with Rayleigh's tau = 2 pi sqrt(rho R^3 / (6 sigma)) (eq. 18) and the viscous
 // damping with the linear theory of the 2-D drop (harness/oscillation_fit.hpp). Gates and the
-// provenance of every number: reference/rayleigh.toml, reference/README.md (## rayleigh).
+// provenance of every number: verification/cases/rayleigh/gates.toml, reference/README.md (## rayleigh).
 //
 // Measures (method.md 11): D = (Ixx - Iyy)/(Ixx + Iyy) is first order in the deformation and has
 // period tau; it is fitted with a damped sinusoid. K* (paper) is second order, period tau/2, and its
@@ -54,7 +54,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ---------------------------------------------------------------- runs
 
 Scene base_scene(int L_over_dx, double Oh) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace.toml");
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml");
   s.drop.L_over_dx = L_over_dx;
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
   s.output.history_every = std::max(1, static_cast<int>(std::lround(10.0 * L_over_dx / 25.0)));

@@ -1,6 +1,6 @@
-# reports/laplace.gp - figures of the laplace case: square drop relaxing to a circle
+# verification/cases/laplace/figures.gp - figures of the laplace case: square drop relaxing to a circle
 # (Moghimi & Quinlan 2018, section IV.A, Figs. 4-9; conventions: reports/common.gp).
-# Data: verification/cases/laplace.cpp. Gate values drawn here mirror reference/laplace.toml:
+# Data: verification/cases/laplace/laplace.cpp. Gate values drawn here mirror verification/cases/laplace/gates.toml:
 #   |eps_p| <= 1% at L/dx = 25 (quick tier: 1% x 25/(L/dx), i.e. 2.5% at L/dx = 10, 1.5625% at
 #   the finest sweep point L/dx = 16), order >= 0.8, KE* <= 1e-10 (Oh = 0, 0.00166) and
 #   KE* <= 1e-14 (Oh = 0.0166, 0.166), u* = |u|_max / (sigma/mu) <= 1e-7.

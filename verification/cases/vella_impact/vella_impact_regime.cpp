@@ -15,7 +15,7 @@
 
 #include <fmt/format.h>
 
-#include "cases/vella_impact.hpp"
+#include "cases/vella_impact/vella_impact.hpp"
 #include "harness/bisection.hpp"
 #include "harness/impact_energy.hpp"
 #include "harness/vella_model.hpp"
@@ -239,7 +239,7 @@ void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>
               table, {scene_note(runs.front()->in) + "; 2r/dx = 16 graded one level more"});
 }
 
-// F_c over the model against R at W = 0.36 (reports/vella_impact.gp "small_R"; regime tier).
+// F_c over the model against R at W = 0.36 (verification/cases/vella_impact/figures.gp "small_R"; regime tier).
 void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bounds) {
   const double theta = base.theta_deg * pi / 180.0;
   Rows rows;
@@ -257,7 +257,7 @@ void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bound
                            small_R_radius, paper_small_R)});
 }
 
-// The paper's sinking run against resolution and radius (regime tier; reports/vella_impact.gp "radius_study").
+// The paper's sinking run against resolution and radius (regime tier; verification/cases/vella_impact/figures.gp "radius_study").
 void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t) {
   Rows rows;
   std::vector<Rows> blocks;

@@ -81,12 +81,12 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base);
 // Every bisection, side by side, each as soon as its inputs exist; `beside` runs in the same pool.
 void bisect_boundaries(CaseContext& ctx, const Impact& base, TierRuns& t, Boundaries& out,
                        const std::vector<ImpactRun*>& beside);
-// The regime tier's tables (reports/vella_impact.gp) and log lines.
+// The regime tier's tables (verification/cases/vella_impact/figures.gp) and log lines.
 void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs);
 void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bounds);
 void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t);
 void print_boundaries(const Impact& base, const Boundaries& bounds);
-// The regime tier's gates (reference/vella_impact.toml).
+// The regime tier's gates (verification/cases/vella_impact/gates.toml).
 void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds);
 
 }  // namespace fvpm::verify::vella

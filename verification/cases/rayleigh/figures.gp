@@ -1,6 +1,6 @@
-# reports/rayleigh.gp - figures of the rayleigh case: elliptical drop oscillation (Moghimi & Quinlan
-# 2018, section IV.B, Figs. 10-13; conventions: reports/common.gp). Data: verification/cases/rayleigh.cpp.
-# Gate values drawn here mirror reference/rayleigh.toml: |T/tau - 1| <= 2% at L/dx = 25 (quick tier:
+# verification/cases/rayleigh/figures.gp - figures of the rayleigh case: elliptical drop oscillation (Moghimi & Quinlan
+# 2018, section IV.B, Figs. 10-13; conventions: reports/common.gp). Data: verification/cases/rayleigh/rayleigh.cpp.
+# Gate values drawn here mirror verification/cases/rayleigh/gates.toml: |T/tau - 1| <= 2% at L/dx = 25 (quick tier:
 # 1 <= T/tau <= 1 + 2% x 25/12 at L/dx = 12), damping lambda(Oh) - lambda(0) within 20% of the linear
 # theory (quick: 25%), |eps_p| <= 1% and p_spread <= 1e-4 after the decay (full tier).
 # t* = t/tau with tau = 2 pi sqrt(rho R^3 / (6 sigma)) of the relaxed drop (rho = M / (pi R^2)).

@@ -2,7 +2,7 @@
 // IV.C, Figs. 14-15): the angle measured by a circle fit against theta_e (Young, eqs. 16-17), an
 // angle sweep, the kinetic-energy decay, mass, wall impermeability and symmetry; and the same drop
 // on a fixed disc, the adhesion model on a curved wall (harness/disc_drop.hpp).
-// Gates: reference/contact_angle.toml; how and why: reference/README.md "contact_angle".
+// Gates: verification/cases/contact_angle/gates.toml; how and why: reference/README.md "contact_angle".
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -109,7 +109,7 @@ void print_run(const AngleRun& a) {
 }
 
 void run_angle(CaseContext& ctx, AngleRun& a) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/contact_angle.toml");
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/contact_angle/contact_angle.toml");
   s.drop.L_over_dx = a.L_over_dx;
   s.walls.at(0).theta_e = a.theta_e;
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);

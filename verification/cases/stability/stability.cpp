@@ -4,7 +4,7 @@
 //   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
 //   cfl       where the free drop, the drop on a wall and the impact go unstable as the CFL grows
 //   hires     square drop at L/dx = 100 (regime tier only: ~25 min on one shared core)
-// Every run is one thread, in process, one at a time. Gates: reference/stability.toml; where each
+// Every run is one thread, in process, one at a time. Gates: verification/cases/stability/gates.toml; where each
 // number comes from: reference/README.md "stability".
 #include <algorithm>
 #include <cmath>
@@ -70,8 +70,8 @@ Scene drop_scene(const char* file, int L_over_dx, double Oh, double t_end_star) 
   validate_scene(s);
   return s;
 }
-constexpr const char* laplace_toml = FVPM_SOURCE_DIR "/verification/cases/laplace.toml";
-constexpr const char* wall_toml = FVPM_SOURCE_DIR "/verification/cases/contact_angle.toml";
+constexpr const char* laplace_toml = FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml";
+constexpr const char* wall_toml = FVPM_SOURCE_DIR "/verification/cases/contact_angle/contact_angle.toml";
 
 // Largest relative mass change over a run's history rows (NaN if the run stopped).
 double mass_drift(const Run& run) {
@@ -160,7 +160,7 @@ double rest_ratio(const Run& run) {
   return run.r.KE_star / peak;
 }
 
-// Histories, final particles and end values of the three drops, for reports/stability.gp.
+// Histories, final particles and end values of the three drops, for verification/cases/stability/figures.gp.
 void write_nonuniform(CaseContext& ctx, const std::vector<Run>& runs, double tau, const std::string& params) {
   std::vector<Rows> hist, shapes;
   Rows finals;

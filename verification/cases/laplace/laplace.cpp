@@ -1,5 +1,5 @@
 // Square drop relaxing to a circle (paper section IV.A, Figs. 4-9): Laplace pressure p = sigma/R,
-// its first-order convergence, and the kinetic-energy floor. Gates: reference/laplace.toml.
+// its first-order convergence, and the kinetic-energy floor. Gates: verification/cases/laplace/gates.toml.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,7 +27,7 @@ std::string tag(int L_over_dx, double Oh) { return fmt::format("Ldx{}_Oh{}", L_o
 
 DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
                  const std::vector<double>& capture_stars = {}) {
-  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace.toml");
+  Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml");
   s.drop.L_over_dx = L_over_dx;
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
   s.run.t_end = t_end_star * tau_nominal(s);
