@@ -97,4 +97,4 @@ add_test(NAME regime_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_i
          $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR} slurm)
 set_tests_properties(regime_local regime_slurm PROPERTIES TIMEOUT 600)
 # The test cluster listens on fixed ports: never two of it at once.
-set_tests_properties(regime_slurm PROPERTIES RESOURCE_LOCK slurm_ports)
+set_tests_properties(regime_slurm PROPERTIES RESOURCE_LOCK slurm_ports SKIP_RETURN_CODE 77)

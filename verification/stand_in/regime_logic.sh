@@ -14,6 +14,7 @@
 # local also checks the gates reported, run-status, the report pages and a failing bisection.
 # The gate values are the stand-in's and are not checked.
 # Usage: regime_logic.sh FVPM_VERIFY_BINARY SOURCE_DIR [local|slurm]
+# Exit 0 all checks pass, 1 one fails, 77 (slurm, outside CI) no local cluster can start here.
 set -u
 verify=$1 src=$2 mode=${3:-local}
 stand_in=$src/verification/stand_in/fvpm
@@ -32,7 +33,10 @@ check() {  # check NAME -- command...: passes when the command succeeds
 executor=(--jobs 2)
 if [ "$mode" = slurm ]; then
   if ! bash "$src/verification/slurm/local-cluster" check; then
-    echo "regime_logic: slurm: the local cluster cannot start here (see above)"; exit 1
+    # Skipped (ctest's SKIP_RETURN_CODE) where a developer lacks root or Slurm; never in CI.
+    echo "regime_logic: slurm: the local cluster cannot start here (see above)"
+    [ -n "${CI:-}" ] && exit 1
+    exit 77
   fi
   chmod 755 "$tmp"  # munged wants every folder above its socket searchable
   cluster=$tmp/cluster
