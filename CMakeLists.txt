@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(fvpm VERSION 0.1.0 LANGUAGES CXX)
+project(fvpm VERSION 0.2.0 LANGUAGES CXX)
 
 # Reference builds: no fast-math, no native tuning, no FMA contraction (bit-reproducible results).
 if(NOT CMAKE_BUILD_TYPE)
@@ -98,3 +98,9 @@ add_test(NAME regime_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_i
 set_tests_properties(regime_local regime_slurm PROPERTIES TIMEOUT 600)
 # The test cluster listens on fixed ports: never two of it at once.
 set_tests_properties(regime_slurm PROPERTIES RESOURCE_LOCK slurm_ports SKIP_RETURN_CODE 77)
+# docs/scenes.md is generated from `fvpm keys` (docs/gen-scenes): a key added or changed without
+# regenerating the page fails here.
+add_test(NAME docs_scenes COMMAND bash ${CMAKE_SOURCE_DIR}/docs/gen-scenes $<TARGET_FILE:fvpm>
+         --check ${CMAKE_SOURCE_DIR}/docs/scenes.md)
+# Every threshold a figure draws comes from its case's gates.toml (reports/check-thresholds).
+add_test(NAME check_thresholds COMMAND perl ${CMAKE_SOURCE_DIR}/reports/check-thresholds ${CMAKE_SOURCE_DIR})

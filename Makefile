@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test verify regime regime-status report bench fuzz debug-compare clean
+.PHONY: all deps configure build test verify regime regime-status report bench fuzz debug-compare docs clean
 
 all: build
 
@@ -35,7 +35,7 @@ verify: build
 # run from its checkpoint and reads back the finished ones. Where the solver runs go:
 #   make regime                                       this machine, one run per core
 #   make regime EXECUTOR="--executor slurm --partition P --time 2:00:00"   one Slurm job per run
-# (fvpm_verify --help, "Solver processes"; README "The regime tier").
+# (fvpm_verify --help, "Solver processes"; docs/verification.md, "The regime tier").
 EXECUTOR ?=
 regime: build
 	@status=0; $(BUILD)/fvpm_verify --tier regime $(EXECUTOR) --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
@@ -63,6 +63,10 @@ fuzz:
 # Debug (-O0) against Release: the same short run, final.csv compared (ci/debug-vs-release; not in CI).
 debug-compare: build
 	@bash ci/debug-vs-release $(BUILD) $(BUILD)-debug
+
+# docs/scenes.md from `fvpm keys` (docs/gen-scenes); commit the result.
+docs: build
+	@bash docs/gen-scenes $(BUILD)/fvpm > docs/scenes.md.tmp && mv docs/scenes.md.tmp docs/scenes.md
 
 clean:
 	@rm -rf $(BUILD) $(BUILD)-debug

@@ -16,7 +16,7 @@ do for [ext in FIG_FORMATS] {
        dat('geometry.dat') using ((strcol(1) eq f && $4 == t && abs($3 - real(r)) < 1e-9) ? $2 : NaN):5 \
        with linespoints lw 2 pt (t == 1 ? 7 : 5) dt 1 + (f eq 'Only' ? 0 : 1) \
        title sprintf('%s, R/Δx = %s, %d thread%s', f eq 'Only' ? 'geometry' : 'geometry + neighbours', r, t, t > 1 ? 's' : ''), \
-       1000 with lines ls GATE title 'goal: 1 µs per particle (1 thread)'
+       1000 with lines ls GUIDE title 'goal: 1 µs per particle (1 thread)'
   load 'end_fig.gp'
 }
 
@@ -36,12 +36,12 @@ do for [ext in FIG_FORMATS] {
   plot for [t=1:2] for [v=0:1] dat('step.dat') using (($2 == t && $3 == v && $6 == 1.0) ? $1 : NaN):4 \
        with linespoints lw 2 pt (t == 1 ? 7 : 5) dt 1 + v \
        title sprintf('%d thread%s, %s', t, t > 1 ? 's' : '', v ? 'viscous (Oh = 0.0166)' : 'inviscid'), \
-       1e6 with lines ls GATE title 'goal: 10^6 at 2 threads'
+       1e6 with lines ls GUIDE title 'goal: 10^6 at 2 threads'
   load 'end_fig.gp'
 }
 
-# --- 3. O(N): time per particle-step against N, 1 thread; the issue's band is +-15% of N = 1e4 ---
-# A data file with at least one row (a bench.json from an older `make bench` lacks some families).
+# --- 3. O(N): time per particle-step against N, 1 thread; the goal band is +-15% of N = 1e4 ---
+# A data file with at least one row (a bench.json need not hold every benchmark family).
 file_ok(f) = system("awk '!/^#/ && NF { n++ } END { print (n > 0) }' '".f."' 2>/dev/null") eq "1"
 f_thr = dat('step_threads.dat')
 if (file_ok(f_thr)) {
@@ -62,8 +62,8 @@ if (file_ok(f_thr)) {
     plot for [c in '0:1.0 0:1.5 1:1.0'] f_thr using (($2 == int(c[1:1]) && abs($3 - real(c[3:])) < 1e-9) ? $1 : NaN):4 \
          with linespoints lw 2 lt (int(c[1:1]) + 1) pt (c[3:] eq '1.0' ? 7 : 5) dt 1 + (c[3:] eq '1.0' ? 0 : 1) \
          title sprintf('%s, R/Δx = %s', int(c[1:1]) ? 'viscous (Oh = 0.0166)' : 'inviscid', c[3:]), \
-         (x >= 1e4 ? 1.15 * us_1e4 : NaN) with lines ls GATE title 'goal: within ±15% of N = 10^4 (inviscid)', \
-         (x >= 1e4 ? 0.85 * us_1e4 : NaN) with lines ls GATE notitle
+         (x >= 1e4 ? 1.15 * us_1e4 : NaN) with lines ls GUIDE title 'goal: within ±15% of N = 10^4 (inviscid)', \
+         (x >= 1e4 ? 0.85 * us_1e4 : NaN) with lines ls GUIDE notitle
     load 'end_fig.gp'
   }
 
@@ -82,7 +82,7 @@ if (file_ok(f_thr)) {
     plot for [c in '0:1.0 0:1.5 1:1.0'] f_thr using (($2 == int(c[1:1]) && abs($3 - real(c[3:])) < 1e-9) ? $1 : NaN):6 \
          with linespoints lw 2 lt (int(c[1:1]) + 1) pt (c[3:] eq '1.0' ? 7 : 5) dt 1 + (c[3:] eq '1.0' ? 0 : 1) \
          title sprintf('%s, R/Δx = %s', int(c[1:1]) ? 'viscous (Oh = 0.0166)' : 'inviscid', c[3:]), \
-         (x >= 1e4 ? 1.8 : NaN) with lines ls GATE title 'goal: 1.8 at N ≥ 10^4', \
+         (x >= 1e4 ? 1.8 : NaN) with lines ls GUIDE title 'goal: 1.8 at N ≥ 10^4', \
          2 with lines ls REF title 'ideal: 2'
     load 'end_fig.gp'
   }

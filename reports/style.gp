@@ -10,7 +10,8 @@ set linetype 7 lc rgb '#000000' lw 2 pt 4  # black
 set linetype 8 lc rgb '#999999' lw 2 pt 8  # grey
 set linetype cycle 8
 set style line REF  lc rgb '#000000' lw 1.5 dt 2          # analytic / published reference
-set style line GATE lc rgb '#555555' lw 1.5 dt 3          # gate threshold
+set style line GATE lc rgb '#555555' lw 1.5 dt 3          # gate threshold (from gate_<name>)
+set style line GUIDE lc rgb '#555555' lw 1.5 dt 3         # any other marked level: the look of GATE
 # Sequential palette for maps (viridis-like, readable in grey-scale print).
 set palette defined (0 '#440154', 0.25 '#3B528B', 0.5 '#21908C', 0.75 '#5DC963', 1 '#FDE725')
 set grid xtics ytics mxtics mytics lt 1 lc rgb '#d4d4d4' lw 1, lt 1 lc rgb '#ececec' lw 1

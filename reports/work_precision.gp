@@ -1,4 +1,4 @@
-# reports/work_precision.gp - what each verified number cost (issue 7; conventions: reports/common.gp).
+# reports/work_precision.gp - what each verified number cost (conventions: reports/common.gp).
 # Data: make-report collects every run's summary.json (wall time, phase timers) into
 # <DATA_DIR>/work_precision/phases.dat; the errors come from the cases' own files next to it:
 #   laplace/cost.dat                wall_seconds abs_eps_p KE_star_final L_over_dx ...
@@ -31,7 +31,7 @@ if (has_rows(f_ph)) {
   us_step = 10**floor(log10(STATS_max / 2))  # about 2-5 tics on the cost axis
   us_step = STATS_max / us_step > 10 ? 5 * us_step : STATS_max / us_step > 4 ? 2 * us_step : us_step
   # Case groups, "case first last" (row numbers from 0): a dashed line between cases and the case's
-  # name over its runs, so the run labels need no case prefix (with it the longest ran off the page).
+  # name over its runs, so the run labels need no case prefix (with it the longest would run off the page).
   groups = system("awk '!/^#/ && NF { if ($1 != c) { if (c != \"\") print c, a, n - 1; c = $1; a = n + 0 } n++ } ".\
                   "END { if (c != \"\") print c, a, n - 1 }' '".f_ph."'")
   n_groups = words(groups) / 3
@@ -100,7 +100,7 @@ if (has_rows(f_ph)) {
 }
 
 # ---------------------------------------------------------------- 2. error against wall time
-# One page per case (a 2 x 2 multiplot was too small to read the point labels).
+# One page per case (in a 2 x 2 multiplot the point labels are too small to read).
 f_lap = case_dat('laplace', 'cost.dat')
 f_ray = case_dat('rayleigh', 'period_convergence.dat')
 f_ca = case_dat('contact_angle', 'summary.dat')
@@ -180,11 +180,12 @@ if (file_ok(f_bis)) {
     set format y '10^{%L}'
     set key top right opaque box
     w_names = system("awk '/^# bisection_W/ { printf \"%s \", $2 }' '".f_bis."'")
-    # the 2% line across the whole frame (a plotted constant would span only the data's x range)
-    set arrow 1 from graph 0, first 0.02 to graph 1, first 0.02 nohead ls GATE
+    # the bisections' target width, 2% of F_c (vella_impact_regime.cpp), across the whole frame (a
+    # plotted constant would span only the data's x range)
+    set arrow 1 from graph 0, first 0.02 to graph 1, first 0.02 nohead ls GUIDE
     plot for [k = 1:words(w_names)] f_bis index word(w_names, k) using 1:(($3 - $2) / (0.5 * ($2 + $3))) \
          with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:], \
-         NaN with lines ls GATE title 'issue: 2% of F_c'
+         NaN with lines ls GUIDE title 'bisection target: 2% of F_c'
     load 'end_fig.gp'
   }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Angular sweep over one circle cut into arcs by covering and excluded intervals (method.md 3.7).
+// Angular sweep over one circle cut into arcs by covering and excluded intervals (docs/method.md 3.7).
 // Internal to the geometry; shared by the particle-circle sweep and the body-circle sweep.
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Contact-angle measurement (method.md 9.3): circle fit to the free surface, cap cross-checks.
+// Contact-angle measurement (docs/method.md 9.3): circle fit to the free surface, cap cross-checks.
 #include "fvpm/contact_angle.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Tait EOS, paper eq. (4); method.md section 2.1.
+// Tait EOS, paper eq. (4); docs/method.md section 2.1.
 #include "fvpm/eos.hpp"
 
 #include <cmath>

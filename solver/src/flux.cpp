@@ -1,4 +1,4 @@
-// AUSM+-up for a moving interface, barotropic; method.md section 5, Liou (2006) JCP 214.
+// AUSM+-up for a moving interface, barotropic; docs/method.md section 5, Liou (2006) JCP 214.
 // Evaluation order is chosen so that (L,R,n,w) -> (R,L,-n,-w) maps every operation onto its own
 // negation or onto itself: the flux is then exactly antisymmetric (see flux.hpp).
 #include "fvpm/flux.hpp"
@@ -32,10 +32,10 @@ double ausm_p5_minus(double M, double alpha) { return ausm_p5_plus(-M, alpha); }
 
 AusmInterface ausm_plus_up_interface(const FaceState& L, const FaceState& R, const Vec2& n, double w,
                                      const AusmParams& prm) {
-    // Relative normal velocities in the frame of the moving interface (method.md 5.1).
+    // Relative normal velocities in the frame of the moving interface (docs/method.md 5.1).
     const double qL = L.u.dot(n) - w;
     const double qR = R.u.dot(n) - w;
-    const double a = 0.5 * (L.c + R.c);  // a_1/2 (method.md 5.2)
+    const double a = 0.5 * (L.c + R.c);  // a_1/2 (docs/method.md 5.2)
     const double ML = qL / a;
     const double MR = qR / a;
 
@@ -56,7 +56,7 @@ AusmInterface ausm_plus_up_interface(const FaceState& L, const FaceState& R, con
     const double P5pL = ausm_p5_plus(ML, alpha);
     const double P5mR = ausm_p5_minus(MR, alpha);
     const double P5P5 = P5pL * P5mR;                 // one product: symmetric under the swap
-    const double dun = (R.u - L.u).dot(n);           // = qR - qL, frame independent (method.md 5.4)
+    const double dun = (R.u - L.u).dot(n);           // = qR - qL, frame independent (docs/method.md 5.4)
     const double p_u = -prm.K_u * P5P5 * (L.rho + R.rho) * (fa * a) * dun;                    // eq. 75
     const double p_half = (P5pL * L.p + P5mR * R.p) + p_u;                                    // eq. 75
 
@@ -66,7 +66,7 @@ AusmInterface ausm_plus_up_interface(const FaceState& L, const FaceState& R, con
 InterfaceFlux ausm_plus_up_flux(const FaceState& L, const FaceState& R, const Vec2& n, double w,
                                 const AusmParams& prm) {
     const AusmInterface f = ausm_plus_up_interface(L, R, n, w, prm);
-    const Vec2& u_up = f.M_half > 0.0 ? L.u : R.u;  // method.md 5.3
+    const Vec2& u_up = f.M_half > 0.0 ? L.u : R.u;  // docs/method.md 5.3
     InterfaceFlux out;
     out.mass = f.mdot;
     out.momentum = f.mdot * u_up + f.p_half * n;

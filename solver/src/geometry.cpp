@@ -1,4 +1,4 @@
-// Exact top-hat FVPM geometry (method.md sections 3.2-3.8). Kernel weights are 1, so a sub-arc of
+// Exact top-hat FVPM geometry (docs/method.md sections 3.2-3.8). Kernel weights are 1, so a sub-arc of
 // circle k covered by n other supports has kernel sums n outside and n + 1 inside: its weight in
 // gamma and lambda is 1/(n (n + 1)), in the own-boundary term Lambda 1/(n + 1).
 #include "fvpm/geometry.hpp"
@@ -91,7 +91,7 @@ struct SolidContribution {
   std::vector<double> V;  // per particle: volume terms from solid surfaces
 };
 
-// Wall line sweep (method.md 3.6): chords of the supports on the wall, split where they overlap.
+// Wall line sweep (docs/method.md 3.6): chords of the supports on the wall, split where they overlap.
 void sweep_wall(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
                 const Solids& solids, int b, SolidContribution& out) {
   const Wall& w = solids.walls[b];
@@ -176,7 +176,7 @@ void sweep_disc(const std::vector<double>& x, const std::vector<double>& y, cons
   }
 }
 
-// How the support of j covers the circle of k (method.md 3.7 step 2), d = |x_j - x_k|.
+// How the support of j covers the circle of k (docs/method.md 3.7 step 2), d = |x_j - x_k|.
 enum class Cover {
   same_circle,  // coincident circles: resolved as a vanishing offset by index
   whole,        // S_j contains circle k
@@ -193,7 +193,7 @@ Cover cover_of(double d, double Rk, double Rj) {
 }
 
 // How S_j covers circle k in the sweep of k, for slot (k -> j): whether it adds an interval, and
-// its ends (vectors and angles), exactly as the sweep used to compute them itself.
+// its ends (vectors and angles), with the same arithmetic as a sweep that computed them itself.
 struct SlotCover {
   enum Kind : std::uint8_t { none, cut, full };  // none: a skin pair, S_j inside S_k, or an empty cut
   Kind kind = none;
@@ -323,8 +323,8 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   sw.run(Rk, [](int n) { return n < SweepWeights::size ? sweep_weights.cover[n] : 1.0 / (n * (n + 1.0)); },
          [](int n) { return n < SweepWeights::size ? sweep_weights.own[n] : 1.0 / (n + 1.0); }, true);
   for (size_t q = 0; q < n_cover; ++q) {
-    g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, method.md 3.2
-    l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, method.md 3.5
+    g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, docs/method.md 3.2
+    l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, docs/method.md 3.5
     if (sw.iv[q].full) continue;
     const auto rank = [](int r) { return static_cast<std::uint8_t>(std::min(r, int(Interval::none_rank))); };
     geo.sweep_rank[2 * slot_of[q]] = rank(sw.iv[q].rank_a);
@@ -407,7 +407,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
 
-  // Gather pass: beta_ij = gamma_ij - gamma_ji and V_i (method.md 3.5); each i writes only its own slots.
+  // Gather pass: beta_ij = gamma_ij - gamma_ji and V_i (docs/method.md 3.5); each i writes only its own slots.
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 xi(x[i], y[i]);

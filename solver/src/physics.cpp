@@ -24,7 +24,7 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// A face this small carries no flux worth its ill-conditioned normal (method.md 5.4).
+// A face this small carries no flux worth its ill-conditioned normal (docs/method.md 5.4).
 constexpr double min_face_over_R = 1e-13;
 
 }  // namespace
@@ -255,9 +255,9 @@ void Physics::pair_fluxes(const ParticleState& s, StageWork& w, const std::vecto
   }
 }
 
-// Interparticle AUSM+-up fluxes (method.md 2.3, 5) from pair_fluxes. The rest of the
+// Interparticle AUSM+-up fluxes (docs/method.md 2.3, 5) from pair_fluxes. The rest of the
 // moving-interface term, Delta = (gamma_ij x_j - gamma_ji x_i) - beta_ij (x_i + x_j)/2 =
-// (gamma_ij + gamma_ji)(x_j - x_i)/2, is carried by the upwind state (method.md 5.4). Both pieces
+// (gamma_ij + gamma_ji)(x_j - x_i)/2, is carried by the upwind state (docs/method.md 5.4). Both pieces
 // are antisymmetric in (i, j). tx, ty: transport velocities x_dot (u, or u corrected near walls).
 void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                            const std::vector<double>& ty, Rates& r) const {
@@ -283,7 +283,7 @@ void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vect
         dpy -= -f.py;
       }
       const Vec2 xj_dot(tx[j], ty[j]);
-      dV += G.gamma_ij[q].dot(xj_dot - xi_dot);  // corrected eq. (11), Galilean form (method.md 2.4)
+      dV += G.gamma_ij[q].dot(xj_dot - xi_dot);  // corrected eq. (11), Galilean form (docs/method.md 2.4)
       const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(xj_dot - xi_dot);
       const int up = delta > 0.0 ? j : i;  // i gains volume from j: it takes j's material
       dm += P.rho[up] * delta;
@@ -297,9 +297,9 @@ void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vect
   }
 }
 
-// Wall terms (method.md 2.3, 4.1), per solid face (i, b): pressure -p_b beta_ib from AUSM+-up
+// Wall terms (docs/method.md 2.3, 4.1), per solid face (i, b): pressure -p_b beta_ib from AUSM+-up
 // against the mirror state, no mass flux (impermeable), the no-slip shear force when viscous, and
-// the wall term beta_ib . (u_b - u_i) of the corrected volume equation (method.md 2.4). Each
+// the wall term beta_ib . (u_b - u_i) of the corrected volume equation (docs/method.md 2.4). Each
 // particle writes only its own rates; the force of each face is kept for the body's reaction.
 void Physics::add_walls(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                         const std::vector<double>& ty, Rates& r) const {
@@ -360,7 +360,7 @@ void Physics::add_gravity(const ParticleState& s, StageWork& w, Rates& r) const 
   }
 }
 
-// Rigid discs (method.md 4.2): the reaction of every solid face and of the capillary forces at
+// Rigid discs (docs/method.md 4.2): the reaction of every solid face and of the capillary forces at
 // the disc's contact points (the part F_c - F_i the particle does not keep, surface_tension.hpp),
 // plus, with gravity, the hydrostatic pressure the split took out of the faces (p_h at the foot
 // point). Serial sums in face order: the same result on any number of threads.
@@ -402,7 +402,7 @@ void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r
   }
 }
 
-// Finite-volume acoustic limit dt <= C V_i / sum_j |beta_ij| (c_i + |u_i|) (method.md 8.3), and the
+// Finite-volume acoustic limit dt <= C V_i / sum_j |beta_ij| (c_i + |u_i|) (docs/method.md 8.3), and the
 // viscous, capillary and gravity limits on the smallest particle length sqrt(V_i).
 // The minima are taken per thread over a static block and then over the threads in order, with
 // std::min throughout (which, like the serial loop, never takes a NaN): a minimum does not

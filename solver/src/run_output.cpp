@@ -52,7 +52,7 @@ CsvTable history_head(const std::vector<std::string>& provenance, bool contact, 
               "force on it [N/m] (pressure incl. hydrostatic, shear, capillary); body_contacts: contact points");
   t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
   if (contact)
-    t.comment("contact angle through the liquid [deg] (method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
+    t.comment("contact angle through the liquid [deg] (docs/method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
               "theta_area from sum V_i = R_c^2 (theta - sin theta cos theta), theta_d paper Fig. 3 at the contact "
               "points; base_width, base_mid (along the wall tangent), cap_height, R_c, fit_rms, min_wall_distance [m]");
   return t;
@@ -159,8 +159,8 @@ nlohmann::json summary_json(const SummarySource& src, const RunResult& res) {
   if (!src.restart.empty())
     j["restart"] = {{"from", src.restart.string()}, {"step", res.first_step}, {"wall_seconds_before", res.wall_seconds_before}};
   if (!res.checkpoint.empty()) j["checkpoint"] = res.checkpoint.filename().string();
-  j["wall_seconds"] = res.wall_seconds;  // this session, like the timers and the rate
-  j["wall_seconds_total"] = res.wall_seconds_before + res.wall_seconds;  // every session of the run
+  j["wall_seconds"] = res.wall_seconds;  // this process, like the timers and the rate
+  j["wall_seconds_total"] = res.wall_seconds_before + res.wall_seconds;  // the whole run, restarts included
   j["particle_steps_per_second"] = res.particle_steps_per_second;
   j["final"] = final_json(src.scene, res, src.solids);
   const PhaseTimers& tm = res.timers;

@@ -190,8 +190,8 @@ void apply_wall_override(Scene& s, const std::string& key, const std::string& te
 }
 
 // Scene files are ASCII. toml++ 3.3 (Debian 12) reaches undefined behaviour on some non-ASCII
-// input instead of reporting an error (marzer/tomlplusplus issues 190 and 295, found here by
-// `make fuzz`), so such bytes are refused before the parser sees them.
+// input instead of reporting an error (verification/cli/bad_scenes/non_ascii.toml is a minimal
+// such input), so such bytes are refused before the parser sees them.
 void require_ascii(const std::string& text, const std::string& source_name) {
   int line = 1, col = 1;
   for (unsigned char c : text) {

@@ -146,9 +146,10 @@ RunInfo session_info() {
   return info;
 }
 
-// One session of a run: what its start sets up and its step loop and end share. The members
-// are initialised in declaration order, which is the set-up order: a refused restart file
-// (start_state) stops the run before open_output creates anything.
+// One process's part of a run (its start, or its restart from a checkpoint): what its start sets
+// up and its step loop and end share. The members are initialised in declaration order, which is
+// the set-up order: a refused restart file (start_state) stops the run before open_output creates
+// anything.
 class Run {
  public:
   Run(const Scene& scene, const RunOptions& opt);
@@ -196,7 +197,7 @@ class Run {
   const DiagnoseOptions dopt_;
   std::size_t next_capture_ = 0;
   detail::Progress progress_;
-  const double wall_before_;   // earlier sessions of a restarted run
+  const double wall_before_;   // wall time of a restarted run before this process (checkpoint)
   double longest_step_ = 0.0;  // [s] wall time, for stopping before the wall-time limit
 };
 
@@ -209,7 +210,7 @@ Run::Run(const Scene& scene, const RunOptions& opt)
       watch_body_(has_body_ && solids_.discs[0].dynamic() && cfg_.gravity() && scene.body.sink_depth > 0),
       watch_(watch_body_ ? cfg_.g : Vec2(0, -1), cfg_.hydro.datum(), scene.body.radius, scene.body.sink_depth,
              rs_.body_max_depth),
-      // This stage's solids (a dynamic body moves); method.md 9.3: leave out ~2 dx next to the wall.
+      // This stage's solids (a dynamic body moves); docs/method.md 9.3: leave out ~2 dx next to the wall.
       dopt_{&w_.solids, scene.drop.on_wall, 2.0 * lattice_spacing(scene)},
       progress_(opt.quiet || !scene.output.progress, scene.run.t_end), wall_before_(rs_.wall_seconds) {
   if (!rs_.x_built.empty()) {  // a restart: the neighbour build the run had (checkpoint.hpp, NBRS)
@@ -468,7 +469,7 @@ PhysicsConfig physics_config(const Scene& scene) {
   c.sigma = scene.fluid.sigma;
   c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
   c.cfl = scene.run.cfl;
-  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // method.md 4.1
+  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // docs/method.md 4.1
   c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
   c.shift_speed = scene.transport.shift_speed;
   c.mirror = symmetry_line(scene);

@@ -1,4 +1,4 @@
-// Time-step limits, method.md section 8.3.
+// Time-step limits, docs/method.md section 8.3.
 #include "fvpm/timestep.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Viscous face stresses and wall shear; method.md sections 6 and 4.1.
+// Viscous face stresses and wall shear; docs/method.md sections 6 and 4.1.
 #include "fvpm/viscous.hpp"
 
 namespace fvpm {
@@ -29,7 +29,7 @@ Vec2 viscous_face_traction(const Mat2& G_i, const Mat2& G_j, const Vec2& x_i, co
     const double d = r.norm();
     const Vec2 e = r / d;
     const Mat2 Gbar = 0.5 * (G_i + G_j);
-    const Vec2 corr = (u_j - u_i) / d - Gbar * e;  // normal-derivative defect (method.md 6)
+    const Vec2 corr = (u_j - u_i) / d - Gbar * e;  // normal-derivative defect (docs/method.md 6)
     const Mat2 G = Gbar + corr * e.transpose();
     const Mat2 tau = mu * (G + G.transpose()) - ((2.0 / 3.0) * mu * G.trace()) * Mat2::Identity();
     return tau * beta_ij;
@@ -38,7 +38,7 @@ Vec2 viscous_face_traction(const Mat2& G_i, const Mat2& G_j, const Vec2& x_i, co
 Vec2 wall_traction(const Vec2& u_i, const Vec2& u_wall, const Vec2& n_b, double distance,
                    double length_beta, double mu) {
     const Vec2 du = u_i - u_wall;
-    const Vec2 du_t = du - du.dot(n_b) * n_b;  // tangential slip (method.md 4.1)
+    const Vec2 du_t = du - du.dot(n_b) * n_b;  // tangential slip (docs/method.md 4.1)
     return (-mu * length_beta / distance) * du_t;
 }
 

@@ -9,8 +9,8 @@
 namespace fvpm {
 namespace {
 
-// No-slip ghost point (method.md 6): the wall foot point with the wall velocity, placed no
-// closer than the wall-distance floor of the shear stress (method.md 4.1), so a centre that
+// No-slip ghost point (docs/method.md 6): the wall foot point with the wall velocity, placed no
+// closer than the wall-distance floor of the shear stress (docs/method.md 4.1), so a centre that
 // comes very near a wall cannot make the gradient (and the explicit viscous step) blow up.
 // A free-slip wall's ghost is the particle's mirror image (velocity reflected): zero normal
 // derivative of the tangential velocity.
@@ -70,7 +70,7 @@ Vec2 face_tractions(const ParticleState& s, const StageWork& w, double mu, int i
 
 }  // namespace
 
-// Viscous stress at interparticle faces (method.md 6): least-squares gradients, then the
+// Viscous stress at interparticle faces (docs/method.md 6): least-squares gradients, then the
 // compact face gradient; tau_ij . beta_ij is antisymmetric, so momentum is conserved.
 void Physics::add_viscous(const ParticleState& s, StageWork& w, Rates& r) const {
   const int n = s.size();

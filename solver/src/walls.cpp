@@ -1,4 +1,4 @@
-// Wall pressure (mirror-state AUSM+-up) and contact-point adhesion; method.md 4.1 and 9.2.
+// Wall pressure (mirror-state AUSM+-up) and contact-point adhesion; docs/method.md 4.1 and 9.2.
 #include "fvpm/walls.hpp"
 
 #include <algorithm>

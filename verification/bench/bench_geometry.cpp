@@ -1,4 +1,4 @@
-// Geometry sweep cost (method.md 3.7): build_neighbours + compute_geometry, and compute_geometry
+// Geometry sweep cost (docs/method.md 3.7): build_neighbours + compute_geometry, and compute_geometry
 // alone, on a jittered square lattice filling a square, N = 1e3 .. 1e6, R/dx = 1.0 and 1.5,
 // 1 and 2 OpenMP threads. Arguments: {N, 10 R/dx, threads}. Counters: ns_per_particle (wall
 // time per particle per call), neighbours_per_particle, and the accuracy the run reached

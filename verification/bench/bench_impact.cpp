@@ -47,7 +47,7 @@ void BM_ImpactStep(benchmark::State& state) {
 }  // namespace
 
 // R = 0.2 uniform (the full tier's bath, 2,000 particles); R = 0.05 uniform (32,000) against
-// 3 levels (4,175: the regime tier's small-R runs); R = 0.03 on 4 levels (7,623: the full
+// 3 levels (4,175: the regime tier's small-R runs); R = 0.03 on 4 levels (7,485: the full
 // tier's second paper pair).
 BENCHMARK(BM_ImpactStep)
     ->ArgNames({"R1000", "levels"})

@@ -34,8 +34,8 @@ expect theta_range 2 "theta_e.*180" -- "$fvpm" check "$here/bad_scenes/theta_out
 expect non_ascii 2 "non_ascii.toml:2:1: byte 0xcc" -- "$fvpm" check "$here/bad_scenes/non_ascii.toml"
 expect body_off_symmetry 2 "body_off_symmetry.toml: key 'body.centre_x' = 0.5: must equal symmetry.x = 0" -- "$fvpm" check "$here/bad_scenes/body_off_symmetry.toml"
 expect body_in_wall 2 "body_in_wall.toml: key 'body.centre' = .0, 0.1.: the body .radius 0.2. reaches wall.0" -- "$fvpm" check "$here/bad_scenes/body_in_wall.toml"
-# Refused by `fvpm run` (issue 8 corpus): exit 2, one line naming the file, key and value, and the
-# output folder never created.
+# Refused by `fvpm run` (the bad-input corpus, bad_scenes/): exit 2, one line naming the file, key
+# and value, and the output folder never created.
 bad=$here/bad_scenes
 refused() {  # refused NAME REGEX -- command...: as expect, plus "no $tmp/refused_NAME afterwards"
   local name=$1 regex=$2; shift 3

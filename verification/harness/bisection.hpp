@@ -1,5 +1,5 @@
 #pragma once
-// Critical Froude number by bisection (issue 6): the impact floats below F_c and sinks above it.
+// Critical Froude number by bisection: the impact floats below F_c and sinks above it.
 // The driver only sees outcomes; how a trial is run (a `fvpm run` process per F, two side by side)
 // is the caller's, so the bracketing logic is unit-tested on a synthetic boundary
 // (verification/unit/test_bisection.cpp) instead of only inside the many-hour regime tier.
@@ -26,7 +26,7 @@ struct Trial {
 using RunTrials = std::function<std::vector<Trial>(const std::vector<double>& F)>;
 
 struct BisectOptions {
-  double width = 0.02;    // stop once hi - lo <= width * (lo + hi) / 2 (the issue's 2%)
+  double width = 0.02;    // stop once hi - lo <= width * (lo + hi) / 2 (2%)
   double F_max = 12.0;    // an upper end never goes above this (c0 = 12 F sets the run's cost)
   double expand = 1.5;    // an end on the wrong side moves outward by this factor
   int max_expansions = 3;  // moves of an end before giving up (four batches in all)

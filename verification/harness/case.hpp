@@ -1,7 +1,7 @@
 #pragma once
-// A verification case is one function registered under a name (verification/cases/<name>.cpp).
+// A verification case is one function registered under a name (verification/cases/<name>/<name>.cpp).
 // It writes its data first (so a failing case still gets its report), then states gates.
-// Every gate's operator, threshold, reason and source live in reference/<name>.toml:
+// Every gate's operator, threshold, reason and source live in verification/cases/<name>/gates.toml:
 //   [gate.<gate_name>]
 //   op = "<="            # one of <=, <, >=, >, ==
 //   threshold = 1e-12

@@ -1,6 +1,6 @@
 #pragma once
-// Where a scene goes unstable as its CFL number grows (issue 8, stability case): runs of the same
-// scene at several run.cfl values, each to its t_end or to the solver's instability stop
+// Where a scene goes unstable as its CFL number grows (the stability case, "CFL limit"): runs of the
+// same scene at several run.cfl values, each to its t_end or to the solver's instability stop
 // (InstabilityError: non-finite or non-positive state, dt collapse, a centre reaching a solid;
 // what `fvpm run` reports with exit 4). Probes: the default, margin x default and cfl_max, then
 // bisection of the bracket between the largest stable and the smallest unstable value. Stability

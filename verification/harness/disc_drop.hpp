@@ -1,14 +1,14 @@
 #pragma once
 // A drop resting on a fixed disc without gravity: the contact_angle case's check of the adhesion
-// model on a curved wall, which the vella_impact case's floating cylinder relies on (issue 6).
+// model on a curved wall, which the vella_impact case's floating cylinder relies on.
 //
 // At equilibrium the free surface is a circular arc that meets the disc at theta_e through the
-// liquid. The angle is measured like the flat-wall one (method.md 9.3), by a least-squares circle
+// liquid. The angle is measured like the flat-wall one (docs/method.md 9.3), by a least-squares circle
 // through the free-surface vertices and exposed-arc mid-points, leaving out those near the disc.
 // The contact angle of two circles then follows from their radii and the distance of their
 // centres, with no local slope to estimate. A direct angle on the impact's small cylinder is
 // ill-conditioned: its radius is 4 particle spacings, so the disc's tangent turns by 14 deg from one
-// spacing to the next (reference/README.md contact_angle, "On a disc").
+// spacing to the next (verification/cases/contact_angle/README.md, "On a disc").
 #include <filesystem>
 
 #include "fvpm/particles.hpp"

@@ -77,7 +77,7 @@ void report(const ImpactRun& run) {
 void read_back(const std::filesystem::path& dir, ImpactRun& run) {
   std::ifstream in(dir / "summary.json");
   const auto j = nlohmann::json::parse(in);
-  run.wall_seconds = j.at("wall_seconds_total").get<double>();  // a resumed run's sessions together
+  run.wall_seconds = j.at("wall_seconds_total").get<double>();  // a resumed run's processes together
   run.steps = j.at("steps").get<long>();
   run.particles = j.at("particles").get<int>();
   if (!run.in.body) {

@@ -6,7 +6,7 @@
 
 namespace fvpm::verify {
 
-// One impact configuration (dimensionless groups of method.md 10.1).
+// One impact configuration (dimensionless groups of docs/method.md 10.1).
 struct Impact {
   double W = 0.36, F = 3.0;
   double R = 0.2;              // r / l_c
@@ -16,8 +16,8 @@ struct Impact {
   int two_r_over_dx = 8;
   // Graded bath (scene drop.coarsen_*): 0 = uniform; else this many levels of 2x coarsening, level k
   // beyond coarsen_beyond_r 2^(k-1) r from the axis. It moves the paper's sinking run's depth by
-  // <= 0.3% at 2-6x fewer particles (reference/README.md "Graded resolution"). Impacts only: the
-  // bath alone stays uniform, the one lattice that is exactly at rest.
+  // <= 0.3% at 2-6x fewer particles (verification/cases/vella_impact/README.md "Graded bath").
+  // Impacts only: the bath alone stays uniform, the one lattice that is exactly at rest.
   int coarsen_levels = 0;
   double coarsen_beyond_r = 3.0;
   double width = 4.0, depth = 2.5;  // bath [l_c]
@@ -26,12 +26,12 @@ struct Impact {
   bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
   // > 0: the body is pushed down at this constant speed [sqrt(g l_c)] from above the surface instead
   // of falling (prescribed motion, no classifier, mu = impact_push_mu, c0 = 12): the quasi-static
-  // force-depth curve whose maximum is the largest weight that can float (method.md 10.5).
+  // force-depth curve whose maximum is the largest weight that can float (docs/method.md 10.5).
   double push_speed = 0;
   // true: the body is placed at rest on the surface (F ignored) in a viscous liquid (mu =
-  // impact_release_mu, c0 = 12), the static-floating test: viscosity changes no static
+  // impact_release_mu, c0 = 12), the static-floating test: viscosity changes no static
   // equilibrium, it only damps the approach, so the body comes to rest at an equilibrium or, with
-  // none on its path, sinks (reference/README.md "Static floating").
+  // none on its path, sinks (verification/cases/vella_impact/README.md "Static floating").
   bool static_release = false;
   // Model the half x > 0 only: a symmetry line through the cylinder's axis (scene [symmetry],
   // mirror ghost particles) and the half body. The whole bath's numbers to round-off (unit test
@@ -43,7 +43,8 @@ struct Impact {
 };
 
 // Viscosity of the push runs: damps the meniscus ringing that the start of the push excites
-// (capillary number mu U / sigma = 0.005 at U = 0.1; reference/README.md "Static floating").
+// (capillary number mu U / sigma = 0.005 at U = 0.1; verification/cases/vella_impact/README.md
+// "Static floating").
 inline constexpr double impact_push_mu = 0.05;
 
 // Viscosity of the static releases [sqrt(rho sigma l_c)]: the smallest round value whose approach

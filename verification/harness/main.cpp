@@ -39,7 +39,7 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
                  {"op", r.op}, {"threshold", number_or_null(r.threshold)}, {"pass", r.pass},
                  {"why", r.why}, {"source", r.source}, {"tier", tier}});
   fvpm::write_file_atomic(out / "results.json", j.dump(2) + "\n");
-  // The same gates as a Markdown table, for README.md's gates section.
+  // The same gates as a Markdown table (the gates table of docs/verification.md points here).
   std::string md = "| case | gate | value | op | threshold | result | why |\n|---|---|---|---|---|---|---|\n";
   auto cell = [](std::string t) {
     for (size_t k = 0; (k = t.find('|', k)) != std::string::npos; k += 2) t.replace(k, 1, "\\|");

@@ -1,6 +1,6 @@
 #pragma once
 // Period and damping of an oscillating history, and the linear theory they are compared with
-// (the rayleigh case, method.md 11).
+// (the rayleigh case, docs/method.md 11).
 //
 // fit_damped_sinusoid: least-squares fit of y(t) = c + A exp(-lambda (t - t0)) cos(omega (t - t0) + phi)
 // with GSL's trust-region nonlinear least squares (gsl_multifit_nlinear, Levenberg-Marquardt steps).

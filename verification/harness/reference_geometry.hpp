@@ -1,6 +1,6 @@
 #pragma once
 // Independent reference computations for the top-hat FVPM geometry, written from the
-// definitions in method.md 3.1-3.6 and sharing no code with solver/src/geometry.cpp:
+// definitions in docs/method.md 3.1-3.6 and sharing no code with solver/src/geometry.cpp:
 //   * exposed arcs by brute force: every crossing angle of a support circle with the other
 //     circles and the solid surfaces, sorted; the midpoint of each gap is tested against every
 //     other support and every solid (O(k^2) per circle);
@@ -66,7 +66,7 @@ struct GammaQuad {
   int status = 0;  // 0 if every GSL integration reported success
 };
 
-// gamma_ij = int_Omega W_i grad W_j / Sigma^2 dx (method.md 2.2 with psi_i = W_i / Sigma), by nested
+// gamma_ij = int_Omega W_i grad W_j / Sigma^2 dx (docs/method.md 2.2 with psi_i = W_i / Sigma), by nested
 // GSL adaptive quadrature (gsl_integration_qag, 21-point Gauss-Kronrod) in polar coordinates
 // around x_j over the band R_j - eps < r < R_j where grad W_j != 0, with break points at every
 // crossing of the band circle with the other kernels' band edges and the solid surfaces.

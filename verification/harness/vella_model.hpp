@@ -1,5 +1,5 @@
 #pragma once
-// Quasi-static 2-D reference models for the cylinder-impact case (method.md 10, after Vella &
+// Quasi-static 2-D reference models for the cylinder-impact case (docs/method.md 10, after Vella &
 // Metcalfe 2007): a horizontal cylinder falls onto a liquid bath at Froude number F and either
 // floats or breaks through the interface.
 //
@@ -14,7 +14,7 @@
 
 namespace fvpm::verify {
 
-// ---- Point load (R -> 0), method.md 10.3 ----
+// ---- Point load (R -> 0), docs/method.md 10.3 ----
 // Z = depth of the contact point below the undisturbed level; the meniscus force is
 // f(Z) = 2 Z (1 - Z^2/4)^(1/2) (peak 2 at Z = sqrt 2, zero again at Z = 2, where the meniscus fails).
 
@@ -64,7 +64,7 @@ struct PointLoadTrajectory {
 
 PointLoadTrajectory integrate_point_load(double W, double F, const PointLoadOptions& options = {});
 
-// ---- Finite R, fixed contact angle theta, method.md 10.4 ----
+// ---- Finite R, fixed contact angle theta, docs/method.md 10.4 ----
 // State parametrised by beta = angular position of the contact line from the bottom of the
 // cylinder; alpha = theta + beta - pi is the interface inclination at the contact line (> 0 for a
 // depressed meniscus), Z_cl = 2 sin(alpha/2) the contact-line depth, Z_c = Z_cl - R cos beta the depth
@@ -75,8 +75,9 @@ double fixed_angle_force(double beta, double R, double theta_rad);
 
 // Work the liquid does on the body along the fixed-angle path from first touch (Z_c = -R) to centre
 // depth Z_c: int F dZ_c. 0 above first touch; Z_c must not lie below the menisci-meet state
-// (beta = pi). Compared with the FVPM runs' own int F dZ_c (reference/README.md vella_impact, "Where
-// the impact energy goes"): the model's energy budget is 1/2 W F^2 = this - W (Z_c + R) + 1/2 W V^2.
+// (beta = pi). Compared with the FVPM runs' own int F dZ_c (verification/cases/vella_impact/
+// README.md "Where the impact energy goes"): the model's energy budget is
+// 1/2 W F^2 = this - W (Z_c + R) + 1/2 W V^2.
 double fixed_angle_work(double Z_c, double R, double theta_rad);
 
 // How the body gets from first touch (Z_c = -R, cylinder bottom at the undisturbed level) onto the
@@ -88,8 +89,9 @@ enum class ImpactStart {
   first_touch,
   // The interface stays flat while the contact line slides from the bottom (beta = 0) to the
   // flat-interface state beta = pi - theta (Z_c = R cos theta); only the hydrostatic pressure on the
-  // wetted segment acts meanwhile, then the fixed-angle path follows. This is how the table of
-  // method.md 10.4 was computed (apparent contact angle pi - beta > theta during the first phase).
+  // wetted segment acts meanwhile, then the fixed-angle path follows. This is the common
+  // construction of the model (docs/method.md 10.4, note) and of the table in test_vella_model.cpp
+  // (apparent contact angle pi - beta > theta during the first phase).
   flat_until_contact_angle,
 };
 
@@ -99,7 +101,7 @@ enum class ImpactStart {
 double critical_froude_fixed_angle(double W, double R, double theta_rad,
                                    ImpactStart start = ImpactStart::first_touch);
 
-// ---- Static floating, method.md 10.5 ----
+// ---- Static floating, docs/method.md 10.5 ----
 // Weight supported with the contact line at psi (same balance as fixed_angle_force with beta = psi).
 double static_W(double psi, double R, double theta_rad);
 

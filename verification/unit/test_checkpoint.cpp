@@ -237,8 +237,8 @@ TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]
 TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (half bath on a symmetry line)",
           "[checkpoint]") {
   // Mirror ghosts, chosen anew at each list build, and a body in contact across the restart. With a
-  // list rebuilt from the restart's positions this drifted by 1e-18 from step 256 on (the restarted
-  // run's next build), so the run goes 150 steps past the restart.
+  // list rebuilt from the restart's positions this scene drifts by 1e-18 from step 256 on (the
+  // restarted run's next build), so the run goes 150 steps past the restart.
   require_restart_identical("mirror", case_scene("vella_impact.toml",
                                                  {"drop.L=0.8", "drop.L_over_dx=8", "drop.centre_x=0.4", "drop.height=0.8",
                                                   "symmetry.enabled=true", "symmetry.x=0", "wall.2.point_x=0.8",

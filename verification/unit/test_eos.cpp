@@ -1,4 +1,4 @@
-// Tait EOS (paper eq. 4, method.md 2.1).
+// Tait EOS (paper eq. 4, docs/method.md 2.1).
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// AUSM+-up moving-interface flux (method.md section 5; Liou 2006 JCP 214).
+// AUSM+-up moving-interface flux (docs/method.md section 5; Liou 2006 JCP 214).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -199,7 +199,7 @@ TEST_CASE("AUSM+-up: mirror state at a fixed wall gives zero mass flux", "[flux]
         const FaceState S = rs.state(0.3);
         const Vec2 n = rs.normal();
         FaceState M = S;
-        M.u = S.u - 2.0 * S.u.dot(n) * n;  // method.md 4.1 with x_b = 0
+        M.u = S.u - 2.0 * S.u.dot(n) * n;  // docs/method.md 4.1 with x_b = 0
         const auto a = fvpm::ausm_plus_up_interface(S, M, n, 0.0);
         REQUIRE(std::abs(a.mdot) <= 1e-12 * S.rho * S.c);
         // impinging flow raises the wall pressure (sign of p_b ~ p + rho c u.n; AUSM+-up scales it by ~f_a)

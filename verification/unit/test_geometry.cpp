@@ -1,4 +1,4 @@
-// Exact top-hat geometry (method.md 3.2-3.8): analytic two-disc and wall cases, degenerate sweep
+// Exact top-hat geometry (docs/method.md 3.2-3.8): analytic two-disc and wall cases, degenerate sweep
 // events, the flat-row free surface, and thread-count determinism.
 #include <catch2/catch.hpp>
 
@@ -161,7 +161,7 @@ TEST_CASE("two equal discs: beta_ij is the common chord, V sums to the union", "
     const double a = std::sqrt(1.0 - d * d / 4);
     REQUIRE((s.beta(0, 1) - 2 * a * e).norm() <= 1e-14);
     REQUIRE((s.beta(1, 0) + 2 * a * e).norm() <= 1e-14);
-    // gamma_ij = a e_ij, gamma_ji = -a e_ij (method.md 3.3)
+    // gamma_ij = a e_ij, gamma_ji = -a e_ij (docs/method.md 3.3)
     const int q = s.slot(0, 1);
     REQUIRE((s.g.gamma_ij[q] - a * e).norm() <= 1e-14);
     REQUIRE((s.g.gamma_ji[q] + a * e).norm() <= 1e-14);
@@ -265,10 +265,10 @@ TEST_CASE("three circles crossing a circle at one point: no NaN, closure, union 
 }
 
 TEST_CASE("coincident centres", "[geometry]") {
-  // Regression: centres closer than 1e-12 R with equal radii were treated as covering each other
-  // fully, counting the jump of psi_i across the common circle twice (V_i = 0). They now take the
-  // d -> 0+ limit along +x for the higher index: each covers the facing half of the other's circle,
-  // beta_01 is the diameter chord, V_i = pi R^2 / 2.
+  // Centres closer than 1e-12 R with equal radii take the d -> 0+ limit along +x for the higher
+  // index: each covers the facing half of the other's circle, beta_01 is the diameter chord,
+  // V_i = pi R^2 / 2. Treating them as covering each other fully would count the jump of psi_i
+  // across the common circle twice (V_i = 0).
   SECTION("equal radii: each has half the disc") {
     Setup s;
     s.add(0.4, 0.4, 0.5);
@@ -302,7 +302,7 @@ TEST_CASE("coincident centres", "[geometry]") {
     REQUIRE(s.g.free_surface[1] == 0);
     REQUIRE(s.closure() <= 1e-14);
   }
-  SECTION("a third particle overlapping the coincident pair (regression: closure was 0.52 R)") {
+  SECTION("a third particle overlapping the coincident pair (full mutual cover would leave closure 0.52 R)") {
     Setup s;
     s.add(0.0, 0.0, 1.0);
     s.add(0.0, 0.0, 1.0);

@@ -150,8 +150,8 @@ TEST_CASE("neighbour lists are identical for 1 and 2 threads", "[neighbours]") {
   REQUIRE(a.rev == b.rev);
 }
 
-// Regression: a NaN coordinate other than the first used to slip past std::min/std::max and index
-// a random cell (SIGSEGV) instead of raising the documented runtime_error.
+// A NaN coordinate anywhere (not only the first) raises the documented runtime_error: unchecked,
+// it would slip past std::min/std::max and index a random cell (SIGSEGV).
 TEST_CASE("neighbour search rejects non-finite input", "[neighbours]") {
   Cloud c{{0.0, NAN}, {0.0, 1.0}, {0.1, 0.1}};
   NeighbourList nl;

@@ -89,8 +89,8 @@ TEST_CASE("mass and momentum of a free drop are conserved to round-off", "[solve
     CHECK(std::abs(m - m0) / m0 < 1e-13);
     CHECK(std::hypot(px, py) / m0 < 1e-15);
     // Angular momentum is not a discrete invariant: beta_ij of an irregular cloud is not along
-    // x_j - x_i, so the pressure flux is not central (reference/README.md). Only the lattice drop,
-    // symmetric, keeps it at round-off (gated in the laplace case).
+    // x_j - x_i, so the pressure flux is not central. Only the lattice drop, symmetric, keeps it at
+    // round-off (gated in the laplace case, verification/cases/laplace/README.md).
     (void)lz;
   }
 }

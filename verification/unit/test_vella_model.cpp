@@ -1,5 +1,5 @@
 // Quasi-static reference models of the cylinder-impact case (verification/harness/vella_model.hpp)
-// against the tables of method.md 10.3-10.5, their R -> 0 limits and the time-dependent point-load ODE.
+// against the tables of docs/method.md 10.3-10.5, their R -> 0 limits and the time-dependent point-load ODE.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -33,7 +33,7 @@ struct TableRow {
   double F[3][3];  // [R = 0.02, 0.1, 0.2][theta = 90, 110, 150 deg]
 };
 
-// method.md 10.4.
+// docs/method.md 10.4.
 const std::vector<TableRow> kFixedAngleTable = {
     {0.20, 4.76, {{3.84, 4.35, 4.84}, {4.06, 4.66, 5.30}, {4.43, 5.12, 5.94}}},
     {0.36, 3.29, {{2.63, 3.01, 3.35}, {2.78, 3.23, 3.71}, {3.04, 3.57, 4.19}}},
@@ -45,7 +45,7 @@ const double kTableTheta[3] = {90, 110, 150};
 
 }  // namespace
 
-TEST_CASE("point load: critical Froude number, method.md 10.3 table", "[vella]") {
+TEST_CASE("point load: critical Froude number, docs/method.md 10.3 table", "[vella]") {
   const std::vector<std::pair<double, double>> table = {{0.1, 7.02}, {0.2, 4.76}, {0.3, 3.71}, {0.36, 3.29},
                                                         {0.5, 2.58}, {0.75, 1.77}, {1.0, 1.17}, {1.2, 0.71}};
   for (const auto& [W, Fc] : table) {
@@ -123,9 +123,10 @@ TEST_CASE("point-load ODE: floats just below F_c, sinks just above, conserves en
   CHECK(integrate_point_load(2.5, 0.0).t_fail > 0);
 }
 
-// The table was computed with the interface kept flat until the contact angle is reached
-// (ImpactStart::flat_until_contact_angle, up to the small buoyancy of that phase, which it left out).
-TEST_CASE("fixed contact angle: method.md 10.4 table", "[vella]") {
+// An independent table of the flat-start variant: the interface stays flat until the contact angle
+// is reached (ImpactStart::flat_until_contact_angle, up to the small buoyancy of that phase, which
+// it leaves out); docs/method.md 10.4 lists the default first-touch start, within 0.045 of it.
+TEST_CASE("fixed contact angle: the flat-start table, and the first-touch start near it", "[vella]") {
   for (const TableRow& row : kFixedAngleTable) {
     CHECK(critical_froude_point_load(row.W) == Approx(row.point_load).margin(0.01));
     for (int r = 0; r < 3; ++r)
@@ -139,7 +140,7 @@ TEST_CASE("fixed contact angle: method.md 10.4 table", "[vella]") {
         CHECK(critical_froude_fixed_angle(row.W, kTableR[r], theta) == Approx(row.F[r][t]).margin(0.045));
       }
   }
-  // Regression values of the default start (first touch), method.md 10.4 geometry.
+  // Pinned values of the default start (first touch), docs/method.md 10.4 geometry.
   CHECK(critical_froude_fixed_angle(0.2, 0.2, deg(90)) == Approx(4.393).margin(2e-3));
   CHECK(critical_froude_fixed_angle(0.36, 0.2, deg(90)) == Approx(3.018).margin(2e-3));
   CHECK(critical_froude_fixed_angle(1.0, 0.2, deg(90)) == Approx(0.978).margin(2e-3));
@@ -205,7 +206,7 @@ TEST_CASE("fixed-angle work: the energy integral the critical Froude number is b
   }
 }
 
-TEST_CASE("static floating: method.md 10.5 table and the R -> 0 limits", "[vella]") {
+TEST_CASE("static floating: docs/method.md 10.5 table and the R -> 0 limits", "[vella]") {
   const double R[6] = {0, 0.05, 0.1, 0.2, 0.5, 1.0};
   const std::vector<std::pair<double, std::vector<double>>> table = {
       {80, {1.970, 1.977, 2.001, 2.101, 2.874, 5.530}},

@@ -1,4 +1,4 @@
-// Viscous gradient, face traction, wall traction (method.md 6, 4.1) and time-step limits (8.3).
+// Viscous gradient, face traction, wall traction (docs/method.md 6, 4.1) and time-step limits (8.3).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -155,7 +155,7 @@ TEST_CASE("Wall traction opposes slip, ignores normal motion, follows the wall",
     REQUIRE(fo.norm() == Approx(mu * std::sqrt(0.5) * L / delta).epsilon(1e-13));
 }
 
-TEST_CASE("Time-step limits (method.md 8.3)", "[viscous]") {
+TEST_CASE("Time-step limits (docs/method.md 8.3)", "[viscous]") {
     const double inf = std::numeric_limits<double>::infinity();
     REQUIRE(fvpm::dt_viscous(1000.0, 0.01, 0.1) == Approx(0.125 * 1000.0 * 1e-4 / 0.1).epsilon(1e-14));
     REQUIRE(fvpm::dt_viscous(1000.0, 0.01, 0.1, 0.25) == Approx(0.25).epsilon(1e-14));

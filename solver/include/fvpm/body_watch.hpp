@@ -1,10 +1,10 @@
 #pragma once
 // Float/sink classification of a body released onto a liquid surface (the cylinder impact of
-// method.md 10). The criterion is physical and stated here so a result can be checked:
+// docs/method.md 10). The criterion is physical and stated here so a result can be checked:
 //   sinks   the body's top passes `sink_depth` below the undisturbed surface (the datum), or the
 //           body is under the datum with no exposed arc left on it: the menisci have closed over
 //           it. Choose sink_depth beyond the deepest meniscus a fixed contact angle allows,
-//           2 l_c sin(theta/2) <= 2 l_c (method.md 10.4): from there no quasi-static state holds it.
+//           2 l_c sin(theta/2) <= 2 l_c (docs/method.md 10.4): from there no quasi-static state holds it.
 //   floats  the body has risen 10% of its radius above its deepest point with menisci still
 //           attached: the capillary and pressure forces arrested and reversed it (the margin keeps
 //           an acoustic rebound at impact from counting), or, at the end of the run (finish()),

@@ -28,7 +28,7 @@
 // run had. On a symmetry line it matters which ghosts exist (chosen from a band at each build): a
 // ghost's circle sweep takes its area vectors with a real neighbour as differences of running
 // sums around the whole circle, and a ghost-ghost overlap near the band's edge changes those
-// sums at round-off (measured: a half-bath impact restarted with ghosts chosen afresh drifted by
+// sums at round-off (measured: a half-bath impact restarted with ghosts chosen afresh drifts by
 // 1e-18 from its next list build on). A skin pair adds no interval to a sweep. Not stored,
 // because it is recomputed exactly: the stage geometry and primitives (from the state at the
 // start of every step), the solids (from the scene and the BODY block), the hydrostatic datum
@@ -59,7 +59,7 @@ struct RunState {
   double t = 0;              // [s]
   double dt_first = 0;       // dt of step 0: the time-step collapse test is relative to it [s]
   double tau = 0;            // Rayleigh period measured at step 0 (t* in the history) [s]
-  double wall_seconds = 0;   // wall time up to this state, earlier sessions included [s]
+  double wall_seconds = 0;   // wall time up to this state, across restarts [s]
   int next_snapshot = 0;     // index of the next .vtp snapshot
   ParticleState s;
   double body_max_depth = -1e300;  // BodyWatch::max_depth() so far [m]

@@ -1,5 +1,5 @@
 #pragma once
-// Contact angle of a drop resting on a planar wall, from particle data (method.md 9.3).
+// Contact angle of a drop resting on a planar wall, from particle data (docs/method.md 9.3).
 //
 // Primary measurement: a least-squares circle fitted to the free surface away from the wall (the
 // 2D equilibrium shape without gravity is a circular cap). Points: the free-surface vertices and
@@ -7,7 +7,7 @@
 // excluding those within `exclusion` of the wall. With the fitted centre at height y_c above the
 // wall and radius R_c (angle measured through the liquid):
 //     cos theta = -y_c / R_c.
-// Cross-checks from the cap geometry (2D, no gravity, method.md 9.3):
+// Cross-checks from the cap geometry (2D, no gravity, docs/method.md 9.3):
 //     height h (highest point of the union boundary above the wall) and base b (distance between
 //     the outermost contact points P_f on the wall):  theta_hb   = 2 atan(2 h / b);
 //     area A = sum V_i = R_c^2 (theta - sin theta cos theta)      ->  theta_area (R_c from the fit).

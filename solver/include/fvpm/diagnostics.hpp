@@ -15,7 +15,7 @@ struct Diagnostics {
   double angular_momentum = 0;          // about the centroid
   double K_star = 0;                    // mean |x_fs - centroid| / R over free-surface particles
   double D_moment = 0;                  // (Ixx - Iyy) / (Ixx + Iyy), mass-weighted about the centroid
-  double V_drift = 0;                   // max_i |V_evolved - V_i| / V_i (method.md 8.2)
+  double V_drift = 0;                   // max_i |V_evolved - V_i| / V_i (docs/method.md 8.2)
   ContactAngle contact;                 // drop on a wall only (DiagnoseOptions::contact_wall)
   double min_wall_distance = 0;         // smallest centre distance from any solid [m]; 0 without solids
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Tait (weakly-compressible) equation of state, paper eq. (4) / method.md section 2.1:
+// Tait (weakly-compressible) equation of state, paper eq. (4) / docs/method.md section 2.1:
 //   p(rho) = (rho0 c0^2 / gamma) [ (rho/rho0)^gamma - 1 ],   c(rho) = c0 (rho/rho0)^((gamma-1)/2)
 // Zero ambient pressure: p(rho0) = 0 exactly. p may be negative (tension), down to -rho0 c0^2/gamma.
 // SI units: rho [kg/m^3], c [m/s], p [Pa]. Pure functions; no allocation, no I/O.

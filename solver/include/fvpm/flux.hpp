@@ -1,16 +1,16 @@
 #pragma once
 // AUSM+-up inviscid interface flux for a MOVING interface, barotropic (mass + momentum only).
 //
-// Sources (method.md section 5): M.-S. Liou, "A sequel to AUSM, Part II: AUSM+-up for all speeds",
+// Sources (docs/method.md section 5): M.-S. Liou, "A sequel to AUSM, Part II: AUSM+-up for all speeds",
 // JCP 214 (2006) 137-170, eqs. 18-24 (split Mach/pressure polynomials), 70-76 (low-Mach scaling
-// f_a, pressure diffusion M_p, velocity diffusion p_u, alpha, beta). Cross-checked per method.md
-// against SU2 (CUpwAUSMPLUSUP_Flow, ausm_slau.cpp) and eilmer3 (ausm_plus_up.cxx).
+// f_a, pressure diffusion M_p, velocity diffusion p_u, alpha, beta); the same formulas as SU2
+// (CUpwAUSMPLUSUP_Flow, ausm_slau.cpp) and eilmer3 (ausm_plus_up.cxx).
 // Interface sound speed a_1/2 = (a_L + a_R)/2 (eilmer3 / Liou below eq. 69: the critical-sound-speed
 // form, eqs. 28-30, needs an ideal-gas energy equation and does not apply to Tait).
 //
-// Moving frame [method.md 5.1, D]: q = u.n - w, with w the interface normal speed (method.md 2.3).
-// Mach numbers use q; p_u uses (u_R - u_L).n, which is frame independent (method.md 5.4).
-// Flux per unit interface length in direction n (method.md 5.3):
+// Moving frame (docs/method.md 5.1): q = u.n - w, with w the interface normal speed (docs/method.md 2.3).
+// Mach numbers use q; p_u uses (u_R - u_L).n, which is frame independent (docs/method.md 5.4).
+// Flux per unit interface length in direction n (docs/method.md 5.3):
 //     mass     = mdot_1/2
 //     momentum = mdot_1/2 u_up + p_1/2 n,    u_up = u_L if M_1/2 > 0 else u_R   (absolute velocity)
 //
@@ -21,9 +21,9 @@
 //  * Equal states moving with the interface (u.n == w exactly): mass == 0 and momentum == p n exactly.
 //  * Galilean invariance (u -> u + U, w -> w + U.n): to round-off only (q = u.n - w is rounded).
 //  * |M_L|, |M_R| >= 1, same sign: pure upwind (M_p and p_u vanish since Mbar^2 >= 1).
-// The ill-conditioned-pair split of method.md 5.4 is the caller's job; so is the choice of reconstructed
-// (L, R) states and the wall mirror state of method.md 4.1.
-// Pure functions (architecture.md habit 4): no allocation, no I/O, no threads.
+// The ill-conditioned-pair split of docs/method.md 5.4 is the caller's job; so is the choice of reconstructed
+// (L, R) states and the wall mirror state of docs/method.md 4.1.
+// Pure functions: no allocation, no I/O, no threads.
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
@@ -37,7 +37,7 @@ struct FaceState {
 };
 
 // AUSM+-up parameters, Liou 2006 defaults (SU2 and eilmer3 use the same). M_inf must be > 0
-// (f_a -> 0 makes M_p blow up in quiescent flow, method.md 5.4).
+// (f_a -> 0 makes M_p blow up in quiescent flow, docs/method.md 5.4).
 struct AusmParams {
     double M_inf = 0.05;   // reference (cut-off) Mach number [-]
     double K_p = 0.25;     // pressure-diffusion coefficient in M_p (eq. 73) [-]
@@ -69,7 +69,7 @@ double ausm_p5_minus(double M, double alpha);  // == ausm_p5_plus(-M, alpha) exa
 AusmInterface ausm_plus_up_interface(const FaceState& L, const FaceState& R, const Vec2& n, double w,
                                      const AusmParams& prm = {});
 
-// Moving-interface flux F.n - U w of method.md 5.3 (d(V U)_L/dt -= |beta| * flux).
+// Moving-interface flux F.n - U w of docs/method.md 5.3 (d(V U)_L/dt -= |beta| * flux).
 InterfaceFlux ausm_plus_up_flux(const FaceState& L, const FaceState& R, const Vec2& n, double w,
                                 const AusmParams& prm = {});
 

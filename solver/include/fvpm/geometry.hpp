@@ -1,9 +1,9 @@
 #pragma once
-// Exact FVPM geometry for the top-hat kernel (method.md section 3), all from one angular sweep
+// Exact FVPM geometry for the top-hat kernel (docs/method.md section 3), all from one angular sweep
 // per particle circle plus one sweep per solid surface:
 //   gamma_ij, beta_ij = gamma_ij - gamma_ji, V_i, exposed area vector E_i, exposed arcs with their
 //   end points (free-surface vertices and contact points), and the solid area vectors beta_ib.
-// Kernel weights w_i = 1 (method.md [A2]). Closure: sum_j beta_ij + sum_b beta_ib + E_i = 0.
+// Kernel weights w_i = 1 (docs/method.md [A2]). Closure: sum_j beta_ij + sum_b beta_ib + E_i = 0.
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -52,7 +52,7 @@ struct SolidFace {
 
 struct Geometry {
   // per particle
-  std::vector<double> V;             // particle volume (area of psi_i), method.md 3.5
+  std::vector<double> V;             // particle volume (area of psi_i), docs/method.md 3.5
   std::vector<Vec2> E;               // exposed-arc area vector (outward)
   std::vector<std::uint8_t> free_surface;  // 1 if the circle has an exposed arc
   // per neighbour slot (aligned with NeighbourList): for slot (i -> j)

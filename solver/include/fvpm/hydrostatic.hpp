@@ -1,6 +1,7 @@
 #pragma once
 // Hydrostatic reference state of a Tait liquid under uniform gravity, for the well-balanced
-// gravity treatment (method.md 7; reference/README.md "gravity").
+// gravity treatment (docs/method.md 7; the bath at rest is gated in the vella_impact case,
+// verification/cases/vella_impact/README.md).
 //
 // The momentum equation is written about the hydrostatic state (p_h, rho_h):
 //     -grad p + rho g = -grad(p - p_h) + (rho - rho_h) g,      grad p_h = rho_h g,

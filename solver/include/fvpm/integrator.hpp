@@ -1,5 +1,5 @@
 #pragma once
-// Explicit strong-stability-preserving Runge-Kutta (Shu-Osher form, method.md 8.1), 2 or 3 stages.
+// Explicit strong-stability-preserving Runge-Kutta (Shu-Osher form, docs/method.md 8.1), 2 or 3 stages.
 // The first stage's geometry also gives the step's stable dt and the diagnostics of the state.
 #include "fvpm/physics.hpp"
 

@@ -7,7 +7,7 @@
 // (copy_to_ghosts). A wall in place of the line is not the same:
 // it clips the supports, so the thin strip that the mirrored supports cover next to the line is
 // left uncovered when particles recede from it, and shows up as spurious free surface (measured:
-// beneath an impacting cylinder, reference/README.md vella_impact, "Symmetry line").
+// beneath an impacting cylinder, verification/cases/vella_impact/README.md).
 // band = 2 R_max + the Verlet skin: any real particle within reach of a real one's support.
 #include <vector>
 

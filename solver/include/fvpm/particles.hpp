@@ -1,6 +1,6 @@
 #pragma once
 // Particle state, structure of arrays. The conserved variables are integrated; primitives are
-// derived from them and the stage geometry (V from the exact geometry every stage, method.md 8.2 B).
+// derived from them and the stage geometry (V from the exact geometry every stage, docs/method.md 8.2 (B)).
 #include <vector>
 
 #include "fvpm/eos.hpp"
@@ -13,7 +13,7 @@ struct ParticleState {
   std::vector<double> m;       // mass per unit depth [kg/m]
   std::vector<double> px, py;  // momentum per unit depth [kg/s]
   std::vector<double> R;       // support radius [m] (constant in time)
-  // Volume integrated with the corrected eq. (11) of method.md 2.4. A diagnostic only: the fluxes
+  // Volume integrated with the corrected eq. (11) of docs/method.md 2.4. A diagnostic only: the fluxes
   // use the exact geometric volume; the gap between the two measures time-integration error.
   std::vector<double> V_evolved;
   // Rigid discs, 4 numbers each: centre x, y [m], velocity u, v [m/s] (Solids::discs order). A

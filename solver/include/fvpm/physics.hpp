@@ -1,9 +1,9 @@
 #pragma once
-// Right-hand side of the semi-discrete FVPM system (method.md 2.3) for one Runge-Kutta stage:
+// Right-hand side of the semi-discrete FVPM system (docs/method.md 2.3) for one Runge-Kutta stage:
 // neighbours -> exact geometry -> primitives -> the terms the scene enabled. A term that is not
 // enabled is never called and allocates nothing.
 // Solids (walls, discs) add, only when present: the wall pressure and no-slip shear
-// (walls.hpp, method.md 4.1), the foot point in the velocity gradient, the wall term of the
+// (walls.hpp, docs/method.md 4.1), the foot point in the velocity gradient, the wall term of the
 // volume equation, adhesion at contact points (surface_tension.hpp, eq. 17), the wall-approach
 // transport correction (walls.hpp) and a check that no centre has reached a solid. Discs move
 // with ParticleState::body; one with mass gets the reaction of all of these (body_rates).
@@ -32,7 +32,7 @@ struct PhysicsConfig {
   Hydrostatic hydro;
   double cfl = 0.4;
   // Floor of the wall distance delta_i in the no-slip shear stress mu u_t / delta_i [m]
-  // (method.md 4.1: 0.25 dx; physics_config() sets it from the scene). 0: 0.25 R_i.
+  // (docs/method.md 4.1: 0.25 dx; physics_config() sets it from the scene). 0: 0.25 R_i.
   double wall_delta_min = 0.0;
   // Wall layer of the transport correction (walls.hpp wall_approach_correction) [m]
   // (physics_config(): 0.5 dx, the initial lattice distance). 0: 0.5 R_i.

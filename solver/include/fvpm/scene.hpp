@@ -96,7 +96,7 @@ struct Scene {
     bool operator==(const Gravity&) const = default;
   } gravity;
 
-  // One rigid disc (the cylinder of the impact case, method.md 4.2); radius 0 = no body.
+  // One rigid disc (the cylinder of the impact case, docs/method.md 4.2); radius 0 = no body.
   struct Body {
     double radius = 0;                   // [m]
     double centre_x = 0, centre_y = 0;   // [m] initial centre

@@ -1,5 +1,5 @@
 #pragma once
-// Initial particle sets from the scene: lattice drops (method.md 8.4). Masses are rho0 * V_i with
+// Initial particle sets from the scene: lattice drops (docs/method.md 8.4). Masses are rho0 * V_i with
 // the exact geometric volume, so every particle starts at rho0 (p = 0) whatever its exposure.
 #include "fvpm/hydrostatic.hpp"
 #include "fvpm/mirror.hpp"

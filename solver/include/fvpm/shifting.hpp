@@ -1,16 +1,16 @@
 #pragma once
 // Particle shifting: a transport velocity x_dot = u + delta_u that moves particles from crowded
 // toward sparse regions, so that a stretched part of the cloud is refilled (the row next to a wall
-// under a spreading drop, reference/README.md contact_angle). Off unless the scene sets
+// under a spreading drop, verification/cases/contact_angle/README.md). Off unless the scene sets
 // transport.shift_speed > 0; the fluxes stay conservative because the interparticle and wall terms
-// are already written for x_dot != u (method.md 2.3, moving-interface AUSM+-up).
+// are already written for x_dot != u (docs/method.md 2.3, moving-interface AUSM+-up).
 //
 // Law (Lind et al. 2012 in velocity form): delta_u_i = -U_s R_i sum_j V_j grad_i W(|x_i - x_j|),
 // W the 2-D Wendland C2 kernel with support R_i + R_j (the neighbour-list range), so the sum is
 // the gradient of the particle concentration and vanishes on a uniform lattice. Boundaries:
 //   * solids: mirror images of i and of its neighbours across the solid's tangent line at their
 //     foot points complete the sum, so a lattice at (k + 1/2) dx from a wall feels no push;
-//   * free surface: the method.md 2.3 free-surface term -rho (u - x_dot) . E_i must vanish, so a
+//   * free surface: the docs/method.md 2.3 free-surface term -rho (u - x_dot) . E_i must vanish, so a
 //     free-surface particle keeps only the part of delta_u tangent to its exposed area vector E_i,
 //     and a particle next to one (its band) loses the part along the sum of its free-surface
 //     neighbours' E_j (otherwise the missing liquid outside would push it into the surface);
@@ -18,7 +18,7 @@
 //     particle's tangential shift can point into the wall); walls.hpp's approach correction, with
 //     its floor, then keeps every centre at least 0.25 dx from the wall.
 // Not bit-identical to Lagrangian transport, and it leaves a small steady circulation (KE* ~ 1e-6
-// to 1e-5 on a wall, reference/README.md contact_angle), so the paper's cases run without it.
+// to 1e-5 on a wall, verification/cases/contact_angle/README.md), so the paper's cases run without it.
 #include <vector>
 
 #include "fvpm/geometry.hpp"

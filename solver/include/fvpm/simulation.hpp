@@ -68,15 +68,15 @@ struct RunResult {
   double t_final = 0, tau = 0, E_surface = 0;  // tau: Rayleigh period (eq. 18); E_surface: KE* scale
   double KE_star = 0, u_star = 0;
   long steps = 0;
-  double wall_seconds = 0, particle_steps_per_second = 0;  // this session (the phase timers' span)
-  double wall_seconds_before = 0;  // earlier sessions of a restarted run (from its checkpoint)
+  double wall_seconds = 0, particle_steps_per_second = 0;  // this process (the phase timers' span)
+  double wall_seconds_before = 0;  // a restarted run's wall time before this process (from its checkpoint)
   int threads = 1;
   PhaseTimers timers;
   StopKind stop = StopKind::t_end;
   int stop_signal = 0;               // the signal, for StopKind::signal
   std::string stop_reason;           // "t_end", "max_steps", "walltime", "stop_at_step", "signal SIGINT", ...
   long first_step = 0;               // > 0 after a restart
-  long neighbour_builds = 0;         // in this session
+  long neighbour_builds = 0;         // in this process
   std::filesystem::path checkpoint;  // last checkpoint written; empty: none
   ImpactResult impact;
 };

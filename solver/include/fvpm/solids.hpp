@@ -23,7 +23,7 @@ struct Wall {
   bool slip() const { return kind == WallKind::free_slip; }
 };
 
-// Rigid disc, fluid outside (the cylinder of the impact case, method.md 4.2).
+// Rigid disc, fluid outside (the cylinder of the impact case, docs/method.md 4.2).
 struct Disc {
   Vec2 centre{0.0, 0.0};
   double radius = 0.0;

@@ -1,8 +1,8 @@
 #pragma once
-// Cohesion (paper eqs. 13, 15; method.md 9.1): at each free-surface vertex, where the exposed
+// Cohesion (paper eqs. 13, 15; docs/method.md 9.1): at each free-surface vertex, where the exposed
 // arcs of particles i and j meet, an equal and opposite force sigma along the common tangent of
 // the two support circles. No curvature estimate.
-// Adhesion (paper eqs. 16-17; method.md 9.2): where a particle's exposed arc ends on a solid
+// Adhesion (paper eqs. 16-17; docs/method.md 9.2): where a particle's exposed arc ends on a solid
 // (contact point P_f), that particle's share of the vertex force at the arc's other end is
 // replaced by eq. (17) (walls.hpp adhesion_force); the solid takes the difference.
 #include <cstdint>

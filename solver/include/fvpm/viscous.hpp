@@ -1,17 +1,17 @@
 #pragma once
-// Viscous stresses at interparticle faces and walls (method.md sections 6 and 4.1).
-// Convention: (grad u)_ab = du_a/dx_b. Newtonian stress, paper eq. (1)-(4) / method.md 2.1:
+// Viscous stresses at interparticle faces and walls (docs/method.md sections 6 and 4.1).
+// Convention: (grad u)_ab = du_a/dx_b. Newtonian stress, paper eq. (1)-(4) / docs/method.md 2.1:
 //   tau = mu (G + G^T) - (2/3) mu tr(G) I.
-// Pure functions (architecture.md habit 4): no allocation, no I/O, no threads.
+// Pure functions: no allocation, no I/O, no threads.
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
 
-// Weighted least-squares velocity gradient of one particle i (method.md section 6):
+// Weighted least-squares velocity gradient of one particle i (docs/method.md section 6):
 //   G_i = B M^{-1},  B = sum_j w_ij du_ij (x) r_ij,  M = sum_j w_ij r_ij (x) r_ij,
 //   r_ij = x_j - x_i, du_ij = u_j - u_i, default w_ij = 1/|r_ij|^2.
 // Exact for linear velocity fields (du = A r  =>  B = A M  =>  G = A).
-// Wall foot points (x_w, u_b) are added like neighbours (no-slip ghost point, method.md 6).
+// Wall foot points (x_w, u_b) are added like neighbours (no-slip ghost point, docs/method.md 6).
 struct GradientLSQ {
     Mat2 M = Mat2::Zero();
     Mat2 B = Mat2::Zero();
@@ -31,7 +31,7 @@ struct GradientLSQ {
 };
 
 // Viscous traction tau_ij . beta_ij [N/m per unit depth] on particle i from face (i, j), with the
-// compact normal-derivative correction (method.md 6):
+// compact normal-derivative correction (docs/method.md 6):
 //   Gbar = (G_i + G_j)/2,  e = r/|r|,  r = x_j - x_i,
 //   G_ij = Gbar + [ (u_j - u_i)/|r| - Gbar e ] (x) e,
 //   tau  = mu (G_ij + G_ij^T) - (2/3) mu tr(G_ij) I.
@@ -41,11 +41,11 @@ struct GradientLSQ {
 Vec2 viscous_face_traction(const Mat2& G_i, const Mat2& G_j, const Vec2& x_i, const Vec2& x_j,
                            const Vec2& u_i, const Vec2& u_j, const Vec2& beta_ij, double mu);
 
-// No-slip wall shear force [N/m per unit depth] on particle i (method.md 4.1):
+// No-slip wall shear force [N/m per unit depth] on particle i (docs/method.md 4.1):
 //   F = tau_b . beta_ib = -mu (u_i - u_wall)_tangential / delta * |beta_ib|,
 // tangential = component orthogonal to the unit wall normal n_b. Opposes the particle's slip
 // relative to the wall. distance = delta_i (x_i to wall), already floored by the caller
-// (method.md: 0.25 dx); length_beta = |beta_ib| [m]. Free-slip walls: do not call.
+// (docs/method.md 4.1: 0.25 dx); length_beta = |beta_ib| [m]. Free-slip walls: do not call.
 Vec2 wall_traction(const Vec2& u_i, const Vec2& u_wall, const Vec2& n_b, double distance,
                    double length_beta, double mu);
 

@@ -1,8 +1,8 @@
 #pragma once
 // Wall (solid boundary) terms of the FVPM system, as pure functions of one particle state and one
-// solid face (architecture.md habit 4): no neighbour loops, no I/O, no threads.
+// solid face: no neighbour loops, no I/O, no threads.
 //
-// Impermeable wall b moving with surface velocity u_b (method.md 2.3, 4.1), no ghost particles:
+// Impermeable wall b moving with surface velocity u_b (docs/method.md 2.3, 4.1), no ghost particles:
 //   mass       0
 //   momentum   - p_b beta_ib  (+ the no-slip shear force of viscous.hpp wall_traction when mu > 0)
 //   p_b        AUSM+-up interface pressure between the particle state L and its MIRROR state
@@ -10,18 +10,18 @@
 //              solid), interface speed w = u_b . n.
 // The mirror makes the relative normal velocities equal and opposite (q_R = -q_L up to one
 // rounding), so AUSM+-up's mass flux vanishes (M4+(M) + M4-(-M) = 0, M_p = 0 at equal pressures)
-// and p_b = 2 P5+(M_L) p_i + p_u ~ p_i (1 + 1.5 q/c) + K_u f_a rho c q, q = (u_i - u_b).n: a
-// particle moving into the wall is pushed back. The mass term is NOT taken from AUSM (it would
-// be round-off, not zero): impermeability is exact by construction.
+// and p_b = 2 P5+(M_L) p_i + p_u ~ p_i + K_u f_a rho c q at low Mach, q = (u_i - u_b).n
+// (docs/method.md 4.1): a particle moving into the wall is pushed back. The mass term is NOT
+// taken from AUSM (it would be round-off, not zero): impermeability is exact by construction.
 //
-// Adhesion at a contact point P_f (paper eqs. 16-17, method.md 9.2 and [A7]); see adhesion_force.
+// Adhesion at a contact point P_f (paper eqs. 16-17, docs/method.md 9.2 and [A7]); see adhesion_force.
 #include "fvpm/flux.hpp"
 #include "fvpm/solids.hpp"
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
 
-// Mirror state of s across a wall with unit normal n moving with velocity u_wall (method.md 4.1):
+// Mirror state of s across a wall with unit normal n moving with velocity u_wall (docs/method.md 4.1):
 // same density, pressure and sound speed; the velocity relative to the wall reflected in the wall.
 FaceState wall_mirror_state(const FaceState& s, const Vec2& n, const Vec2& u_wall);
 
@@ -39,7 +39,7 @@ Vec2 wall_pressure_force(const FaceState& s, const Vec2& beta_ib, const Vec2& u_
                          const AusmParams& prm = {});
 
 // Transport-velocity correction near a wall (a departure from purely Lagrangian transport; see
-// reference/README.md "contact_angle"). The particle velocity u_i is the average over a control
+// verification/cases/contact_angle/README.md). The particle velocity u_i is the average over a control
 // volume of size ~dx, so near a wall it keeps a normal component that a fluid parcel would lose,
 // and with FVPM's moving control volumes nothing stops the centre: the fluid leaves through the
 // moving interfaces and the particle density (hence p) barely rises. The particle is therefore
@@ -76,11 +76,11 @@ double solid_theta_e(const Solids& solids, int b);
 
 // n_t of eq. (17): the unit tangent of the solid surface at the contact point P_f that points
 // INTO THE LIQUID, i.e. from P_f toward the foot point of the contact particle's centre on the
-// solid (method.md 9.2). normal_at_Pf: unit solid normal at P_f (into the fluid).
+// solid (docs/method.md 9.2). normal_at_Pf: unit solid normal at P_f (into the fluid).
 Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot);
 
 // Capillary force applied to a contact particle i for ONE free-surface vertex, paper eq. (17)
-// in the reading of method.md 9.2 (the only one that gives Young's equilibrium):
+// in the reading of docs/method.md 9.2 (the only one that gives Young's equilibrium):
 //   F_c = sigma t_ij, the cohesive force on i from the vertex at the other end of i's exposed
 //         arc that ends on the solid at P_f;
 //   cos theta_d = F_c . n_t / |F_c|   (dynamic angle between the cohesive force and the wall);

@@ -1,18 +1,18 @@
-// beta_closure: the exact top-hat geometry (method.md 3.1-3.9) against independent references.
+// beta_closure: the exact top-hat geometry (docs/method.md 3.1-3.9) against independent references.
 //
 // Clouds: square and hexagonal lattices clipped to a disc, a square and an annulus, exact and
 // jittered by up to 40 % of the spacing, and random clouds with unequal radii (fixed seeds); each
 // with no solid, a planar wall, a solid disc, and both (particles whose centre is in a solid are
 // removed); R/dx = 1.0 and 1.5. For every cloud the solver's geometry (build_neighbours +
 // compute_geometry) is checked for
-//   * closure  sum_j beta_ij + sum_b beta_ib + E_i = 0 (method.md 3.4) and exact antisymmetry;
+//   * closure  sum_j beta_ij + sum_b beta_ib + E_i = 0 (docs/method.md 3.4) and exact antisymmetry;
 //   * sum_i V_i = |Omega| from an independent boundary integral over the outline of Omega
 //     (harness/reference_geometry), itself cross-checked by a row quadrature;
 //   * the free-surface set and E_i against an independent brute-force exposed-arc test, and on
 //     exact lattices with R = dx against a combinatorial outer-ring rule on lattice indices;
 //   * invariance of V_i, |E_i|, |beta_ij| under a translation and a rotation.
 // gamma_ij itself is checked against direct GSL quadrature of its defining integral with a
-// smoothed kernel of width eps, which must converge to the arc formula at order ~1 (method.md 3.2).
+// smoothed kernel of width eps, which must converge to the arc formula at order ~1 (docs/method.md 3.2).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -216,7 +216,7 @@ struct ClosureRows {
   int particle_offset = 0;
 };
 
-// Closure and antisymmetry of one solve (method.md 3.4).
+// Closure and antisymmetry of one solve (docs/method.md 3.4).
 void measure_closure(const Cloud& c, const Solve& s, int config_index, Metrics& m, ClosureRows& out) {
   const Geometry& g = s.g;
   for (int i = 0; i < c.size(); ++i) {

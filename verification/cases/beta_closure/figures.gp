@@ -1,6 +1,6 @@
 # verification/cases/beta_closure/figures.gp - figures of the beta_closure case (conventions: reports/common.gp).
-# Gate values drawn here mirror verification/cases/beta_closure/gates.toml (closure_residual <= 1e-12,
-# gamma_err_smallest_eps <= 6e-3 m at eps = 2e-3 m).
+# Gates drawn (thresholds: the gate_<name> variables from verification/cases/beta_closure/gates.toml):
+# closure_residual (per particle) and gamma_err_smallest_eps (at the smallest kernel width).
 
 # --- 1. the plotted cloud: supports, free-surface particles, exposed arcs, solids ---
 stats dat('cloud_particles.dat') using ($1 - $3):($2 - $3) nooutput
@@ -43,11 +43,11 @@ do for [ext in FIG_FORMATS] {
   set ylabel 'residual / R_i [-]'
   set logscale y
   set format y '10^{%L}'
-  set yrange [1e-19:1e-10]
+  set yrange [1e-19:(100 * gate_closure_residual > 1e-10 ? 100 * gate_closure_residual : 1e-10)]  # the gate inside
   set autoscale xfix
   set key top right
   plot dat('closure.dat') using 1:4 with points lt 1 pt 7 ps 0.35 title 'residual (exact zeros drawn at 10^{-18})', \
-       1e-12 with lines ls GATE title 'gate: 10^{-12}'
+       gate_closure_residual with lines ls GATE title 'gate: '.pow10_txt(gate_closure_residual)
   load 'end_fig.gp'
 }
 
@@ -74,6 +74,7 @@ do for [ext in FIG_FORMATS] {
        dat('gamma_convergence.dat') using 1:4 with linespoints lt 2 title 'with a wall', \
        dat('gamma_convergence.dat') using 1:5 with lines lt 3 dt 4 title sprintf('least-squares fit, order %.3f', order), \
        dat('gamma_convergence.dat') using 1:(0.4 * err_at_min * $1 / eps_min) with lines ls REF title 'slope 1 (reference, offset)', \
-       '+' using (eps_min):(6e-3) every ::0::0 with points ls GATE pt 6 ps 2.5 title 'gate: 6·10^{-3} m at ε_{min}'
+       '+' using (eps_min):(gate_gamma_err_smallest_eps) every ::0::0 with points ls GATE pt 6 ps 2.5 \
+           title 'gate: '.pow10_txt(gate_gamma_err_smallest_eps).' m at ε_{min}'
   load 'end_fig.gp'
 }

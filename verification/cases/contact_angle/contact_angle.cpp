@@ -2,7 +2,7 @@
 // IV.C, Figs. 14-15): the angle measured by a circle fit against theta_e (Young, eqs. 16-17), an
 // angle sweep, the kinetic-energy decay, mass, wall impermeability and symmetry; and the same drop
 // on a fixed disc, the adhesion model on a curved wall (harness/disc_drop.hpp).
-// Gates: verification/cases/contact_angle/gates.toml; how and why: reference/README.md "contact_angle".
+// Gates: verification/cases/contact_angle/gates.toml; how and why: verification/cases/contact_angle/README.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,10 +29,10 @@ namespace {
 
 // Oh = mu / sqrt(rho sigma L). 0.1 damps the spreading oscillation within ~2 t* (measured:
 // Oh = 0.025 still rings at t* = 9, Oh = 0.05 settles by t* ~ 3, Oh = 0.1 by t* ~ 2.2, all at
-// L/dx = 20; reference/README.md).
+// L/dx = 20; README.md, "Parameters the paper leaves open").
 constexpr double Oh = 0.1;
 
-// The long runs of the KE* floor gate: resolution and end time t* (reference/README.md).
+// The long runs of the KE* floor gate: resolution and end time t* (README.md, "KE* floor").
 constexpr int settle_L_over_dx = 12;
 constexpr double settle_t = 75.0;
 
@@ -56,11 +56,11 @@ constexpr double disc_radius_over_L = 1.0;
 
 // The sweep runs with particle shifting at U_s = 1 sqrt(sigma / (rho L)) (the capillary speed):
 // Lagrangian transport cannot follow the spreading to 30-45 deg (the wall row stretches and opens
-// vapour gaps) and settles ~3 deg low at 150 deg; reference/README.md, contact_angle, "Sweep".
+// vapour gaps) and settles ~3 deg low at 150 deg; README.md, "Particle shifting in the sweep".
 constexpr double sweep_shift = 1.0;
 constexpr double sweep_t_star = 11.5;  // 30 deg takes longest: 29.6 deg at t* = 10.8 (measured)
 constexpr int sweep_L_over_dx = 20;
-constexpr int extreme_obtuse_L_over_dx = 40;  // the 165 deg run (issue 8)
+constexpr int extreme_obtuse_L_over_dx = 40;  // the 165 deg run (extreme wetting)
 
 std::string tag(int L_over_dx, double theta_e) { return fmt::format("Ldx{}_theta{}", L_over_dx, theta_e); }
 
@@ -218,7 +218,8 @@ AngleRuns plan(bool quick) {
   AngleRuns r;
   // Main runs: the paper's two angles at its resolution (L/dx = 50) and at 25; quick tier: a
   // hydrophilic/hydrophobic pair at L/dx = 12, which a swapped angle or a sign error in eq. (17)
-  // moves by tens of degrees. End times from the measured settling (reference/README.md).
+  // moves by tens of degrees. End times from the measured settling (README.md, "Parameters the paper
+  // leaves open").
   // On a disc (the adhesion model on a curved wall): the same angles and resolutions.
   if (quick) {
     for (double th : {60.0, 120.0}) r.coarse.push_back(angle_run(th, 12, 3.0));
@@ -227,18 +228,18 @@ AngleRuns plan(bool quick) {
   }
   // At L/dx = 50 the 110 deg drop on the disc still rings at the floor's t* = 3 (110.86 deg, swinging
   // between 109.3 and 110.3 until t* ~ 5) and settles within 0.05 deg of 110.0 from t* = 5.25 to 7.5
-  // (reference/README.md contact_angle, "On a disc"): t* = 6.
+  // (README.md, "On a disc"): t* = 6.
   for (double th : {80.0, 110.0}) r.disc_fine.push_back(disc_run(th, 50, 6.0));
   for (double th : {80.0, 110.0}) r.disc.push_back(disc_run(th, 25, 4.0));
   for (double th : {80.0, 110.0}) r.fine.push_back(angle_run(th, 50, 3.0));
   for (double th : {80.0, 110.0}) r.coarse.push_back(angle_run(th, 25, 4.0));
   for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0})
     r.sweep.push_back(angle_run(th, sweep_L_over_dx, sweep_t_star, sweep_shift));
-  // KE* floor (issue 5: below 1e-12): the paper's two angles run long at a coarse resolution.
+  // KE* floor (below 1e-12, paper Fig. 15): the paper's two angles run long at a coarse resolution.
   // Once the contact line has settled KE* decays exponentially but slowly (measured ~exp(-0.18 t*)
   // at L/dx = 20: the free-surface particles drifting toward equal spacing), hence t* = settle_t.
   for (double th : {80.0, 110.0}) r.settle.push_back(angle_run(th, settle_L_over_dx, settle_t));
-  // Extreme wetting (issue 8; reference/README.md stability, "Extreme wetting"), with the sweep's
+  // Extreme wetting (verification/cases/stability/README.md, "Extreme wetting"), with the sweep's
   // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.8 deg high at t* = 20. At
   // 165 deg the base is a quarter of the drop radius; it needs L/dx = 40 (8 and 5 deg low at 20, 30).
   r.extreme.push_back(angle_run(165.0, extreme_obtuse_L_over_dx, 20.0, sweep_shift));
@@ -318,7 +319,7 @@ void write_sweep_tables(CaseContext& ctx, const AngleRuns& r) {
   if (!sw.empty()) write_table(ctx.data_dir() / "sweep.dat", angle_cols, sw, {shift_note});
   if (!ex.empty())
     write_table(ctx.data_dir() / "extreme.dat", angle_cols, ex,
-                {fmt::format("extreme wetting (issue 8); as the sweep, but 165 deg at L/dx = {}; {}",
+                {fmt::format("extreme wetting; as the sweep, but 165 deg at L/dx = {}; {}",
                              extreme_obtuse_L_over_dx, shift_note)});
   if (!sweep_hist.empty()) write_blocks(ctx.data_dir() / "sweep_history.dat", hist_cols, sweep_hist, {}, sweep_names);
 }

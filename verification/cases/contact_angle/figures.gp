@@ -1,8 +1,9 @@
 # verification/cases/contact_angle/figures.gp - figures of the contact_angle case: square drop on a wall relaxing to
 # its equilibrium contact angle (Moghimi & Quinlan 2018, section IV.C, Figs. 14-15; conventions:
-# reports/common.gp). Data: verification/cases/contact_angle/contact_angle.cpp. Gate values drawn here mirror
-# verification/cases/contact_angle/gates.toml: |theta - theta_e| <= 1.5 deg at L/dx = 50, 3 deg at L/dx = 25 and
-# in the sweep (L/dx = 20, with particle shifting), 5 deg in the quick tier (L/dx = 12).
+# reports/common.gp). Data: verification/cases/contact_angle/contact_angle.cpp. Gates drawn (thresholds:
+# the gate_<name> variables from verification/cases/contact_angle/gates.toml): disc_theta_err_* on the
+# disc pages (quick tier: quick_disc_theta_err_L12_*), KE_star_final_*, sweep_theta_err_* and
+# extreme_theta_err_* on the sweep page.
 # Blocks are named Ldx<N>_theta<deg> (shapes.dat, circles.dat, history.dat); the figure set adapts
 # to the tier (quick: Ldx12_theta60 and Ldx12_theta120; full: L/dx = 50 and 25, plus the sweep).
 
@@ -23,7 +24,21 @@ ldx_max = 0
 do for [k = 1:n_runs] { if (ldx_of(word(names, k)) > ldx_max) { ldx_max = ldx_of(word(names, k)) } }
 fine = ''
 do for [k = 1:n_runs] { if (ldx_of(word(names, k)) == ldx_max) { fine = fine.word(names, k).' ' } }
-gate_of(n) = (n >= 50 ? 1.5 : n >= 20 ? 3.0 : 5.0)
+# The gate of a drop on the disc at L/dx = n, theta_e = th (full tier: L/dx = 50 and 25; quick: 12).
+GATE_DISC(n, th) = n == 50 ? (th == 80 ? gate_disc_theta_err_L50_80 : th == 110 ? gate_disc_theta_err_L50_110 : NaN) : \
+                   n == 25 ? (th == 80 ? gate_disc_theta_err_L25_80 : th == 110 ? gate_disc_theta_err_L25_110 : NaN) : \
+                   n == 12 ? (th == 60 ? gate_quick_disc_theta_err_L12_60 : th == 120 ? gate_quick_disc_theta_err_L12_120 : NaN) : NaN
+# One line for several gates (checked): the KE* floor of both angles, the sweep's bound at every angle,
+# the extreme angles' bound.
+GATE_KE = gate_KE_star_final_80
+GATE_SWEEP = gate_sweep_theta_err_90
+GATE_EXTREME = gate_extreme_theta_err_15
+if (gate_KE_star_final_110 != GATE_KE) { print 'contact_angle figures: the KE_star_final gates differ; the page draws the 80 deg one' }
+if (gate_sweep_theta_err_30 != GATE_SWEEP || gate_sweep_theta_err_45 != GATE_SWEEP || gate_sweep_theta_err_60 != GATE_SWEEP || \
+    gate_sweep_theta_err_120 != GATE_SWEEP || gate_sweep_theta_err_135 != GATE_SWEEP || gate_sweep_theta_err_150 != GATE_SWEEP) {
+  print 'contact_angle figures: the sweep_theta_err gates differ between angles; the page draws the 90 deg one'
+}
+if (gate_extreme_theta_err_165 != GATE_EXTREME) { print 'contact_angle figures: the extreme_theta_err gates differ; the page draws the 15 deg one' }
 
 # Measured angles per run, from summary.dat (columns: L_over_dx theta_e theta error ...).
 meas(n, th) = real(system(sprintf("awk '!/^#/ && $1 == %d && $2 == %g { print $3 }' '%s'", n, th, dat('summary.dat'))))
@@ -106,7 +121,7 @@ if (file_ok(dat('disc_shapes.dat'))) {
       set rmargin at screen x0 + 0.39
       set bmargin at screen 0.24
       set tmargin at screen 0.82
-      set title sprintf("θ_e = %g°: θ = %.2f°\n(from the two circles; gate: within %g°)", th, disc_meas(dmax, th), gate_of(dmax)) font ',11'
+      set title sprintf("θ_e = %g°: θ = %.2f°\n(from the two circles; gate: within %g°)", th, disc_meas(dmax, th), GATE_DISC(dmax, th)) font ',11'
       set xlabel 'x/L [-]'
       if (k == 1) { set ylabel 'y/L [-]' offset 1.5, 0 } else { unset ylabel }
       set size ratio -1
@@ -142,7 +157,7 @@ do for [ext in FIG_FORMATS] {
   set key top right font ',10'
   plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:2 with lines lt k \
          title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
-       1e-12 with lines ls GATE title 'gate: 10^{-12} (long runs at L/Δx = 12)'
+       GATE_KE with lines ls GATE title sprintf('gate: %s (long runs at L/Δx = 12)', pow10_txt(GATE_KE))
   load 'end_fig.gp'
 }
 
@@ -185,14 +200,14 @@ if (file_ok(dat('sweep.dat'))) {
     set tmargin at screen 0.88
     set key at screen 0.56, 0.6 left top Left reverse font ',10' spacing 1.2 noopaque nobox
     plot x with lines ls REF title 'θ = θ_e', \
-         x - 3 with lines ls GATE title 'gate ±3°', x + 3 with lines ls GATE notitle, \
+         x - GATE_SWEEP with lines ls GATE title sprintf('gate ±%g°', GATE_SWEEP), x + GATE_SWEEP with lines ls GATE notitle, \
          dat('sweep.dat') using 1:2 with points lt 1 pt 7 ps psz(1.4) title 'circle fit (gated)', \
          '' using 1:4 with points lt 2 pt 4 ps psz(1.2) title 'height/base, 2 atan(2h/b)', \
          '' using 1:5 with points lt 3 pt 8 ps psz(1.2) title 'area, A = R_c^2(θ - sinθ cosθ)', \
          '' using 1:6 with points lt 8 pt 1 ps psz(1.2) title 'paper-like θ_d at the contact particles', \
          (file_ok(dat('extreme.dat')) ? dat('extreme.dat') : dat('sweep.dat')) \
              using 1:(file_ok(dat('extreme.dat')) ? $2 : NaN) with points lt 4 pt 15 ps psz(1.5) \
-             title "15°, 165° (gate ±5°; 165° at L/dx 40)"
+             title sprintf("15°, 165° (gate ±%g°; 165° at L/dx 40)", GATE_EXTREME)
     load 'end_fig.gp'
   }
 }

@@ -1,9 +1,9 @@
 # verification/cases/laplace/figures.gp - figures of the laplace case: square drop relaxing to a circle
 # (Moghimi & Quinlan 2018, section IV.A, Figs. 4-9; conventions: reports/common.gp).
-# Data: verification/cases/laplace/laplace.cpp. Gate values drawn here mirror verification/cases/laplace/gates.toml:
-#   |eps_p| <= 1% at L/dx = 25 (quick tier: 1% x 25/(L/dx), i.e. 2.5% at L/dx = 10, 1.5625% at
-#   the finest sweep point L/dx = 16), order >= 0.8, KE* <= 1e-10 (Oh = 0, 0.00166) and
-#   KE* <= 1e-14 (Oh = 0.0166, 0.166), u* = |u|_max / (sigma/mu) <= 1e-7.
+# Data: verification/cases/laplace/laplace.cpp. Gates drawn (thresholds: the gate_<name> variables from
+# verification/cases/laplace/gates.toml): eps_p_* at L/dx = 25 (quick tier: quick_eps_p_Oh0_0166 at
+# L/dx = 10, the 1% bound scaled by first order, and quick_eps_p_finest at the finest sweep point),
+# p_spread_*, order (quick_order), KE_star_* (quick_KE_star_Oh0_0166).
 # Both tiers: figures whose data are absent (snapshots, ke_coarse in the quick tier) are skipped,
 # and the number of blocks (Ohnesorge numbers, resolutions, snapshot times) is read from the files.
 # laplace.toml has rho0 = sigma = L = 1, so the SI velocity file is already in capillary units:
@@ -27,8 +27,11 @@ PT_FILLED = "7 5 9 13 15"
 PT_OPEN = "6 4 8 12 14"
 FS_RED = '#d00000'    # free-surface particles (the paper's red points)
 INNER_C = '#6a9fcf'   # other particles
-GATE_EPS = 0.01       # |eps_p| gate at the paper's resolution L/dx = 25
-GATE_LDX = 25
+LDX_FULL = 25         # the full tier's (and the paper's) resolution L/dx, where the eps_p_* gates apply
+GATE_EPS = gate_eps_p_Oh0_0166   # |eps_p| gate at L/dx = 25 (the same for every Oh: checked below)
+if (gate_eps_p_Oh0 != GATE_EPS || gate_eps_p_Oh0_00166 != GATE_EPS || gate_eps_p_Oh0_166 != GATE_EPS) {
+  print 'laplace figures: the eps_p gates differ between Ohnesorge numbers; the pages draw the Oh = 0.0166 one'
+}
 # A point size in a plot command is absolute; psz(x) is x as seen in the PNG, scaled for the PDF
 # (begin_fig.gp sets a smaller default pointsize there).
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
@@ -70,10 +73,12 @@ do for [k = 1:n_oh] {
     ldx_main = int(sqrt(STATS_records) + 0.5)
   }
 }
-# The |eps_p| gate of the tier at the main resolution (first-order scaling of the 1% bound).
-gate_main = (ldx_main == GATE_LDX || ldx_main < 0) ? GATE_EPS : GATE_EPS * GATE_LDX / ldx_main
-gate_main_txt = (ldx_main == GATE_LDX || ldx_main < 0) ? 'gate ±1%' : \
-    sprintf('quick gate ±%.3g%% (1%% × 25/(L/Δx))', 100 * gate_main)
+# The tier: the quick tier's main resolution is coarser than L/dx = 25 (no final state: results.json's tier).
+quick = ldx_main > 0 ? ldx_main != LDX_FULL : gates_tier eq 'quick'
+# The |eps_p| gate of the tier at the main resolution (quick: the 1% bound scaled by first order).
+GATE_MAIN = quick ? gate_quick_eps_p_Oh0_0166 : GATE_EPS
+GATE_MAIN_TXT = quick ? sprintf('quick gate ±%.3g%% (%g%% × %d/(L/Δx))', 100 * GATE_MAIN, 100 * GATE_EPS, LDX_FULL) : \
+    sprintf('gate ±%g%%', 100 * GATE_MAIN)
 
 # stats honours the x/y ranges left by a previous figure: each section starts with `reset`.
 
@@ -119,7 +124,7 @@ reset
 eps_vals = ''
 do for [k = 1:n_oh] { if (file_ok(eps_file(word(oh_vals, k)))) { eps_vals = eps_vals.word(oh_vals, k).' ' } }
 n_eps = words(eps_vals)
-GATE_SPREAD = 1e-4   # p_spread gate: max |p_i - p_mean| / p_AN
+GATE_SPREAD = quick ? gate_quick_p_spread_Oh0_0166 : gate_p_spread_Oh0_0166   # max |p_i - p_mean| / p_AN
 if (n_eps > 0) {
   array EPS_MEAN[n_eps]
   array EPS_SPREAD[n_eps]
@@ -154,10 +159,10 @@ if (n_eps > 0) {
     set xlabel 'r^* = |x_i - x̄| / R [-]' offset 0, 0.4
     set ylabel 'ε_{p,i} = (p_i - σ/R) / (σ/R) [-]'
     set xrange [0:1.05]
-    set yrange [-1.5 * gate_main : 1.5 * gate_main]
+    set yrange [-1.5 * GATE_MAIN : 1.5 * GATE_MAIN]
     set format y '%.3g'
     unset key
-    plot 0 with lines ls REF, gate_main with lines ls GATE lw 2.5, -gate_main with lines ls GATE lw 2.5, \
+    plot 0 with lines ls REF, GATE_MAIN with lines ls GATE lw 2.5, -GATE_MAIN with lines ls GATE lw 2.5, \
          for [k = 1:n_eps] eps_file(word(eps_vals, k)) using 1:($3 == 0 ? $2 : NaN) with points \
              lt oh_lt(word(eps_vals, k)) pt int(word(PT_FILLED, oh_lt(word(eps_vals, k)))), \
          for [k = 1:n_eps] eps_file(word(eps_vals, k)) using 1:($3 == 1 ? $2 : NaN) with points \
@@ -192,8 +197,8 @@ if (n_eps > 0) {
     set yrange [0:1]
     set key inside center center vertical maxrows 5 Left reverse font ',10' spacing 1.05 samplen 4 nobox
     plot NaN with lines ls REF title 'analytic: p = σ/R (ε_p = 0)', \
-         NaN with lines ls GATE lw 2.5 title gate_main_txt, \
-         NaN with lines ls GATE lw 2.5 dt 4 title 'gate: |p_i - p_{mean}| ≤ 10^{-4} σ/R', \
+         NaN with lines ls GATE lw 2.5 title GATE_MAIN_TXT, \
+         NaN with lines ls GATE lw 2.5 dt 4 title 'gate: |p_i - p_{mean}| ≤ '.pow10_txt(GATE_SPREAD).' σ/R', \
          NaN with points lc rgb '#000000' pt 7 title 'filled: interior particles', \
          NaN with points lc rgb '#000000' pt 6 lw 1 ps psz(1.5) title 'open: free-surface particles', \
          for [k = 1:n_eps] NaN with points lt oh_lt(word(eps_vals, k)) pt int(word(PT_FILLED, oh_lt(word(eps_vals, k)))) \
@@ -271,14 +276,16 @@ if (file_ok(dat('convergence.dat'))) {
     stats dat('fit.dat') using 3 nooutput
     fit_err = STATS_max
   }
-  # Quick tier: the sweep's finest point has its own gate (1% x 25/(L/dx)).
+  # Quick tier: the sweep's finest point has its own gate (the 1% bound scaled by first order); in
+  # the full tier GATE_FINE is that scaling too, only to size the axis.
   ldx_fine = int(1.0 / h_min + 0.5)
-  quick_sweep = ldx_fine < GATE_LDX
-  gate_fine = GATE_EPS * GATE_LDX * h_min
-  x_lo = (h_min < 0.04 ? h_min : 0.04) / 1.4
+  quick_sweep = ldx_fine < LDX_FULL
+  GATE_FINE = quick_sweep ? gate_quick_eps_p_finest : GATE_EPS * LDX_FULL * h_min
+  GATE_ORDER = quick ? gate_quick_order : gate_order
+  x_lo = (h_min < 1.0 / LDX_FULL ? h_min : 1.0 / LDX_FULL) / 1.4
   x_hi = h_max * 1.4
   y_lo = (e_min < GATE_EPS ? e_min : GATE_EPS) / 2
-  y_hi = (e_max > gate_fine ? e_max : gate_fine) * 8
+  y_hi = (e_max > GATE_FINE ? e_max : GATE_FINE) * 8
   fig = 'convergence'
   do for [ext in FIG_FORMATS] {
     reset
@@ -298,20 +305,27 @@ if (file_ok(dat('convergence.dat'))) {
     fit_line(h) = exp(fit_icpt) * h**fit_slope
     plot (has_fit ? fit_line(x) : NaN) with lines lt 2 \
              title (has_fit ? sprintf('fit: |ε_p| = %.3g (Δx/L)^{%.3f ± %.1g}', exp(fit_icpt), fit_slope, fit_err) : ''), \
-         e_fine * (x / h_min)**0.8 with lines ls GATE lw 2 title 'gate: fitted slope ≥ 0.8 (slope-0.8 line, finest point)', \
+         e_fine * (x / h_min)**GATE_ORDER with lines ls GATE lw 2 \
+             title sprintf('gate: fitted slope ≥ %g (slope-%g line, finest point)', GATE_ORDER, GATE_ORDER), \
          e_fine * x / h_min with lines ls REF title 'slope 1 (reference, through the finest point)', \
          f_conv using 1:($3 >= 0 ? $2 : NaN) with points lt 1 pt 7 ps psz(1.8) title 'FVPM, ε_p > 0', \
          f_conv using 1:($3 < 0 ? $2 : NaN) with points lt 1 pt 6 ps psz(1.8) title (any_negative ? 'FVPM, ε_p < 0' : ''), \
          f_conv using 1:2:(sprintf('%d', int(1.0 / $1 + 0.5))) with labels right offset char -1, 0.6 font ',10' notitle, \
-         '+' using (0.04):(GATE_EPS) every ::0::0 with points ls GATE pt 12 ps psz(3.5) lw 2 \
-             title 'gate: |ε_p| ≤ 1% at Δx/L = 0.04', \
-         '+' using (h_min):(quick_sweep ? gate_fine : NaN) every ::0::0 with points ls GATE pt 8 ps psz(3.5) lw 2 \
-             title (quick_sweep ? sprintf('quick gate: |ε_p| ≤ %.4g%% at L/Δx = %d', 100 * gate_fine, ldx_fine) : '')
+         '+' using (1.0 / LDX_FULL):(GATE_EPS) every ::0::0 with points ls GATE pt 12 ps psz(3.5) lw 2 \
+             title sprintf('gate: |ε_p| ≤ %g%% at Δx/L = %g', 100 * GATE_EPS, 1.0 / LDX_FULL), \
+         '+' using (h_min):(quick_sweep ? GATE_FINE : NaN) every ::0::0 with points ls GATE pt 8 ps psz(3.5) lw 2 \
+             title (quick_sweep ? sprintf('quick gate: |ε_p| ≤ %.4g%% at L/Δx = %d', 100 * GATE_FINE, ldx_fine) : '')
     load 'end_fig.gp'
   }
 }
 
 # ---------------------------------------------------------------- 5. kinetic energy decay (paper Fig. 8)
+# One line per pair of gates of equal threshold (checked): Oh = 0 and 0.00166, Oh = 0.0166 and 0.166.
+GATE_KE10 = gate_KE_star_Oh0
+GATE_KE14 = quick ? gate_quick_KE_star_Oh0_0166 : gate_KE_star_Oh0_0166
+if (gate_KE_star_Oh0_00166 != GATE_KE10 || (!quick && gate_KE_star_Oh0_166 != GATE_KE14)) {
+  print 'laplace figures: the KE_star gates of one line differ; the page draws those of Oh = 0 and 0.0166'
+}
 do for [ke in "ke_main ke_coarse"] {
   f_ke = dat(ke.'.dat')
   reset
@@ -326,12 +340,12 @@ do for [ke in "ke_main ke_coarse"] {
     # The first steps of the square carry a start-up transient; the paper's M_max is the settled one.
     stats f_ke using ($1 > 1 ? $4 : NaN) nooutput
     mach_late = STATS_max
-    # Which KE gates apply: 1e-10 for Oh = 0 and 0.00166, 1e-14 for Oh = 0.0166 and 0.166.
+    # Which KE gates apply: one level for Oh = 0 and 0.00166, a lower one for Oh = 0.0166 and 0.166.
     gate10 = strstrt(' '.ke_names.' ', ' Oh=0 ') > 0 || strstrt(' '.ke_names.' ', ' Oh=0.00166 ') > 0
     gate14 = strstrt(' '.ke_names.' ', ' Oh=0.0166 ') > 0 || strstrt(' '.ke_names.' ', ' Oh=0.166 ') > 0
     ldx_ke = (ke eq 'ke_coarse') ? 10 : ldx_main
     # The KE gates apply at the main resolution; at L/dx = 10 the same levels are drawn for comparison.
-    gate_word = (ke eq 'ke_coarse') ? 'level' : 'gate'
+    ke_word = (ke eq 'ke_coarse') ? 'level' : 'gate'
     fig = ke
     do for [ext in FIG_FORMATS] {
       reset
@@ -350,8 +364,8 @@ do for [ke in "ke_main ke_coarse"] {
       if (ke eq 'ke_coarse') { set label 1 '{/=10 (levels of the L/Δx = 25 gates)}' at screen 0.69, graph 0.64 left }
       plot for [k = 0:n_ke - 1] f_ke index k using 1:($2 > 0 ? $2 : NaN) with lines \
                lt oh_lt(name_value(word(ke_names, k + 1))) title sprintf('Oh = %s', name_value(word(ke_names, k + 1))), \
-           (gate10 ? 1e-10 : NaN) with lines ls GATE lw 2.5 title (gate10 ? gate_word.' 10^{-10}, Oh ≤ 0.00166' : ''), \
-           (gate14 ? 1e-14 : NaN) with lines ls GATE lw 2.5 dt 4 title (gate14 ? gate_word.' 10^{-14}, Oh ≥ 0.0166' : '')
+           (gate10 ? GATE_KE10 : NaN) with lines ls GATE lw 2.5 title (gate10 ? ke_word.' '.pow10_txt(GATE_KE10).', Oh ≤ 0.00166' : ''), \
+           (gate14 ? GATE_KE14 : NaN) with lines ls GATE lw 2.5 dt 4 title (gate14 ? ke_word.' '.pow10_txt(GATE_KE14).', Oh ≥ 0.0166' : '')
       load 'end_fig.gp'
     }
   }

@@ -1,5 +1,6 @@
 // Square drop relaxing to a circle (paper section IV.A, Figs. 4-9): Laplace pressure p = sigma/R,
-// its first-order convergence, and the kinetic-energy floor. Gates: verification/cases/laplace/gates.toml.
+// its first-order convergence, and the kinetic-energy floor. Gates: verification/cases/laplace/gates.toml;
+// set-up, choices and results: verification/cases/laplace/README.md.
 #include <cmath>
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 # verification/cases/rayleigh/figures.gp - figures of the rayleigh case: elliptical drop oscillation (Moghimi & Quinlan
 # 2018, section IV.B, Figs. 10-13; conventions: reports/common.gp). Data: verification/cases/rayleigh/rayleigh.cpp.
-# Gate values drawn here mirror verification/cases/rayleigh/gates.toml: |T/tau - 1| <= 2% at L/dx = 25 (quick tier:
-# 1 <= T/tau <= 1 + 2% x 25/12 at L/dx = 12), damping lambda(Oh) - lambda(0) within 20% of the linear
-# theory (quick: 25%), |eps_p| <= 1% and p_spread <= 1e-4 after the decay (full tier).
+# Gates drawn (thresholds: the gate_<name> variables from verification/cases/rayleigh/gates.toml):
+# T_inviscid_Ldx25 (quick tier: quick_T_over_tau_max at L/dx = 12), damping_* of lambda(Oh) - lambda(0)
+# against the linear theory (quick: quick_damping_OhB), eps_p_decayed and p_spread_decayed (full tier).
 # t* = t/tau with tau = 2 pi sqrt(rho R^3 / (6 sigma)) of the relaxed drop (rho = M / (pi R^2)).
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
@@ -15,9 +15,12 @@ hist(t) = dat('hist_'.t.'.dat')
 # A run's history file, or an empty one when this tier did not run it (gnuplot skips it; make-report
 # counts the warning).
 hist_or_none(t) = file_ok(hist(t)) ? hist(t) : '/dev/null'
-GATE_T = 0.02
-GATE_T_QUICK = 0.02 * 25.0 / 12.0
-GATE_DAMP = full ? 0.2 : 0.25
+GATE_T = gate_T_inviscid_Ldx25                # |T/tau - 1| at L/dx = 25
+GATE_T_QUICK = gate_quick_T_over_tau_max - 1   # quick: T/tau - 1 at L/dx = 12 (upper bound)
+GATE_DAMP_FULL = gate_damping_Oh0_0166         # both viscous runs of the full tier (checked)
+if (gate_damping_Oh0_0664 != GATE_DAMP_FULL) { print 'rayleigh figures: the damping gates differ; the pages draw damping_Oh0_0166' }
+GATE_DAMP = full ? GATE_DAMP_FULL : gate_quick_damping_OhB
+GATE_EPS_DEC = gate_eps_p_decayed               # |eps_p| after the decay
 FS_RED = '#d00000'
 
 # Fitted period and damping of a run, from the "D fit" comment line of its history file.
@@ -39,7 +42,7 @@ do for [ext in FIG_FORMATS] {
   set ylabel 'D [-]'
   set xtics 0.5
   set key top right font ',10' spacing 1.0 samplen 2
-  do for [k = 1:3] { set arrow k from first k, graph 0 to first k, graph 1 nohead ls GATE lw 1 back }
+  do for [k = 1:3] { set arrow k from first k, graph 0 to first k, graph 1 nohead ls GUIDE lw 1 back }
   # (a) viscous
   set tmargin at screen 0.86
   set bmargin at screen 0.52
@@ -76,7 +79,7 @@ do for [ext in FIG_FORMATS] {
   set xtics 0.5
   set format y '%.4f'
   set key top right font ',10' spacing 1.0 samplen 2
-  do for [k = 1:6] { set arrow k from first 0.5 * k, graph 0 to first 0.5 * k, graph 1 nohead ls GATE lw 1 back }
+  do for [k = 1:6] { set arrow k from first 0.5 * k, graph 0 to first 0.5 * k, graph 1 nohead ls GUIDE lw 1 back }
   set tmargin at screen 0.86
   set bmargin at screen 0.52
   set format x ''
@@ -110,12 +113,12 @@ do for [ext in FIG_FORMATS] {
   set xrange [0:(full ? 3.25 : 2.5)]
   set xtics 0.5
   set key top right font ',10' samplen 2
-  do for [k = 1:6] { set arrow k from first 0.5 * k, graph 0 to first 0.5 * k, graph 1 nohead ls GATE lw 1 back }
+  do for [k = 1:6] { set arrow k from first 0.5 * k, graph 0 to first 0.5 * k, graph 1 nohead ls GUIDE lw 1 back }
   set tmargin at screen 0.90
   set bmargin at screen 0.53
   set format x ''
   set ylabel 'D [-]'
-  set yrange [-0.17:0.42]  # the key above the largest D (0.155): it hid the undamped curve's peaks
+  set yrange [-0.17:0.42]  # room for the key above the largest D (0.155), clear of the undamped curve's peaks
   set ytics 0.1
   plot hist(tag_inv) using 1:2 with lines lt 1 lw 3 title 'D (period τ)', \
        hist(tag_inv) using 1:3 with lines ls REF lw 1.5 title fit_info(tag_inv), \
@@ -166,17 +169,19 @@ do for [ext in FIG_FORMATS] {
   reset
   load 'begin_fig.gp'
   set title sprintf("Final pressure error per particle, t^* = %.1f, Oh = 0.0664, L/Δx = %d\n{/=10 %smean ε_p = %.4f, max |ε_{p,i} - mean| = %.2g}", \
-                    t_dec, n_main, full ? 'decayed (p_spread gate 10^{-4}); ' : 'quick tier, not decayed, not gated: ', eps_mean, eps_dev) font ',12'
+                    t_dec, n_main, full ? 'decayed (p_spread gate '.pow10_txt(gate_p_spread_decayed).'); ' : 'quick tier, not decayed, not gated: ', \
+                    eps_mean, eps_dev) font ',12'
   set xlabel 'r^* = |x_i - x̄| / R [-]'
   set ylabel 'ε_{p,i} = (p_i - σ/R) / (σ/R) [-]'
   set xrange [0:1.05]
   eps_lim = abs(eps_mean) + eps_dev
-  eps_lim = 1.3 * (eps_lim > 0.0115 ? eps_lim : 0.0115)
+  eps_lim = 1.3 * (eps_lim > 1.15 * GATE_EPS_DEC ? eps_lim : 1.15 * GATE_EPS_DEC)
   set yrange [-eps_lim:eps_lim]
   set format y '%.3f'
   set key bottom left font ',10'
   plot 0 with lines ls REF title 'analytic: p = σ/R', \
-       0.01 with lines ls GATE lw 2.5 title 'gate |ε_p| ≤ 1%', -0.01 with lines ls GATE lw 2.5 notitle, \
+       GATE_EPS_DEC with lines ls GATE lw 2.5 title sprintf('gate |ε_p| ≤ %g%%', 100 * GATE_EPS_DEC), \
+       -GATE_EPS_DEC with lines ls GATE lw 2.5 notitle, \
        f_eps using 1:($3 == 0 ? $2 : NaN) with points lt 1 pt 7 title 'interior particles', \
        f_eps using 1:($3 == 1 ? $2 : NaN) with points lc rgb FS_RED pt 6 lw 1.5 title 'free-surface particles'
   load 'end_fig.gp'
@@ -218,7 +223,7 @@ do for [ext in FIG_FORMATS] {
        offset_c with lines ls REF title sprintf('continuum, A → 0: %.2f%%', 100 * offset_c), \
        (full ? offset_c + amp_shift : NaN) with lines ls REF dt 4 \
            title (full ? sprintf('continuum, A_D = 0.156: %.2f%%', 100 * (offset_c + amp_shift)) : ''), \
-       '+' using (25):(GATE_T) every ::0::0 with points ls GATE pt 8 ps 3 lw 2 title 'gate: 2% at L/Δx = 25', \
+       '+' using (25):(GATE_T) every ::0::0 with points ls GATE pt 8 ps 3 lw 2 title sprintf('gate: %g%% at L/Δx = 25', 100 * GATE_T), \
        '+' using (12):(full ? NaN : GATE_T_QUICK) every ::0::0 with points ls GATE pt 10 ps 3 lw 2 \
            title (full ? '' : sprintf('quick gate: %.2f%% at L/Δx = 12', 100 * GATE_T_QUICK)), \
        (full ? guide_25 * (25.0 / x)**1.5 : NaN) with lines lt 8 dt 3 title (full ? 'slope -1.5 (guide)' : '')
@@ -276,7 +281,8 @@ do for [ext in FIG_FORMATS] {
   set xrange [0:0.11]
   set yrange [0:0.75]
   set key top left Left reverse font ',9' spacing 1.0 samplen 2
-  plot dat('damping_theory.dat') using 1:($2 * 1.2):($2 * 0.8) with filledcurves lc rgb '#e0e0e0' title 'linear theory ± 20% (full-tier gate)', \
+  plot dat('damping_theory.dat') using 1:($2 * (1 + GATE_DAMP_FULL)):($2 * (1 - GATE_DAMP_FULL)) with filledcurves lc rgb '#e0e0e0' \
+           title sprintf('linear theory ± %g%% (full-tier gate)', 100 * GATE_DAMP_FULL), \
        dat('damping_theory.dat') using 1:2 with lines ls REF title 'exact linear theory', \
        dat('damping_theory.dat') using 1:3 with lines lt 8 dt 2 title 'irrotational 4ν/R^2', \
        f_d using 3:($4 * $15):($5 * $15) with yerrorbars lt 2 pt 6 ps 1.2 title 'fitted λ (raw)', \

@@ -2,9 +2,9 @@
 // (Oh = 0.0166), its final state is deformed by the paper's eq. (21) and released. The period of the
 // n = 2 mode is compared with Rayleigh's tau = 2 pi sqrt(rho R^3 / (6 sigma)) (eq. 18) and the viscous
 // damping with the linear theory of the 2-D drop (harness/oscillation_fit.hpp). Gates and the
-// provenance of every number: verification/cases/rayleigh/gates.toml, reference/README.md (## rayleigh).
+// provenance of every number: verification/cases/rayleigh/gates.toml, verification/cases/rayleigh/README.md.
 //
-// Measures (method.md 11): D = (Ixx - Iyy)/(Ixx + Iyy) is first order in the deformation and has
+// Measures (docs/method.md 11): D = (Ixx - Iyy)/(Ixx + Iyy) is first order in the deformation and has
 // period tau; it is fitted with a damped sinusoid. K* (paper) is second order, period tau/2, and its
 // mean follows the decaying envelope; it is fitted with the baseline term for the period cross-check.
 //
@@ -442,7 +442,7 @@ Conservation write_conservation(CaseContext& ctx, const std::map<int, Relaxed>& 
               {"max over the history of |M - M0| / M0, |P| / (M U), |L_z| / (M U L); run -1: relaxation stage, "
                "else the row of fits.dat"});
   std::printf("  rayleigh conservation: mass %.2e, momentum %.2e, angular momentum: relaxation %.2e, released drops %.2e "
-              "(not gated: see reference/README.md)\n", cons.mass, cons.momentum, cons_relax.angular, cons_released.angular);
+              "(not gated: see verification/cases/rayleigh/README.md)\n", cons.mass, cons.momentum, cons_relax.angular, cons_released.angular);
   return cons;
 }
 
@@ -492,7 +492,7 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
   ctx.gate("momentum", cons.momentum);
   // Angular momentum: gated where the scheme conserves it (mirror-symmetric lattices: the relaxation
   // stages). The released drops start mirror-symmetric too, but the 1e-15 round-off asymmetry of the
-  // relaxed state grows and the pair forces of an irregular cloud are not central (reference/README.md,
-  // method choices), so |L_z| reaches ~1e-10 M U L there: reported in conservation.dat, not gated.
+  // relaxed state grows and the pair forces of an irregular cloud are not central (README.md of this
+  // case, "Angular momentum"), so |L_z| reaches ~1e-10 M U L there: reported in conservation.dat, not gated.
   ctx.gate("angular_momentum_relaxation", cons.angular);
 }

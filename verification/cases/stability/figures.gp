@@ -1,16 +1,27 @@
-# verification/cases/stability/figures.gp - figures of the stability case (issue 8 hard cases; conventions:
-# reports/common.gp). Data: verification/cases/stability/stability.cpp. Gate values drawn here mirror
-# verification/cases/stability/gates.toml: energy rise <= 1e-3 E_s(0), KE* <= 1e-10 from t* = 10, |eps_p| within
-# 2x of the plain lattice, CFL margin >= 1.2 x the default, L/dx = 100: |eps_p| <= 0.25%.
+# verification/cases/stability/figures.gp - figures of the stability case: the hard cases of the method
+# (a long inviscid run, non-uniform particles, the time-step limit, a cylinder impact, L/dx = 100;
+# conventions: reports/common.gp). Data: verification/cases/stability/stability.cpp. Gates drawn
+# (thresholds: the gate_<name> variables from verification/cases/stability/gates.toml, quick_* in the
+# quick tier): energy_rise, KE_star_late from t* = t_floor_star, jitter_/two_size_eps_p_ratio,
+# cfl_margin_*, impact_min_solid_distance, impact_mass, hires_eps_p.
 # Figures whose data are absent (impact: full tier; hires: regime tier) are skipped.
 # Units: rho0 = sigma = L = 1 (laplace.toml), so energies per unit depth are in J/m = sigma L.
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
-GATE_RISE = 1e-3
-GATE_KE = 1e-10
-T_FLOOR = 10
-GATE_CFL = 1.2
-GATE_HIRES = 0.0025
+quick = gates_tier eq 'quick'   # the quick tier evaluates the quick_* gates
+GATE_RISE = quick ? gate_quick_energy_rise : gate_energy_rise
+GATE_KE = quick ? gate_quick_KE_star_late : gate_KE_star_late
+T_FLOOR = ref_t_floor_star      # KE_star_late holds from this t* on
+GATE_RATIO = quick ? gate_quick_jitter_eps_p_ratio : gate_jitter_eps_p_ratio
+GATE_CFL = quick ? gate_quick_cfl_margin_free_drop : gate_cfl_margin_free_drop
+GATE_HIRES = gate_hires_eps_p
+# One line for several gates: the figures draw the ones above, so the others must be equal.
+if ((quick ? gate_quick_two_size_eps_p_ratio : gate_two_size_eps_p_ratio) != GATE_RATIO) {
+  print 'stability figures: the jitter and two-size eps_p ratio gates differ; the page draws the jitter one'
+}
+if ((quick ? gate_quick_cfl_margin_drop_on_wall : gate_cfl_margin_drop_on_wall) != GATE_CFL || (!quick && gate_cfl_margin_impact != GATE_CFL)) {
+  print 'stability figures: the cfl_margin gates differ between scans; the page draws the free drop one'
+}
 NU_NAMES = "lattice jittered two-size"
 
 # ---------------------------------------------------------------- energy of the long inviscid run
@@ -33,16 +44,16 @@ do for [ext in FIG_FORMATS] {
        '' using 1:(($3 - Es0) / Es0) with lines lt 2 title 'surface', \
        '' using 1:($2 / Es0) with lines lt 3 title 'kinetic', \
        '' using 1:($4 / Es0) with lines lt 4 title 'elastic', \
-       GATE_RISE with lines ls GATE lw 2.5 title 'gate: total ≤ +10^{-3}'
+       GATE_RISE with lines ls GATE lw 2.5 title 'gate: total ≤ +'.pow10_txt(GATE_RISE)
   set title 'Kinetic energy' font ',11'
   set ylabel 'KE^* = KE / (4 L σ) [-]'
   set yrange [1e-32:1]
   set logscale y
   set format y '10^{%L}'
   set key below maxrows 3 font ',10' samplen 2
-  set arrow 1 from T_FLOOR, graph 0 to T_FLOOR, graph 1 nohead ls GATE
+  set arrow 1 from T_FLOOR, graph 0 to T_FLOOR, graph 1 nohead ls GUIDE
   plot dat('energy_ke.dat') using 1:2 with lines lt 1 title 'KE^*', \
-       (x >= T_FLOOR ? GATE_KE : NaN) with lines ls GATE lw 2.5 title 'gate: ≤ 10^{-10}, t^* ≥ 10'
+       (x >= T_FLOOR ? GATE_KE : NaN) with lines ls GATE lw 2.5 title sprintf('gate: ≤ %s, t^* ≥ %g', pow10_txt(GATE_KE), T_FLOOR)
   unset arrow 1
   unset multiplot
   load 'end_fig.gp'
@@ -64,7 +75,7 @@ do for [ext in FIG_FORMATS] {
   set yrange [-0.01:3 * eps_lattice]
   set key below maxrows 3 font ',10' samplen 2
   plot for [k = 0:2] dat('nonuniform_history.dat') index k using 1:3 with lines lt k + 1 title word(NU_NAMES, k + 1), \
-       2 * eps_lattice with lines ls GATE lw 2.5 title 'gate: 2 |ε_p(lattice)|', \
+       GATE_RATIO * eps_lattice with lines ls GATE lw 2.5 title sprintf('gate: %g |ε_p(lattice)|', GATE_RATIO), \
        0 with lines ls REF title 'analytic: p = σ/R'
   set title 'Kinetic energy' font ',11'
   set ylabel 'KE^* = KE / (4 L σ) [-]'
@@ -117,7 +128,7 @@ cfl_ldx = int(STATS_max)
 impact_note = ''
 if (n_scans > 2) {
   stats dat('cfl_scan.dat') index 2 using 1 nooutput
-  impact_note = STATS_records <= 2 ? "\n{/=11 (full tier: the impact at the default and 1.2 × default only)}" : ''
+  impact_note = STATS_records <= 2 ? sprintf("\n{/=11 (full tier: the impact at the default and %g × default only)}", ref_cfl_margin) : ''
 }
 # the impact's stable probes with another outcome than the default's (none without the impact);
 # a macro, so defined before the loop (gnuplot expands macros of a block when it reads the block)
@@ -136,8 +147,8 @@ do for [ext in FIG_FORMATS] {
   set xlabel 'CFL / default CFL [-]'
   set ylabel ''
   set xrange [0.8:2.7]
-  # the key in a band of its own above the top scan (over the points it hid the impact's 1.2 x
-  # probe; below the axis it ran into the axis label)
+  # the key in a band of its own above the top scan, where it hides no probe (the impact's probes
+  # lie on the top row) and clears the axis label
   set yrange [-0.5:n_scans + 0.2]
   unset mytics
   set key inside top center horizontal maxrows 1 font ',10' samplen 1 width 1 opaque box
@@ -173,7 +184,8 @@ if (file_ok(dat('impact_F10.dat'))) {
     set key below maxrows 3 font ',10' samplen 2
     plot dat('impact_F10.dat') using 1:(-$2) with lines lt 1 title 'y_c (left)', \
          '' using 1:4 axes x1y2 with lines lt 2 title 'distance (right)', \
-         0 axes x1y2 with lines ls GATE lw 2.5 title 'gate: distance > 0'
+         gate_impact_min_solid_distance axes x1y2 with lines ls GATE lw 2.5 \
+           title sprintf('gate: distance > %g', gate_impact_min_solid_distance)
     unset y2tics
     unset y2label
     set title 'Mass conservation' font ',11'
@@ -183,7 +195,7 @@ if (file_ok(dat('impact_F10.dat'))) {
     set format y '10^{%L}'
     set key below maxrows 3 font ',10' samplen 2
     plot dat('impact_F10.dat') using 1:($5 > 0 ? $5 : 1e-17) with lines lt 3 title 'mass drift', \
-         1e-13 with lines ls GATE lw 2.5 title 'gate: 10^{-13}'
+         gate_impact_mass with lines ls GATE lw 2.5 title 'gate: '.pow10_txt(gate_impact_mass)
     unset multiplot
     load 'end_fig.gp'
   }
@@ -203,7 +215,7 @@ if (file_ok(dat('hires.dat'))) {
     set xtics 0.5
     set key below maxrows 3 font ',10' samplen 2
     plot dat('hires.dat') using 1:3 with lines lt 1 title 'ε_p', \
-         GATE_HIRES with lines ls GATE lw 2.5 title 'gate at the end: |ε_p| ≤ 0.25%', \
+         GATE_HIRES with lines ls GATE lw 2.5 title sprintf('gate at the end: |ε_p| ≤ %g%%', 100 * GATE_HIRES), \
          -GATE_HIRES with lines ls GATE lw 2.5 notitle, \
          0 with lines ls REF title 'analytic: p = σ/R'
     set title 'Kinetic energy' font ',11'

@@ -1,11 +1,12 @@
-// Hard numerical cases (issue 8): the solver keeps working where it is pushed.
+// Hard numerical cases: the solver keeps working where it is pushed.
 //   energy    inviscid square drop run long: mechanical energy never rises, KE floor kept
 //   nonuniform  jittered lattice (30% of dx) and a two-size drop relax like the plain lattice
 //   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
 //   cfl       where the free drop, the drop on a wall and the impact go unstable as the CFL grows
 //   hires     square drop at L/dx = 100 (regime tier only: ~25 min on one shared core)
 // Every run is one thread, in process, one at a time. Gates: verification/cases/stability/gates.toml; where each
-// number comes from: reference/README.md "stability".
+// number comes from: verification/cases/stability/README.md. Extreme wetting (15 and 165 deg) runs in the
+// contact_angle case, where the angle measurement is.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,7 +84,7 @@ double mass_drift(const Run& run) {
 }
 
 // ---------------------------------------------------------------- energy
-// rise: max over t > 0 of (E(t) - E(0)) / E_s(0) (issue 8); rebound: max over t of E(t) minus
+// rise: max over t > 0 of (E(t) - E(0)) / E_s(0); rebound: max over t of E(t) minus
 // the lowest earlier E, over E_s(0): a late gain that the initial dissipation would hide from rise.
 struct EnergyResult {
   double rise = NaN, rebound = NaN, KE_late = NaN, eps_p = NaN, completed = 0;
@@ -287,9 +288,9 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, const std::v
 }
 
 // Impact (full tier): W = 0.36, F = 10 in the vella_impact bath (4 x 2.5 l_c, 2r/dx = 8, the half
-// x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath (earlier sessions)
-// F = 10 only just sinks, and whether depends on the lattice's alignment with the axis
-// (reference/README.md stability, "Violent impact"), so that is no margin for a gate.
+// x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath F = 10 only just
+// sinks, and whether depends on the lattice's alignment with the axis (README.md, "Violent
+// impact"), so that is no margin for a gate.
 // Its CFL scan runs the same scene to the float/sink decision (near the limit the instability
 // stops come late, so a shorter window would miss them): the full tier adds only the 1.2 x
 // default probe (the default probe is the impact run itself), the regime tier the rest of the

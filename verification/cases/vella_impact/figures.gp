@@ -1,7 +1,10 @@
 # verification/cases/vella_impact/figures.gp - figures of the vella_impact case: a horizontal cylinder released onto a
 # liquid bath floats or sinks (Moghimi & Quinlan 2018, section IV.D, Figs. 16-17; Vella & Metcalfe
 # 2007). Data: verification/cases/vella_impact/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
-# sqrt(l_c/g) = 1 s. Gate values drawn here mirror verification/cases/vella_impact/gates.toml.
+# sqrt(l_c/g) = 1 s. Gates drawn (thresholds: the gate_<name> variables from
+# verification/cases/vella_impact/gates.toml, the paper's pair from its [reference] table): the band of
+# Fc_vs_model_R0.03_*, bath_at_rest (quick tier: quick_bath_at_rest), static_Fmax_vs_Wmax,
+# bath_Fc_change_W0.6.
 
 FS_RED = '#d00000'
 INNER_C = '#6a9fcf'
@@ -9,8 +12,13 @@ BODY_C = '#404040'
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
 params = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs.dat')."'")
-paper_float = 3.075
-paper_sink = 3.342
+paper_float = ref_paper_F_float   # the paper's floating and sinking runs (W = 0.36)
+paper_sink = ref_paper_F_sink
+# The model band of the R = 0.03 boundary: one band for the four weights (checked).
+GATE_BAND = gate_Fc_vs_model_R0_03_W0_36
+if (gate_Fc_vs_model_R0_03_W0_2 != GATE_BAND || gate_Fc_vs_model_R0_03_W0_6 != GATE_BAND || gate_Fc_vs_model_R0_03_W1 != GATE_BAND) {
+  print 'vella_impact figures: the Fc_vs_model gates differ between weights; the pages draw the W = 0.36 band'
+}
 
 # ---------------------------------------------------------------- 1. regime diagram (Fig. 16)
 fig = 'regime'
@@ -24,12 +32,12 @@ do for [ext in FIG_FORMATS] {
   set yrange [0:15]  # the W = 0.2 pair reaches 3 x 4.78
   set key top right font ',8' spacing 0.85 samplen 2.5
   # The paper's points before FVPM's, so that FVPM's markers at the same W are drawn over them.
-  plot dat('model.dat') using 1:2 with lines lt 1 title 'quasi-static model, same R, θ (method.md 10.4)', \
-       dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (method.md 10.3)', \
+  plot dat('model.dat') using 1:2 with lines lt 1 title 'quasi-static model, same R, θ (docs/method.md 10.4)', \
+       dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
        dat('model.dat') using 1:($6 > 0 ? $6 : 1/0) with lines lt 1 dt 4 lw 1.5 lc rgb '#777777' \
            title 'R → 0 bound: pull 2σ from first touch', \
-       '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
-       '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.2) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)', \
+       '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.2) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
+       '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.2) lc rgb '#000000' title sprintf('paper FVPM: sinks (F = %g)', paper_sink), \
        dat('runs.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 6 ps psz(1.6) lc rgb '#0072B2' title 'FVPM run: floats', \
        dat('runs.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.6) lc rgb '#D55E00' title 'FVPM run: sinks', \
        dat('runs.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
@@ -39,7 +47,7 @@ do for [ext in FIG_FORMATS] {
 
 # ---------------------------------------------------------------- 1b. regime diagram at R = 0.03 (the gated boundary)
 # Full tier: the paper's pair at R = 0.03; regime tier: also the bisections at four weights, gated
-# within 15% of the model at this R (dotted band).
+# within the Fc_vs_model_R0.03_* band of the model at this R (shaded).
 if (file_ok(dat('runs_R0.03.dat'))) {
   params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
   fig = 'regime_R0.03'
@@ -56,11 +64,12 @@ if (file_ok(dat('runs_R0.03.dat'))) {
     # Regime tier: the paper's pair again at 2r/dx = 16 (pair_resolution.dat), drawn at W - 0.03.
     res16 = file_ok(dat('pair_resolution.dat')) ? dat('pair_resolution.dat') : '/dev/null'
     # The paper's points first, so that FVPM's markers at the same W are drawn over them.
-    plot dat('model.dat') using 1:(0.85 * $7):(1.15 * $7) with filledcurves lc rgb '#0072B2' title 'gate: within 15% of the model', \
-         dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (method.md 10.4)', \
-         dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (method.md 10.3)', \
-         '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title 'paper FVPM: floats (F = 3.075)', \
-         '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title 'paper FVPM: sinks (F = 3.342)', \
+    plot dat('model.dat') using 1:((1 - GATE_BAND) * $7):((1 + GATE_BAND) * $7) with filledcurves lc rgb '#0072B2' \
+           title sprintf('gate: within %g%% of the model', 100 * GATE_BAND), \
+         dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
+         dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
+         '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
+         '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: sinks (F = %g)', paper_sink), \
          dat('runs_R0.03.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 7 ps psz(1.3) lc rgb '#56B4E9' title 'FVPM run: floats', \
          dat('runs_R0.03.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.3) lc rgb '#D55E00' title 'FVPM run: sinks', \
          dat('runs_R0.03.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
@@ -92,7 +101,7 @@ do for [ext in FIG_FORMATS] {
   set label 1 sprintf('sinks: top %.3g below the surface', sink_depth) at graph 0.98, first sink_depth + 0.2 right offset 0,0.6 font ',10' tc rgb '#555555'
   plot dat('trajectories.dat') index 'slow_float_run' using 1:2 with lines lt 1 title 'F = 2', \
        dat('trajectories.dat') index 'fast_sink_run' using 1:2 with lines lt 2 title 'F = 10', \
-       (sink_depth + 0.2) with lines ls GATE notitle
+       (sink_depth + 0.2) with lines ls GUIDE notitle
   set ylabel 'velocity / (g l_c)^{1/2} [-]'
   set xlabel 't (g/l_c)^{1/2} [-]'
   set format x '%g'
@@ -123,7 +132,7 @@ if (file_ok(dat('paper_pairs.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set multiplot layout 1,2 title "The paper's pair (W = 0.36; in the paper F = 3.075 floats, F = 3.342 sinks) at two cylinder radii\n".pair_note noenhanced font ',10'
+    set multiplot layout 1,2 title sprintf("The paper's pair (W = 0.36; in the paper F = %g floats, F = %g sinks) at two cylinder radii\n", paper_float, paper_sink).pair_note noenhanced font ',10'
     set tmargin 7
     set xlabel 't (g/l_c)^{1/2} [-]'
     set xtics 0.2
@@ -134,7 +143,7 @@ if (file_ok(dat('paper_pairs.dat'))) {
     set label 1 "dotted: top 2 l_c sin(θ/2) below the surface;\na run also sinks when its menisci close over it" at graph 0.03, first 0.95 font ',8' tc rgb '#555555'
     plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 1:3 \
            with lines lw 2 dt pair_dt(k) lc rgb pair_lc(k) title pair_title(k), \
-         1 with lines ls GATE notitle
+         1 with lines ls GUIDE notitle
     unset label 1
     set ylabel 'downward velocity / impact speed U [-]'
     set yrange [-0.2:1.1]
@@ -171,18 +180,18 @@ if (file_ok(dat('paper_pair_model.dat'))) {
            with lines lw 1.5 dt pair_dt(k) lc rgb pair_lc(k) title pair_title(k), \
          for [k = 1:2] dat('paper_pair_model.dat') index sprintf('R%g', model_R(k)) using 1:2 \
            with lines lw 1.5 dt 4 lc rgb model_lc(k) title sprintf('model, R = %g', model_R(k)), \
-         2 with lines ls REF notitle, W_pair with lines ls GATE notitle
+         2 with lines ls REF notitle, W_pair with lines ls GUIDE notitle
     unset label 1
     set ylabel 'net work of the liquid G / (σ l_c) [-]'
     set yrange [-0.5:3]
     set ytics 0.5
-    set label 2 'dashed / dotted: ½ W F^2 at F = 3.342 / 3.075' at first -0.2, first 2.8 font ',8' tc rgb '#555555'
+    set label 2 sprintf('dashed / dotted: ½ W F^2 at F = %g / %g', paper_sink, paper_float) at first -0.2, first 2.8 font ',8' tc rgb '#555555'
     set label 3 "G = ∫ (F - W) dZ_c from the start;\na run reaches a depth only while ½ W F^2 > G" at first -0.2, first 2.55 font ',8' tc rgb '#555555'
     plot for [k = 1:n_pairs] dat('paper_pair_trajectories.dat') index pair_block(k) using 2:6 \
            with lines lw 1.5 dt pair_dt(k) lc rgb pair_lc(k) notitle, \
          for [k = 1:2] dat('paper_pair_model.dat') index sprintf('R%g', model_R(k)) using 1:3 \
            with lines lw 1.5 dt 4 lc rgb model_lc(k) notitle, \
-         0.5 * W_pair * paper_sink**2 with lines ls REF notitle, 0.5 * W_pair * paper_float**2 with lines ls GATE notitle
+         0.5 * W_pair * paper_sink**2 with lines ls REF notitle, 0.5 * W_pair * paper_float**2 with lines ls GUIDE notitle
     unset multiplot
     load 'end_fig.gp'
   }
@@ -254,7 +263,7 @@ if (words(snaps(word(pair_runs, 1))) > 3 && words(snaps(word(pair_runs, 2))) > 3
     reset
     load 'begin_fig.gp'
     set multiplot layout 2,4 margins 0.08,0.99,0.12,0.80 spacing 0.015,0.1 \
-        title "The paper's pair at R = 0.03, like its Fig. 17 (W = 0.36, Re = 220, 2r/dx = 8, θ = 100°)\ntop: F = 3.075 floats; bottom: F = 3.342 sinks; last panels: the last snapshot before the outcome\nred: free-surface particles; x < 0 is the mirror image of the modelled half (open symbols)" font ',10'
+        title sprintf("The paper's pair at R = 0.03, like its Fig. 17 (W = 0.36, Re = 220, 2r/dx = 8, θ = 100°)\ntop: F = %g floats; bottom: F = %g sinks; last panels: the last snapshot before the outcome\nred: free-surface particles; x < 0 is the mirror image of the modelled half (open symbols)", paper_float, paper_sink) font ',10'
     set datafile separator ','
     set size ratio -1
     set xrange [-0.5:0.5]
@@ -288,6 +297,7 @@ if (words(snaps(word(pair_runs, 1))) > 3 && words(snaps(word(pair_runs, 2))) > 3
 
 # ---------------------------------------------------------------- 4. the quiescent bath
 bath_note = system("awk '/^# bath/ { sub(/^# /, \"\"); print; exit }' '".dat('bath_at_rest.dat')."'")
+GATE_BATH = gates_tier eq 'quick' ? gate_quick_bath_at_rest : gate_bath_at_rest
 fig = 'bath_at_rest'
 do for [ext in FIG_FORMATS] {
   reset
@@ -300,7 +310,7 @@ do for [ext in FIG_FORMATS] {
   set yrange [1e-16:1e-2]
   set key top right
   plot dat('bath_at_rest.dat') using 1:($2 > 0 ? $2 : 1e-16) with lines lt 1 title 'FVPM', \
-       1e-4 with lines ls GATE title 'gate: 10^{-4}'
+       GATE_BATH with lines ls GATE title 'gate: '.pow10_txt(GATE_BATH)
   load 'end_fig.gp'
 }
 
@@ -319,11 +329,13 @@ if (file_ok(dat('static_push.dat'))) {
     set xrange [-0.4:1.8]
     set yrange [-0.5:3]
     set key bottom right font ',9'
-    set object 1 rectangle from graph 0, first 0.9 * W_max to graph 1, first 1.1 * W_max fc rgb '#e8e8e8' fs solid 1.0 noborder behind
+    GATE_STATIC = gate_static_Fmax_vs_Wmax
+    set object 1 rectangle from graph 0, first (1 - GATE_STATIC) * W_max to graph 1, first (1 + GATE_STATIC) * W_max \
+        fc rgb '#e8e8e8' fs solid 1.0 noborder behind
     plot dat('static_push.dat') index 'pushed_run' using 2:4 with lines lt 8 lw 1 title 'FVPM, every history row', \
          dat('static_push_mean.dat') using 2:3 with lines lt 1 lw 2.5 title 'FVPM, mean over 1 (l_c/g)^{1/2}', \
-         dat('static_model.dat') using 2:3 with lines ls REF title 'fixed-angle model, infinite bath (method.md 10.5)', \
-         W_max with lines lt 2 lw 1.5 title sprintf('W_{max} = %.3f (model); shaded: gate ±10%%', W_max)
+         dat('static_model.dat') using 2:3 with lines ls REF title 'fixed-angle model, infinite bath (docs/method.md 10.5)', \
+         W_max with lines lt 2 lw 1.5 title sprintf('W_{max} = %.3f (model); shaded: gate ±%g%%', W_max, 100 * GATE_STATIC)
     load 'end_fig.gp'
   }
 }
@@ -350,7 +362,7 @@ do for [ext in FIG_FORMATS] {
   set label 2 'sink depth (classifier)' at graph 0.02, first rel_sink_depth left offset 0,0.6 font ',9' tc rgb '#555555'
   plot dat('static_release_trajectories.dat') index 0 using 1:2 with lines lt 1 lw 2 title rel_title(1), \
        dat('static_release_trajectories.dat') index 1 using 1:2 with lines lt 2 lw 2 title rel_title(2), \
-       rel_push_depth with lines ls REF notitle, rel_sink_depth with lines ls GATE notitle
+       rel_push_depth with lines ls REF notitle, rel_sink_depth with lines ls GUIDE notitle
   unset label 1
   unset label 2
   set ylabel 'upward force / σ [-]'
@@ -375,7 +387,8 @@ if (file_ok(dat('bath_size.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    set title "Bath-size sensitivity of the critical Froude number (gate: change < 2%)\n".bath_note noenhanced font ',10'
+    GATE_BATH_FC = gate_bath_Fc_change_W0_6
+    set title sprintf("Bath-size sensitivity of the critical Froude number (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'
     set xlabel 'bath width / l_c [-]'
     set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
     set xrange [*:*]
@@ -383,7 +396,8 @@ if (file_ok(dat('bath_size.dat'))) {
     set key top left
     Fc0 = real(system("awk '!/^#/ && NF && $1 + 0 == $1 { print $5; exit }' '".dat('bath_size.dat')."'"))
     plot dat('bath_size.dat') using 1:5:3:4 with yerrorbars pt 7 ps psz(1.5) lw 2 lc rgb '#009E73' title 'bisected bracket [lo, hi] and midpoint', \
-         Fc0 * 1.02 with lines ls GATE title '±2% of the smaller bath', Fc0 * 0.98 with lines ls GATE notitle, \
+         Fc0 * (1 + GATE_BATH_FC) with lines ls GATE title sprintf('±%g%% of the smaller bath', 100 * GATE_BATH_FC), \
+         Fc0 * (1 - GATE_BATH_FC) with lines ls GATE notitle, \
          Fc0 with lines ls REF notitle, \
          dat('bath_size.dat') using 1:4:(sprintf('%g x %g l_c, %d particles', $1, $2, $6)) with labels offset 0,1 font ',9' notitle
     load 'end_fig.gp'
@@ -412,7 +426,7 @@ if (file_ok(dat('radius_study.dat'))) {
     set xtics nomirror
     set key bottom left font ',9'
     set label 1 'sinks (top 2 l_c sin(θ/2) below the surface)' at graph 0.03, first 1.03 font ',9' tc rgb '#555555'
-    plot 1 with lines ls GATE notitle, \
+    plot 1 with lines ls GUIDE notitle, \
          dat('radius_study.dat') using ($2 == 4 ? $1 : 1/0):6 with points pt 6 ps psz(1.8) lw 2 lc rgb '#0072B2' title '2r/dx = 4', \
          dat('radius_study.dat') using ($2 == 8 ? $1 : 1/0):6 with points pt 7 ps psz(1.6) lc rgb '#0072B2' title '2r/dx = 8', \
          dat('radius_study.dat') using ($2 == 16 ? $1 : 1/0):6 with points pt 9 ps psz(1.8) lc rgb '#D55E00' title '2r/dx = 16'
@@ -460,9 +474,9 @@ if (file_ok(dat('small_R.dat'))) {
     set yrange [0.8:2.8]
     set xtics (0.02, 0.03, 0.05, 0.1, 0.2, 0.3)
     set key top left font ',9'
-    set label 1 'gate: within 15% of the model (dotted)' at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
-    plot 1 with lines ls REF title 'quasi-static model (method.md 10.4)', \
-         1.15 with lines ls GATE notitle, 0.85 with lines ls GATE notitle, \
+    set label 1 sprintf('gate: within %g%% of the model (dotted)', 100 * GATE_BAND) at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
+    plot 1 with lines ls REF title 'quasi-static model (docs/method.md 10.4)', \
+         1 + GATE_BAND with lines ls GATE notitle, 1 - GATE_BAND with lines ls GATE notitle, \
          dat('small_R.dat') using 1:($5 / $6):($3 / $6):($4 / $6) with yerrorbars pt 7 ps psz(1.4) lw 2 \
            lc rgb '#009E73' title 'FVPM: bisected bracket / model', \
          dat('small_R.dat') using 1:($4 / $6):(sprintf('%.2f-%.2f x', $3 / $6, $4 / $6)) with labels offset 0,1.2 font ',9' notitle

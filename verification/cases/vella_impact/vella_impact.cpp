@@ -4,7 +4,7 @@
 // by bisection against the quasi-static models of harness/vella_model.hpp.
 // Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact/vella_impact.toml).
 // Every run is a separate `fvpm run` process through the executor (harness/impact_run.hpp); gates:
-// verification/cases/vella_impact/gates.toml; how and why: reference/README.md "vella_impact".
+// verification/cases/vella_impact/gates.toml; how and why: verification/cases/vella_impact/README.md.
 // The case body: plan the tier's runs, run them, bisect (the regime tier's part is
 // vella_impact_regime.cpp), write the report's tables, gate.
 #include <algorithm>
@@ -73,12 +73,13 @@ namespace {
 // The static push (full tier): speed and duration.
 constexpr double push_speed = 0.1;   // [sqrt(g l_c)]
 constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
-// The static releases (full tier): weights as fractions of W_max (the issue's 0.9 and 1.1) and a time
-// limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at R = 0.2, theta = 100 deg).
+// The static releases (full tier): weights as fractions of W_max (0.9 and 1.1, either side of the
+// static limit) and a time limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at
+// R = 0.2, theta = 100 deg).
 constexpr double release_fractions[] = {0.9, 1.1};
 constexpr double release_t_end = 10.0;
 
-// Static floating (method.md 10.5) measured quasi-statically: the body is pushed down slowly and
+// Static floating (docs/method.md 10.5) measured quasi-statically: the body is pushed down slowly and
 // the largest vertical force the liquid exerts on it is the largest weight it can carry. The
 // force is averaged over `window` [sqrt(l_c/g)] (centred, full windows only) to remove the
 // acoustic ringing of the weakly compressible liquid: rows {t, centre depth, mean force}.
@@ -115,8 +116,8 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
   write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
               {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
   // The barrier FVPM's boundary implies beyond the model's, W (F_c^2 - F_c,model^2) / 2 [sigma l_c], at
-  // both ends of the bracket: roughly the same at every W at R = 0.03 (reference/README.md vella_impact,
-  // "Where the impact energy goes").
+  // both ends of the bracket: 0.34-0.70 at R = 0.03, of the same order at every W
+  // (verification/cases/vella_impact/README.md "Where the impact energy goes").
   Rows bound;
   for (const Bisection& b : boundary) {
     const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
@@ -222,9 +223,9 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
 
 // Every tier: the bath alone and a pair far on either side of the boundary (F = 2 floats, F = 10
 // sinks at W = 0.36), which a sign error in the body force or the capillary pull turns around; in
-// the full tier's bath (2,000 particles on the symmetry line). The earlier coarse quick bath
-// (2r/dx = 6, 3 x 2.2) is too near the boundary at F = 10: it only just sinks, depending on the
-// lattice's alignment.
+// the full tier's bath (2,000 particles on the symmetry line). A coarser bath (2r/dx = 6,
+// 3 x 2.2 l_c) is too near the boundary at F = 10: it only just sinks, depending on the lattice's
+// alignment.
 void plan_margins(TierRuns& t, const Impact& base) {
   t.slow.in = t.fast.in = base;
   t.slow.in.F = 2.0;
@@ -233,7 +234,7 @@ void plan_margins(TierRuns& t, const Impact& base) {
   t.slow.tag = fmt::format("margin_F{}", t.slow.in.F);
   t.fast.tag = fmt::format("margin_F{}", t.fast.in.F);
   // The bath alone for 10 sqrt(l_c/g) at dx = 0.1 l_c (the split balances a lattice bath exactly
-  // at any resolution; a finer bath costs 16 min for the same round-off result).
+  // at any resolution; the whole bath at dx = 0.05 l_c costs 16 min for the same round-off result).
   t.bath.in = base;
   t.bath.in.body = false;
   t.bath.in.t_end = 10.0;
@@ -243,7 +244,7 @@ void plan_margins(TierRuns& t, const Impact& base) {
 
 // Full tier, part 1: the paper's pair, and two more weights, each a pair on either side of the
 // quasi-static F_c by a wide margin (0.8x and 3x: the FVPM boundary lies above the model,
-// reference/README.md).
+// verification/cases/vella_impact/README.md "Why the boundary lies above the model").
 void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   const double theta = base.theta_deg * pi / 180.0;
   for (double W : {0.2, 0.6})
@@ -263,11 +264,11 @@ void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) 
   t.paper_sink_graded.in.coarsen_levels = 2;
   t.paper_sink_graded.in.coarsen_beyond_r = 2.0;
   t.paper_sink_graded.tag = "paper_sink_graded";
-  // The paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r: 7,623
-  // particles, ~40,000 steps, the longest runs of the tier). The paper leaves R open; at R = 0.2 its
-  // sinking run floats, held by the slamming resistance pi R F^2 sigma that the quasi-static model
-  // lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 10-59% above the
-  // model, growing with W (reference/README.md "The regime tier as a whole").
+  // The paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r: 7,485
+  // particles, 34,000-39,500 steps, the longest runs of the tier). The paper leaves R open; at R = 0.2
+  // its sinking run floats, held by the slamming resistance pi R F^2 sigma that the quasi-static
+  // model lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 10-59% above
+  // the model, growing with W (verification/cases/vella_impact/README.md "What `make regime` gives").
   for (ImpactRun* r : {&t.small_float, &t.small_sink}) r->in = small_R_impact(base, base.W);
   t.small_float.in.F = t.paper_float.in.F;
   t.small_sink.in.F = t.paper_sink.in.F;
@@ -280,7 +281,7 @@ void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) 
 
 // Full tier, part 2: static floating. The limit from a body pushed down at 0.1 sqrt(g l_c) in the
 // same bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
-// reference/README.md "static floating"); and as the issue states it, a body placed at rest on the
+// verification/cases/vella_impact/README.md "Static floating"); and a body placed at rest on the
 // surface with 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the
 // statics).
 void plan_full_statics(TierRuns& t, const Impact& base) {
@@ -342,7 +343,8 @@ void write_regime_data(CaseContext& ctx, const Impact& base, const TierRuns& t, 
     model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
                      W < 1.3 ? point_load_small_W(W) : NAN, critical_froude_fixed_angle(W, 0.01, theta),
                      full_pull_froude_bound(W, theta), critical_froude_fixed_angle(W, paper_small_R, theta)});
-  // The model at R = 0.01 is the small-R end the R -> 0 bound is compared with (reference/README.md).
+  // The model at R = 0.01 is the small-R end the R -> 0 bound is compared with
+  // (verification/cases/vella_impact/README.md "Small R").
   write_table(ctx.data_dir() / "model.dat",
               {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
                fmt::format("Fc_fixed_angle_R{}", paper_small_R)},

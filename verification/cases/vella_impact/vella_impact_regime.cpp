@@ -2,7 +2,7 @@
 // the critical Froude number by bisection at four weights (R = 0.03) and at R = 0.2 and 0.05, the
 // bath-size check, the paper's pair and the band run at 2r/dx = 16, and the paper's sinking run
 // against resolution and radius; their tables and gates. Every run is an `fvpm run` process
-// (harness/impact_run.hpp); how and why: reference/README.md "vella_impact".
+// (harness/impact_run.hpp); how and why: verification/cases/vella_impact/README.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,14 +27,14 @@ namespace {
 // Critical F by bisection (harness/bisection.hpp): the bracket's ends are run first (lo must float,
 // hi sink; an end on the wrong side becomes the other end, and the moved end goes 1.5x outward, hi
 // at most to F_max), then two runs per round at the bracket's thirds, until the bracket is narrower
-// than `width` (2%, the issue's) of its mid-point. The runs of a round are separate `fvpm run`
-// processes, side by side. F_max = 12 keeps a run under ~7 min (c0 = 12 F sets the time step).
+// than `width` (2%) of its mid-point. The runs of a round are separate `fvpm run` processes, side
+// by side. F_max = 12 keeps a run at R = 0.2 under ~7 min (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
 // The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
-// from the tenth session's hand runs (reference/README.md "The regime boundary at R = 0.03"): at
-// W = 0.2, 1.05 x floats and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats. W = 0.36
-// starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect() moves an end
-// that is on the wrong side.
+// each a bracket by measurement (reference/vella_impact_regime_runs.csv): at W = 0.2, 1.05 x floats
+// and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats and 2 x
+// sinks. W = 0.36 starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect()
+// moves an end that is on the wrong side.
 struct RegimeStart {
   double W, lo, hi;
 };
@@ -79,10 +79,10 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
 // discretisation error of the outcome; against R (same W, F, Re, theta) the hydrodynamic part of the
 // resistance, which the quasi-static model leaves out: the slamming force ~ pi rho U^2 r is pi R F^2
 // in units of sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
-// (reference/README.md "Why the boundary lies above the model"). R = 0.2 at 2r/dx = 8 is the full
-// tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3 levels beyond 3 r: 4,175
-// particles, ~10 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1, so the depth
-// chain compares radii only.
+// (verification/cases/vella_impact/README.md "Why the boundary lies above the model"). R = 0.2 at
+// 2r/dx = 8 is the full tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3
+// levels beyond 3 r: 4,175 particles, ~10 min, against 32,000 uniform): the same resolution as
+// R = 0.2 and 0.1, so the depth chain compares radii only.
 struct StudyPoint {
   double R;
   int two_r_over_dx;
@@ -97,7 +97,7 @@ double model_Fc_small_R(const Impact& base) {
 
 // The bath-size weight's bisection, then the same in a 1.5x wider, 1.4x deeper bath, from the base
 // bracket (bisect() widens it if F_c has moved out). Both brackets are narrower than 1% of F_c, so
-// the change of their midpoints resolves the issue's 2% (issue 6: bath-size sensitivity).
+// the change of their midpoints resolves the 2% of bath_Fc_change_W0.6.
 void bisect_with_bath_check(CaseContext& ctx, const Impact& base, double W, Boundaries& out, Bisection& res) {
   const double theta = base.theta_deg * pi / 180.0;
   Impact b = base;
@@ -137,7 +137,7 @@ void gate_band_at_res16(CaseContext& ctx, const Impact& base, const TierRuns& t)
 }  // namespace
 
 // Regime tier: the R = 0.03 pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
-// more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 70,000-90,000 steps,
+// more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 77,000-93,000 steps,
 // the longest runs of any tier), and the paper's sinking run at other resolutions and radii.
 void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   for (ImpactRun* r : {&t.fine_float, &t.fine_sink}) {
@@ -151,8 +151,8 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   t.fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx);
   // The model band's upper edge at the same resolution: with the floating paper run (3.075, above
   // the band's lower edge 0.85 x 2.854) it decides whether F_c at 2r/dx = 16 lies in the band, in
-  // one run where a bisection would take four (~4.7 h each; reference/README.md "The band at
-  // 2r/dx = 16").
+  // one run where a bisection would take four (4.2-4.4 h each; verification/cases/vella_impact/
+  // README.md "The band at 2r/dx = 16").
   const double Fm = model_Fc_small_R(base);
   t.fine_band = make_run(t.fine_float.in, (1.0 + ctx.gate_threshold(model_band_gate)) * Fm,
                          fmt::format("band_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx));
@@ -170,12 +170,12 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
 // and so its bracket, are the same as when run alone.
 // - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
 //   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
-//   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36; reference/README.md
-//   "Small R"). W = 0.36 starts from the full tier's pair (it runs them first), the other weights
-//   from regime_start.
+//   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36;
+//   verification/cases/vella_impact/README.md "Small R"). W = 0.36 starts from the full tier's pair
+//   (it runs them first), the other weights from regime_start.
 // - R = 0.2: F_c at W = 0.36 (the excess over the model against R) and W = 0.6 (the bath-size
 //   check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies 2.5x above the
-//   model (reference/README.md "Why the boundary lies above the model").
+//   model (verification/cases/vella_impact/README.md "Why the boundary lies above the model").
 // - F_c at W = 0.36 once more at R = 0.05 on a graded bath (2r/dx = 8, 3 levels beyond 3 r; 4,175
 //   particles, ~10 min a run): the test of the slamming explanation. The excess of F_c over the
 //   quasi-static model for the same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts
