@@ -52,6 +52,10 @@ int cmd_run(const RunArgs& args) {
     std::cerr << e.what() << "\n";
     return exit_bad_input;
   }
+  if (args.out.empty()) {  // an empty folder name would run and write nothing
+    std::cerr << "fvpm run: --out is empty: name the output folder\n";
+    return exit_bad_input;
+  }
   try {
     fvpm::RunOptions opt;
     opt.out_dir = args.out;

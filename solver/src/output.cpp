@@ -47,6 +47,9 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
 
 void ensure_output_dir(const fs::path& dir) {
   std::error_code ec;
+  // Never through a link: the files would land wherever it points.
+  if (fs::is_symlink(fs::symlink_status(dir, ec)))
+    throw std::runtime_error(fmt::format("output folder '{}' is a symbolic link; give the folder itself", dir.string()));
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw std::runtime_error(fmt::format("output folder '{}' exists but is not a folder", dir.string()));
   fs::create_directories(dir, ec);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -12,6 +13,7 @@
 
 #include "fvpm/body_watch.hpp"
 #include "fvpm/checkpoint.hpp"
+#include "fvpm/file_lock.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/parallel.hpp"
@@ -132,11 +134,16 @@ std::string stop_text(StopKind k, int signal) {
   return name ? fmt::format("signal {}", name) : fmt::format("signal {}", signal);
 }
 
-// Whether the run writes files; if it does, the output folder is made ready for them.
-bool open_output(const RunOptions& opt) {
-  if (opt.out_dir.empty()) return false;
+// The output folder, made ready and locked for this run alone: a second run into it would
+// interleave its files with this one's. None when the run writes no files.
+std::unique_ptr<FileLock> claim_output(const RunOptions& opt) {
+  if (opt.out_dir.empty()) return nullptr;
   ensure_output_dir(opt.out_dir);
-  return true;
+  auto lock = std::make_unique<FileLock>(opt.out_dir / ".fvpm.lock");
+  if (!lock->held())
+    throw std::runtime_error(fmt::format("output folder '{}' is in use: {}; wait for that run or choose another --out",
+                                         opt.out_dir.string(), lock->holder_line()));
+  return lock;
 }
 
 // The build's identity, with the thread count this run uses.
@@ -148,7 +155,7 @@ RunInfo session_info() {
 
 // One process's part of a run (its start, or its restart from a checkpoint): what its start sets
 // up and its step loop and end share. The members are initialised in declaration order, which is
-// the set-up order: a refused restart file (start_state) stops the run before open_output creates
+// the set-up order: a refused restart file (start_state) stops the run before claim_output creates
 // anything.
 class Run {
  public:
@@ -184,6 +191,7 @@ class Run {
   const Solids solids_;
   RunState rs_;  // start_state also sets cfg_.hydro
   const Physics physics_;
+  const std::unique_ptr<FileLock> out_lock_;  // held for the run's lifetime
   const bool write_;
   Integrator integrator_;
   StageWork w_;
@@ -203,7 +211,7 @@ class Run {
 
 Run::Run(const Scene& scene, const RunOptions& opt)
     : scene_(scene), opt_(opt), t_start_(Clock::now()), cfg_(physics_config(scene)), solids_(scene_solids(scene)),
-      rs_(start_state(scene, solids_, opt, cfg_)), physics_(cfg_, solids_), write_(open_output(opt)),
+      rs_(start_state(scene, solids_, opt, cfg_)), physics_(cfg_, solids_), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
       integrator_(scene.run.rk_stages), info_(session_info()), provenance_(provenance_lines(info_, scene)),
       contact_(scene.drop.on_wall >= 0), has_body_(!solids_.discs.empty()),
       body_solid_(static_cast<int>(solids_.walls.size())),

@@ -129,6 +129,7 @@ csv_whole() {  # csv_whole FILE [ROWS]: every row as wide as the header, ends in
 whole() {  # whole FILE: a final-name output file is complete; temporaries (*.tmp) may be anything
   case ${1##*/} in
     *.tmp | *.tmp.*) ;;
+    .fvpm.lock) ;;  # the output folder's lock: a host and a pid, whatever the moment
     scene.toml) "$fvpm" check "$1" >/dev/null 2>&1 ;;
     checkpoint.bin) "$fvpm" checkpoint "$1" >/dev/null 2>&1 ;;
     summary.json) ends_in_newline "$1" && [ "$(tail -n 1 "$1")" = "}" ] ;;
@@ -146,6 +147,31 @@ all_whole() {  # all_whole DIR: names the first incomplete or unexpected file
     whole "$f" || { echo "FAIL after SIGKILL: $f is not whole"; return 1; }
   done
 }
+# The output folder: one run's alone, a folder or absent, never a link, a FIFO or a device. Four
+# runs started at once into one folder: three refused at once (exit 3, naming the holder), one
+# finishes with every file whole.
+shared=$tmp/shared
+for k in 1 2 3 4; do
+  "$fvpm" run "$scene" --set drop.L_over_dx=10 --set run.t_end=0.3 --quiet --out "$shared" 2> "$tmp/shared_$k.err" &
+  pids[$k]=$!
+done
+codes=""
+for k in 1 2 3 4; do wait "${pids[$k]}"; codes+="$? "; done
+check four_into_one_folder -- test "$(tr ' ' '\n' <<< "$codes" | sort | tr '\n' ' ')" = " 0 3 3 3 "
+check four_refused_say_holder -- test "$(cat "$tmp"/shared_*.err | grep -c "is in use: .*fvpm.lock is held by pid")" -eq 3
+check four_one_intact -- all_whole "$shared"
+mkdir -p "$tmp/real" && ln -s "$tmp/real" "$tmp/link" && mkfifo "$tmp/fifo"
+expect out_symlink 3 "output folder '.*/link' is a symbolic link" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out "$tmp/link"
+check out_symlink_untouched -- test -z "$(ls -A "$tmp/real")"
+expect out_fifo 3 "output folder '.*/fifo' exists but is not a folder" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out "$tmp/fifo"
+check out_fifo_untouched -- test -p "$tmp/fifo"
+if [ "$(id -u)" = 0 ]; then
+  mknod "$tmp/null" c 1 3
+  expect out_device 3 "output folder '.*/null' exists but is not a folder" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out "$tmp/null"
+  check out_device_untouched -- test -c "$tmp/null"
+fi
+expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out ""
+
 # Every step writes a checkpoint holding every history row so far: much of the time is output.
 killrun=(run "$scene" --set drop.L_over_dx=10 --set run.t_end=0.3 --set output.snapshots=200
          --set output.history_every=1 --checkpoint-every 1 --quiet)

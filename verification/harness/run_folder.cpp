@@ -1,12 +1,6 @@
-// Run folders: resume bookkeeping and the lock (run_folder.hpp).
+// Run folders: resume bookkeeping (run_folder.hpp).
 #include "harness/run_folder.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,11 +25,6 @@ std::string read_all(const fs::path& p) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
-}
-
-std::string host_name() {
-  char name[256] = {};
-  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("?");
 }
 }  // namespace
 
@@ -67,35 +56,6 @@ long checkpoint_step(const fs::path& dir) {
   } catch (const CheckpointError&) {
     return -1;
   }
-}
-
-RunLock::RunLock(const fs::path& dir) : file_(dir / "run.lock") {
-  fd_ = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", file_.string(), std::strerror(errno)));
-  held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
-  if (!held_) return;
-  const std::string who = fmt::format("{} {}\n", host_name(), ::getpid());
-  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, who.data(), who.size(), 0) != static_cast<ssize_t>(who.size()))
-    throw std::runtime_error(fmt::format("cannot write {}: {}", file_.string(), std::strerror(errno)));
-}
-
-void RunLock::wait() {
-  while (::flock(fd_, LOCK_EX) != 0)
-    if (errno != EINTR) throw std::runtime_error(fmt::format("cannot lock {}: {}", file_.string(), std::strerror(errno)));
-  held_ = true;
-}
-
-std::string RunLock::holder_line() const {
-  std::string who = read_all(file_);
-  while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
-  const auto space = who.find(' ');
-  return space == std::string::npos ? fmt::format("{} is held by another caller", file_.string())
-                                    : fmt::format("{} is held by pid {} on {}", file_.string(), who.substr(space + 1),
-                                                  who.substr(0, space));
-}
-
-RunLock::~RunLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the lock
 }
 
 }  // namespace fvpm::verify

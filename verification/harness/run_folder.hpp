@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include "fvpm/file_lock.hpp"
+
 namespace fvpm {
 struct Scene;
 }
@@ -30,29 +32,23 @@ void mark_run_ended(const std::filesystem::path& dir, int exit_status);
 // The step of the folder's checkpoint; -1 when it has none or it cannot be read.
 long checkpoint_step(const std::filesystem::path& dir);
 
-// An exclusive lock on DIR/run.lock (flock), held for the object's lifetime. When another caller
-// holds it, `on_wait` is called once with a line naming the holder (its host and pid, from the
-// file) and the constructor waits for it: a duplicate submission then reads back the finished run.
+// The lock on DIR/run.lock (fvpm/file_lock.hpp), held for the object's lifetime. When another
+// caller holds it, `on_wait` is called once with a line naming the holder and the constructor waits
+// for it: a duplicate submission then reads back the finished run.
 class RunLock {
  public:
   template <class OnWait>
-  RunLock(const std::filesystem::path& dir, OnWait&& on_wait) : RunLock(dir) {
-    if (held_) return;
-    on_wait(holder_line());
-    wait();
+  RunLock(const std::filesystem::path& dir, OnWait&& on_wait) : lock_(dir / "run.lock") {
+    if (lock_.held()) return;
+    on_wait(lock_.holder_line());
+    lock_.wait();
   }
-  explicit RunLock(const std::filesystem::path& dir);  // tries once: held() tells
-  ~RunLock();
-  RunLock(const RunLock&) = delete;
-  RunLock& operator=(const RunLock&) = delete;
-  bool held() const { return held_; }
-  std::string holder_line() const;
+  explicit RunLock(const std::filesystem::path& dir) : lock_(dir / "run.lock") {}  // tries once: held() tells
+  bool held() const { return lock_.held(); }
+  std::string holder_line() const { return lock_.holder_line(); }
 
  private:
-  void wait();
-  std::filesystem::path file_;
-  int fd_ = -1;
-  bool held_ = false;
+  FileLock lock_;
 };
 
 }  // namespace fvpm::verify

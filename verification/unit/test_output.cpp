@@ -3,10 +3,13 @@
 
 #include <unistd.h>
 
+#include <iterator>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -52,9 +55,15 @@ TEST_CASE("output: atomic write failure names the path and the OS error", "[outp
   const fs::path folder = d.path / "target";
   fs::create_directories(folder / "child");
   CHECK_THROWS_WITH(fvpm::write_file_atomic(folder, "x"), Catch::Contains(folder.string()));
-  std::size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(d.path)) entries += 1;
-  CHECK(entries == 1);  // the folder "target" alone: no temporary left beside it
+  // The folder "target" alone: no temporary left beside it.
+  CHECK(std::distance(fs::directory_iterator(d.path), fs::directory_iterator()) == 1);
+}
+
+TEST_CASE("output: ensure_output_dir refuses a symbolic link", "[output]") {
+  TempDir d("fvpm_test_output_link");
+  fs::create_directories(d.path / "real");
+  fs::create_directory_symlink(d.path / "real", d.path / "link");
+  CHECK_THROWS_WITH(fvpm::ensure_output_dir(d.path / "link"), Catch::Contains("symbolic link"));
 }
 
 TEST_CASE("output: temporary names differ per call and name the process", "[output]") {

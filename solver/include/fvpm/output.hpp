@@ -18,7 +18,8 @@ std::filesystem::path temporary_name(const std::filesystem::path& path);
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 // Creates the folder (and parents) if needed and checks a file can be created in it; throws
-// std::runtime_error with a one-line message naming the folder otherwise.
+// std::runtime_error with a one-line message naming the folder otherwise, or when it is a symbolic
+// link or not a folder (a FIFO, a device).
 void ensure_output_dir(const std::filesystem::path& dir);
 
 // A CSV table: '#' comment lines, one header row, then rows of numbers (%.17g, so values read
