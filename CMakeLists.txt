@@ -11,15 +11,21 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
+# OFF builds and installs only the solver library and `fvpm`: no GSL, Catch2 or Google Benchmark.
+option(FVPM_TESTS "Build the verification harness, the unit tests and the benchmarks" ON)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(GSL 2.7 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Catch2 2.13 REQUIRED)
-find_package(benchmark 1.7 REQUIRED)
+if(FVPM_TESTS)
+  find_package(GSL 2.7 REQUIRED)
+  find_package(Catch2 2.13 REQUIRED)
+  find_package(benchmark 1.7 REQUIRED)
+endif()
+include(GNUInstallDirs)
 
 # --- the solver library: one .cpp per header in solver/src ---
 file(GLOB FVPM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*.cpp)
@@ -35,7 +41,8 @@ add_custom_target(fvpm_build_id
   COMMENT "Hashing the solver's sources")
 add_library(fvpm_core STATIC ${FVPM_CORE_SOURCES})
 add_dependencies(fvpm_core fvpm_build_id)
-target_include_directories(fvpm_core PUBLIC ${CMAKE_SOURCE_DIR}/solver/include)
+target_include_directories(fvpm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/solver/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(fvpm_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(fvpm_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
                       tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
@@ -48,6 +55,24 @@ target_compile_definitions(fvpm_core PRIVATE
 file(GLOB FVPM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/app/*.cpp)
 add_executable(fvpm ${FVPM_APP_SOURCES})
 target_link_libraries(fvpm PRIVATE fvpm_core CLI11::CLI11)
+
+# --- install: the library, its headers and `fvpm`, with a package config, so that another CMake
+# project uses `find_package(fvpm)` and links `fvpm::fvpm_core` (verification/install/) ---
+include(CMakePackageConfigHelpers)
+install(TARGETS fvpm_core EXPORT fvpmTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fvpm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/solver/include/fvpm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(FVPM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fvpm)
+install(EXPORT fvpmTargets NAMESPACE fvpm:: DESTINATION ${FVPM_CMAKE_DIR})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/solver/fvpmConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/fvpmConfig.cmake INSTALL_DESTINATION ${FVPM_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/fvpmConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/fvpmConfig.cmake ${CMAKE_BINARY_DIR}/fvpmConfigVersion.cmake
+        DESTINATION ${FVPM_CMAKE_DIR})
+
+if(NOT FVPM_TESTS)
+  return()
+endif()
 
 # --- verification harness (fits, reference computations, gates) and cases ---
 # The harness minus its main is a library, so unit tests can check its fits too; the cases
@@ -104,3 +129,8 @@ add_test(NAME docs_scenes COMMAND bash ${CMAKE_SOURCE_DIR}/docs/gen-scenes $<TAR
          --check ${CMAKE_SOURCE_DIR}/docs/scenes.md)
 # Every threshold a figure draws comes from its case's gates.toml (reports/check-thresholds).
 add_test(NAME check_thresholds COMMAND perl ${CMAKE_SOURCE_DIR}/reports/check-thresholds ${CMAKE_SOURCE_DIR})
+# `cmake --install` into a temporary prefix, then a separate CMake project that finds it with
+# find_package(fvpm) and runs the solver library (verification/install/).
+add_test(NAME install_downstream COMMAND bash ${CMAKE_SOURCE_DIR}/verification/install/install_test.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_downstream PROPERTIES TIMEOUT 600)
