@@ -134,3 +134,5 @@ add_test(NAME check_thresholds COMMAND perl ${CMAKE_SOURCE_DIR}/reports/check-th
 add_test(NAME install_downstream COMMAND bash ${CMAKE_SOURCE_DIR}/verification/install/install_test.sh
          ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(install_downstream PROPERTIES TIMEOUT 600)
+# The example scenes users start from (examples/): each checked and run for a few steps.
+add_test(NAME examples COMMAND bash ${CMAKE_SOURCE_DIR}/examples/run_examples.sh $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR})
