@@ -83,7 +83,7 @@ add_library(fvpm_harness STATIC ${FVPM_HARNESS_SOURCES})
 target_include_directories(fvpm_harness PUBLIC ${CMAKE_SOURCE_DIR}/verification)
 target_link_libraries(fvpm_harness PUBLIC fvpm_core GSL::gsl)
 target_compile_definitions(fvpm_harness PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*/*.cpp)
+file(GLOB FVPM_CASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/cases/*/*.cpp ${CMAKE_SOURCE_DIR}/studies/*/*.cpp)
 add_executable(fvpm_verify ${CMAKE_SOURCE_DIR}/verification/harness/main.cpp ${FVPM_CASE_SOURCES})
 target_link_libraries(fvpm_verify PRIVATE fvpm_harness CLI11::CLI11)
 # Cases that run the solver as separate processes (vella_impact) call the `fvpm` built here.
@@ -136,3 +136,10 @@ add_test(NAME install_downstream COMMAND bash ${CMAKE_SOURCE_DIR}/verification/i
 set_tests_properties(install_downstream PROPERTIES TIMEOUT 600)
 # The example scenes users start from (examples/): each checked and run for a few steps.
 add_test(NAME examples COMMAND bash ${CMAKE_SOURCE_DIR}/examples/run_examples.sh $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR})
+# The snapshots and run.pvd read back with VTK's own reader (verification/vtk/, python3-vtk9).
+add_test(NAME vtk_read_back COMMAND bash ${CMAKE_SOURCE_DIR}/verification/vtk/vtk_test.sh $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(vtk_read_back PROPERTIES TIMEOUT 300)
+# summary.json and results.json against their JSON Schemas (docs/schemas/, python3-jsonschema).
+add_test(NAME schemas COMMAND bash ${CMAKE_SOURCE_DIR}/verification/schemas/validate.sh
+         $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR} $<TARGET_FILE:fvpm_verify>)
+set_tests_properties(schemas PROPERTIES SKIP_RETURN_CODE 77)

@@ -27,18 +27,19 @@ verify: build
 	 bash reports/make-report $(BUILD)/verification $(BUILD)/reports || status=1; \
 	 exit $$status
 
-# The vella_impact regime diagram: critical F by bisection at R = 0.03 and W = 0.2, 0.36, 0.6, 1.0,
-# the R = 0.2 bisections and bath-size check, the radius / resolution study and the R = 0.05
-# bisection, with the full tier (~32 h of single-core solver time), plus the stability case's slow
-# runs (L/dx = 100, the impact's CFL scan; 20.5 min); gates into build/regime/results.json, figures
-# into build/regime-report/. Stopped (Ctrl-C, SIGTERM) or killed, the same command continues every
-# run from its checkpoint and reads back the finished ones. Where the solver runs go:
+# The regime tier: the regime study (studies/regime/: the cylinder impact's critical F by
+# bisection at R = 0.03 and W = 0.2, 0.36, 0.6, 1.0, the R = 0.2 bisections and bath-size check, the
+# radius / resolution study and the R = 0.05 bisection; ~32 h of single-core solver time), plus the
+# stability case's slow runs with its full tier (L/dx = 100, the impact's CFL scan; 20.5 min); gates
+# into build/regime/results.json, figures into build/regime-report/. Stopped (Ctrl-C, SIGTERM) or
+# killed, the same command continues every run from its checkpoint and reads back the finished ones.
+# Where the solver runs go:
 #   make regime                                       this machine, one run per core
 #   make regime EXECUTOR="--executor slurm --partition P --time 2:00:00"   one Slurm job per run
-# (fvpm_verify --help, "Solver processes"; docs/verification.md, "The regime tier").
+# (fvpm_verify --help, "Solver processes"; studies/regime/README.md, "Running it").
 EXECUTOR ?=
 regime: build
-	@status=0; $(BUILD)/fvpm_verify --tier regime $(EXECUTOR) --case vella_impact --case stability --out $(BUILD)/regime || status=$$?; \
+	@status=0; $(BUILD)/fvpm_verify --tier regime $(EXECUTOR) --case regime --case stability --out $(BUILD)/regime || status=$$?; \
 	 [ $$status -ge 128 ] && exit $$status; \
 	 bash reports/make-report $(BUILD)/regime $(BUILD)/regime-report || status=1; \
 	 exit $$status

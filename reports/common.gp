@@ -1,5 +1,5 @@
 # reports/common.gp - shared style for every report figure. Loaded by reports/make-report before
-# verification/cases/<case>/figures.gp, with these variables already set:
+# verification/cases/<case>/figures.gp (or studies/<study>/figures.gp), with these variables already set:
 #   data_dir   = '<DATA_DIR>/<case>'  (what the case wrote with write_table / write_blocks)
 #   out_dir    = '<OUT_DIR>'          (figures go here as <case>_<fig>.pdf and .png)
 #   case_name  = '<case>'

@@ -4,7 +4,6 @@
 #   laplace/cost.dat                wall_seconds abs_eps_p KE_star_final L_over_dx ...
 #   rayleigh/period_convergence.dat L_over_dx ... T_over_tau_minus_1 (col 3) ... wall_seconds (col 7)
 #   contact_angle/summary.dat       L_over_dx theta_e theta error (col 4) ... wall_seconds (col 10)
-#   vella_impact/bisection.dat      per W: wall_s_cumulative lo hi (regime tier only)
 # Timings are data, never gates. Cases run two solver runs side by side on the 2 cores (and the
 # machine may be shared), so a wall time is indicative to a factor of about 2; instruction counts and
 # the benchmarks (reports/bench.gp) are the careful measurements (reference/cost.md).
@@ -104,7 +103,6 @@ if (has_rows(f_ph)) {
 f_lap = case_dat('laplace', 'cost.dat')
 f_ray = case_dat('rayleigh', 'period_convergence.dat')
 f_ca = case_dat('contact_angle', 'summary.dat')
-f_bis = case_dat('vella_impact', 'bisection.dat')
 # period_convergence.dat has its wall-time column (7) since the work-precision page.
 ray_ok = file_ok(f_ray) && system("awk '!/^#/ && NF >= 7 { n++ } END { print n + 0 }' '".f_ray."'") + 0 > 0
 # Two lines: on one, the pages with the key outside the frame clip it at the canvas's left edge.
@@ -164,28 +162,6 @@ if (file_ok(f_ca)) {
          '' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', \
          '' using ($2 < 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle, \
          '' using ($2 >= 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels right offset char -0.8, 0 font ',8' notitle
-    load 'end_fig.gp'
-  }
-}
-
-# (d) vella_impact: bracket of the critical Froude number against the time spent bisecting
-if (file_ok(f_bis)) {
-  fig = 'vella_impact'
-  do for [ext in FIG_FORMATS] {
-    eval wp_start
-    set title "vella\\_impact, regime tier: the F_c bracket against bisection cost (R = 0.03)\n".\
-        "{/=10 wall time: each round costs its longest run; the bisections share the 2 cores}"
-    set xlabel 'cumulative wall time of the bisection [s]'
-    set ylabel '(F_{hi} - F_{lo}) / F_c [-]'
-    set format y '10^{%L}'
-    set key top right opaque box
-    w_names = system("awk '/^# bisection_W/ { printf \"%s \", $2 }' '".f_bis."'")
-    # the bisections' target width, 2% of F_c (vella_impact_regime.cpp), across the whole frame (a
-    # plotted constant would span only the data's x range)
-    set arrow 1 from graph 0, first 0.02 to graph 1, first 0.02 nohead ls GUIDE
-    plot for [k = 1:words(w_names)] f_bis index word(w_names, k) using 1:(($3 - $2) / (0.5 * ($2 + $3))) \
-         with linespoints lt k ps psz(1.2) title 'W = '.word(w_names, k)[12:], \
-         NaN with lines ls GUIDE title 'bisection target: 2% of F_c'
     load 'end_fig.gp'
   }
 }

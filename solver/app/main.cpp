@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cmd_check.hpp"
 #include "cmd_run.hpp"
 #include "fvpm/checkpoint.hpp"
 #include "fvpm/cloud_io.hpp"
@@ -63,17 +64,6 @@ int cmd_info() {
   std::cout << fvpm::describe(fvpm::run_info());
   std::cout << fmt::format("OpenMP max threads: {} (processors: {})\n", omp_get_max_threads(), omp_get_num_procs());
   return exit_ok;
-}
-
-int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
-  try {
-    const fvpm::Scene s = fvpm::load_scene(path, sets);
-    std::cout << s.to_toml() << fmt::format("# scene_hash: {}\n", fvpm::hash_hex(s.scene_hash()));
-    return exit_ok;
-  } catch (const fvpm::SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
-  }
 }
 
 // Validates a checkpoint file and says what it holds (the scene hash to compare with `fvpm check`).
@@ -236,9 +226,14 @@ void add_run(CLI::App& app, Commands& c) {
 void add_commands(CLI::App& app, Commands& c) {
   app.require_subcommand(1);
   c.info = app.add_subcommand("info", "build and run information");
-  c.check = app.add_subcommand("check", "validate a scene and print it resolved (TOML)");
+  c.check = app.add_subcommand("check", "validate a scene, print it resolved (TOML) with its cost estimate");
   c.check->add_option("scene", c.scene_path, "scene file (TOML)")->required();
   add_repeatable(c.check, "--set", c.sets, "override a key, e.g. --set fluid.mu=0.01 (repeatable)");
+  c.check->footer(
+      "Builds the initial state and its first stage as `fvpm run` would, and ends the TOML with '#' lines:\n"
+      "the scene hash and an estimate (particles, first dt and its limit, steps, wall time). Exit codes: 0\n"
+      "valid; 2 bad input (the scene, particles inside a solid, a bad initial.from cloud); 4 unstable at\n"
+      "the first stage.");
   c.keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
   c.checkpoint = app.add_subcommand("checkpoint", "validate a checkpoint file and print what it holds");
   c.checkpoint->add_option("file", c.checkpoint_path, "checkpoint file (fvpm run --checkpoint-every, --walltime)")

@@ -64,6 +64,38 @@ void ensure_output_dir(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
+bool is_previous_run_file(const std::string& name) {
+  // What a run writes besides scene.toml: a fresh run that stops early or goes unstable must not
+  // leave its predecessor's results beside its own.
+  for (const char* own : {"run.pvd", "unstable.vtp", "checkpoint.bin", "final.csv", "summary.json", "history.csv"})
+    if (name == own) return true;
+  const std::string prefix = "snap_";
+  if (name.rfind(prefix, 0) != 0) return false;
+  std::size_t k = prefix.size();
+  while (k < name.size() && name[k] >= '0' && name[k] <= '9') ++k;
+  if (k - prefix.size() < 5) return false;  // snap_{:05d}: never fewer digits
+  const std::string rest = name.substr(k);
+  return rest == ".vtp" || rest == "_body.vtp" || rest == "_walls.vtp" || rest == ".csv";
+}
+
+std::vector<std::string> remove_previous_run_files(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    // symlink_status: a link named like a snapshot is not a file fvpm wrote (it renames regular files).
+    if (is_previous_run_file(name) && fs::is_regular_file(it->symlink_status())) names.push_back(name);
+  }
+  if (ec) throw std::runtime_error(fmt::format("output folder '{}': cannot list: {}", dir.string(), ec.message()));
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {  // listed first: no removal while the folder is read
+    std::error_code rm;
+    if (!fs::remove(dir / name, rm) && rm)
+      throw std::runtime_error(fmt::format("cannot remove '{}' of a previous run: {}", (dir / name).string(), rm.message()));
+  }
+  return names;
+}
+
 CsvTable::CsvTable(const std::vector<std::string>& real_columns) {
   for (const auto& c : real_columns) column(c);
 }

@@ -4,24 +4,190 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <numbers>
+#include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 
-#include "fvpm/vtk.hpp"
-
 namespace fvpm::detail {
 
-std::string snapshot_vtp(const ParticleState& s, const StageWork& w) {
+namespace {
+
+// Every snapshot file's field data: the time [s] as TIME (and as TimeValue, the array VTK's XML
+// readers take a file's time from, so a snap_*.vtp series opened without run.pvd has its times
+// too) and the step as CYCLE.
+std::vector<VtkArray> time_fields(long step, double time) {
+  return {{"TIME", 1, std::vector<double>{time}},
+          {"CYCLE", 1, std::vector<std::int64_t>{step}},
+          {"TimeValue", 1, std::vector<double>{time}}};
+}
+
+// Segments per disc outline: at radius r the chord's gap to the circle is r (1 - cos(pi/128)) ~
+// 3e-4 r, far below a pixel at any zoom that shows the particles.
+constexpr int circle_segments = 128;
+
+// An axis-aligned box, grown by the points it is given.
+struct Box {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  void add(double x, double y, double r = 0) {
+    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r);
+    y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
+  }
+  Vec2 centre() const { return Vec2(0.5 * (x0 + x1), 0.5 * (y0 + y1)); }
+};
+
+// The part of a wall's line to draw: inside `box` and on the fluid side of every other wall (so
+// walls meeting at a corner stop there). None when empty.
+std::optional<std::pair<Vec2, Vec2>> wall_segment(const Solids& solids, std::size_t b, const Box& box, Vec2 c) {
+  const Wall& wall = solids.walls[b];
+  const Vec2 n = wall.normal, t(-n.y(), n.x());
+  const Vec2 p0 = c - (c - wall.point).dot(n) * n;  // the line's point nearest the fluid's centre
+  const double scale = std::max(box.x1 - box.x0, box.y1 - box.y0);
+  double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+  // The points p0 + s t with a . x >= beta.
+  auto keep = [&](Vec2 a, double beta) {
+    const double at = a.dot(t), r = beta - a.dot(p0);
+    if (std::abs(at) < 1e-12) {
+      if (r > 1e-12 * scale) hi = lo;  // parallel to the bound and beyond it
+      return;
+    }
+    if (at > 0) lo = std::max(lo, r / at);
+    else hi = std::min(hi, r / at);
+  };
+  keep(Vec2(1, 0), box.x0);
+  keep(Vec2(-1, 0), -box.x1);
+  keep(Vec2(0, 1), box.y0);
+  keep(Vec2(0, -1), -box.y1);
+  for (std::size_t j = 0; j < solids.walls.size(); ++j)
+    if (j != b) keep(solids.walls[j].normal, solids.walls[j].normal.dot(solids.walls[j].point));
+  if (!(hi > lo)) return std::nullopt;
+  return std::make_pair(Vec2(p0 + lo * t), Vec2(p0 + hi * t));
+}
+
+}  // namespace
+
+std::string snapshot_vtp(const ParticleState& s, const StageWork& w, long step, double time) {
   // The real particles only (with a symmetry line the stage arrays also hold the ghosts).
   const auto n = static_cast<std::ptrdiff_t>(s.size());
   auto real = [n](const auto& v) { return std::vector<double>(v.begin(), v.begin() + n); };
-  const std::vector<double> fs = real(w.geo.free_surface), p = real(w.prim.p), rho = real(w.prim.rho),
-                            V = real(w.geo.V), u = real(w.prim.u), v = real(w.prim.v);
-  return vtp_points(s.x, s.y, {{"pressure", &p}, {"density", &rho}, {"volume", &V}, {"free_surface", &fs}},
-                    {{"velocity", {&u, &v}}}, VtkEncoding::base64);
+  std::vector<std::int64_t> id(static_cast<std::size_t>(n));
+  std::iota(id.begin(), id.end(), std::int64_t{0});
+  const std::vector<std::int32_t> fs(w.geo.free_surface.begin(), w.geo.free_surface.begin() + n);
+  VtkPolyData pd;
+  pd.points = vtk_xy0(s.x, s.y);
+  // One vertex cell per point, so ParaView shows the points without a Glyph filter.
+  for (std::ptrdiff_t i = 0; i < n; ++i) pd.add_vertex(i);
+  pd.point_data = {{"id", 1, id},
+                   {"support_radius", 1, s.R},
+                   {"mass", 1, s.m},
+                   {"volume", 1, real(w.geo.V)},
+                   {"density", 1, real(w.prim.rho)},
+                   {"pressure", 1, real(w.prim.p)},
+                   {"velocity", 3, vtk_xy0(real(w.prim.u), real(w.prim.v))},
+                   {"free_surface", 1, fs}};
+  pd.scalars = "pressure";
+  pd.vectors = "velocity";
+  pd.field_data = time_fields(step, time);
+  return vtp_polydata(pd, VtkEncoding::base64);
+}
+
+std::string body_vtp(const ParticleState& s, const Solids& solids, long step, double time) {
+  VtkPolyData pd;
+  std::vector<std::int32_t> index;
+  std::vector<double> radius, theta_e, centre, velocity;
+  for (std::size_t k = 0; k < solids.discs.size(); ++k) {
+    const double cx = s.body[4 * k], cy = s.body[4 * k + 1], r = solids.discs[k].radius;
+    const auto first = static_cast<std::int64_t>(pd.n_points());
+    std::vector<std::int64_t> ids;
+    for (int j = 0; j < circle_segments; ++j) {
+      const double a = 2.0 * std::numbers::pi * j / circle_segments;
+      pd.points.insert(pd.points.end(), {cx + r * std::cos(a), cy + r * std::sin(a), 0.0});
+      ids.push_back(first + j);
+    }
+    ids.push_back(first);  // closed
+    pd.add_line(ids);
+    index.push_back(static_cast<std::int32_t>(k));
+    radius.push_back(r);
+    theta_e.push_back(solids.discs[k].theta_e);
+    centre.insert(centre.end(), {cx, cy, 0.0});
+    velocity.insert(velocity.end(), {s.body[4 * k + 2], s.body[4 * k + 3], 0.0});
+  }
+  pd.cell_data = {{"body", 1, index}, {"radius", 1, radius}, {"theta_e", 1, theta_e},
+                  {"centre", 3, centre}, {"velocity", 3, velocity}};
+  pd.field_data = time_fields(step, time);
+  return vtp_polydata(pd, VtkEncoding::base64);
+}
+
+std::string walls_vtp(const ParticleState& s, const Solids& solids, long step, double time) {
+  // The region to draw: the particles' supports and the discs, stretched to each wall's point
+  // nearest the fluid's centre (a wall some way off still shows), then widened by a quarter.
+  Box fluid;
+  for (int i = 0; i < s.size(); ++i) fluid.add(s.x[i], s.y[i], s.R[i]);
+  for (std::size_t k = 0; k < solids.discs.size(); ++k)
+    fluid.add(s.body[4 * k], s.body[4 * k + 1], solids.discs[k].radius);
+  const Vec2 c = fluid.centre();
+  Box box = fluid;
+  for (const Wall& wall : solids.walls) {
+    const Vec2 q = c - (c - wall.point).dot(wall.normal) * wall.normal;
+    box.add(q.x(), q.y());
+  }
+  const double margin = 0.25 * std::max(box.x1 - box.x0, box.y1 - box.y0);
+  box.add(box.x0 - margin, box.y0 - margin);
+  box.add(box.x1 + margin, box.y1 + margin);
+
+  VtkPolyData pd;
+  std::vector<std::int32_t> index, free_slip;
+  std::vector<double> normal, theta_e;
+  for (std::size_t b = 0; b < solids.walls.size(); ++b) {
+    const auto seg = wall_segment(solids, b, box, c);
+    if (!seg) continue;
+    const auto first = static_cast<std::int64_t>(pd.n_points());
+    pd.points.insert(pd.points.end(), {seg->first.x(), seg->first.y(), 0.0, seg->second.x(), seg->second.y(), 0.0});
+    pd.add_line({first, first + 1});
+    const Wall& wall = solids.walls[b];
+    index.push_back(static_cast<std::int32_t>(b));
+    normal.insert(normal.end(), {wall.normal.x(), wall.normal.y(), 0.0});
+    theta_e.push_back(wall.theta_e);
+    free_slip.push_back(wall.slip() ? 1 : 0);
+  }
+  pd.cell_data = {{"wall", 1, index}, {"normal", 3, normal}, {"theta_e", 1, theta_e}, {"free_slip", 1, free_slip}};
+  pd.field_data = time_fields(step, time);
+  return vtp_polydata(pd, VtkEncoding::base64);
+}
+
+std::string part_file(const std::string& particles_file, const std::string& part) {
+  const std::string ext = ".vtp";
+  const bool vtp = particles_file.size() >= ext.size() && particles_file.ends_with(ext);
+  return (vtp ? particles_file.substr(0, particles_file.size() - ext.size()) : particles_file) + "_" + part + ext;
+}
+
+std::vector<PvdEntry> pvd_entries(const std::vector<std::pair<double, std::string>>& snapshots, bool body,
+                                  bool walls) {
+  std::vector<PvdEntry> out;
+  for (const auto& [t, file] : snapshots) {
+    out.push_back({t, 0, file, "particles"});
+    if (!file.starts_with("snap_") || !file.ends_with(".vtp")) continue;  // unstable.vtp: particles only
+    if (body) out.push_back({t, 1, part_file(file, "body"), "body"});
+    if (walls) out.push_back({t, 2, part_file(file, "walls"), "walls"});
+  }
+  return out;
+}
+
+std::string mach_warning(double mach, double t, long step, double c0) {
+  // The sound speed that brings M to the bound at this speed, rounded up to 3 significant digits.
+  const double need = c0 * mach / mach_bound;
+  const double unit = std::pow(10.0, std::floor(std::log10(need)) - 2);
+  const double raise_to = std::ceil(need / unit * (1 - 1e-12)) * unit;
+  return fmt::format("warning: Mach number {:.3g} at t = {:.6g} s (step {}) passes {}, the bound of the weakly "
+                     "compressible model (density varies by ~M^2 = {:.2g}%): raise fluid.c0 from {:.6g} to at least "
+                     "{:.3g} m/s (M <= {} at this step's speed; Mach_max in history.csv gives the run's largest)",
+                     mach, t, step, mach_bound, 100.0 * mach * mach, c0, raise_to, mach_bound);
 }
 
 namespace {
@@ -182,10 +348,17 @@ void Progress::update(long step, double t, double dt, DtLimiter lim, double KE_s
   std::fprintf(stderr, "%sstep %ld  t/t_end %.3f  dt %.3g (%s)  KE* %.3e  |u|max %.3e  ETA %.0fs  %.3g p-steps/s%s",
                tty_ ? "\r" : "", step, frac, dt, to_string(lim), KE_star, umax, eta, wall > 0 ? psteps / wall : 0.0,
                tty_ ? "   " : "\n");
+  open_ = tty_;
 }
 
 void Progress::done() {
   if (!quiet_ && tty_) std::fprintf(stderr, "\n");
+  open_ = false;
+}
+
+void Progress::break_line() {
+  if (open_) std::fprintf(stderr, "\n");
+  open_ = false;
 }
 
 void print_timers(const PhaseTimers& t, double wall) {

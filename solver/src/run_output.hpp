@@ -11,11 +11,32 @@
 #include "fvpm/physics.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/simulation.hpp"
+#include "fvpm/vtk.hpp"
 
 namespace fvpm::detail {
 
-// The real particles' pressure, density, volume, free-surface flag and velocity as VTK points.
-std::string snapshot_vtp(const ParticleState& s, const StageWork& w);
+// A snapshot's files (docs/paraview.md), each with the time [s] and step in its field data:
+// the real particles as VTK points with their arrays; the discs of `solids` at their positions in
+// s.body, each a closed polyline; the walls as segments clipped to the region around the fluid.
+std::string snapshot_vtp(const ParticleState& s, const StageWork& w, long step, double time);
+std::string body_vtp(const ParticleState& s, const Solids& solids, long step, double time);
+std::string walls_vtp(const ParticleState& s, const Solids& solids, long step, double time);
+
+// The file of a snapshot's other part: "snap_00003.vtp", "body" -> "snap_00003_body.vtp".
+std::string part_file(const std::string& particles_file, const std::string& part);
+
+// run.pvd's entries: each snapshot's particles (part 0), and for a snap_NNNNN.vtp its body
+// (part 1) and walls (part 2) files when the scene has them.
+std::vector<PvdEntry> pvd_entries(const std::vector<std::pair<double, std::string>>& snapshots, bool body,
+                                  bool walls);
+
+// The Mach number above which the weakly compressible model is out of its range: density
+// varies by ~M^2 (1% at 0.1).
+constexpr double mach_bound = 0.1;
+
+// The one-line warning for a run whose Mach number `mach` (at time t, with sound speed c0)
+// passed mach_bound: the key to raise and the value that would bring it back within.
+std::string mach_warning(double mach, double t, long step, double c0);
 
 // history.csv: one row per HistoryRow; the contact-angle and body columns only when asked for.
 CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance,
@@ -47,9 +68,12 @@ class Progress {
   Progress(bool quiet, double t_end);
   void update(long step, double t, double dt, DtLimiter lim, double KE_star, double umax, double wall, long psteps);
   void done();
+  // Before another line on stderr: ends a status line being rewritten in place.
+  void break_line();
 
  private:
   bool quiet_, tty_;
+  bool open_ = false;  // a status line is on the terminal without its newline
   double t_end_, next_ = 0.0;
 };
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -135,7 +136,9 @@ std::string stop_text(StopKind k, int signal) {
 }
 
 // The output folder, made ready and locked for this run alone: a second run into it would
-// interleave its files with this one's. None when the run writes no files.
+// interleave its files with this one's. None when the run writes no files. A fresh start then
+// removes what a previous run left there and this one may not overwrite (remove_previous_run_files:
+// its later snapshots, its checkpoint); a restart keeps them, they are its own run's.
 std::unique_ptr<FileLock> claim_output(const RunOptions& opt) {
   if (opt.out_dir.empty()) return nullptr;
   ensure_output_dir(opt.out_dir);
@@ -143,6 +146,7 @@ std::unique_ptr<FileLock> claim_output(const RunOptions& opt) {
   if (!lock->held())
     throw std::runtime_error(fmt::format("output folder '{}' is in use: {}; wait for that run or choose another --out",
                                          opt.out_dir.string(), lock->holder_line()));
+  if (opt.restart.empty()) remove_previous_run_files(opt.out_dir);
   return lock;
 }
 
@@ -170,6 +174,7 @@ class Run {
   double begin_step(DtLimiter& lim);
   void record(double dt, DtLimiter lim, bool last);
   HistoryRow history_row(double dt, DtLimiter lim) const;
+  void check_mach();
   void capture_due();
   void snapshot_due();
   void conclude(std::optional<StopKind> stop, bool decided);
@@ -207,6 +212,8 @@ class Run {
   detail::Progress progress_;
   const double wall_before_;   // wall time of a restarted run before this process (checkpoint)
   double longest_step_ = 0.0;  // [s] wall time, for stopping before the wall-time limit
+  bool mach_warned_ = false;   // the Mach warning is given once per process
+  double mach_above_since_ = -1.0;  // [s] since when the Mach number is above the bound; < 0: it is not
 };
 
 Run::Run(const Scene& scene, const RunOptions& opt)
@@ -283,6 +290,7 @@ double Run::begin_step(DtLimiter& lim) {
     throw crossed(e);
   }
   check_state(rs_.s, w_, rs_.step, rs_.t);
+  check_mach();
   double dt = physics_.stable_dt(rs_.s, w_, lim);
   if (rs_.step == 0) {
     rs_.dt_first = dt;
@@ -306,6 +314,31 @@ void Run::record(double dt, DtLimiter lim, bool last) {
   }
   capture_due();
   snapshot_due();
+}
+
+// Once, when the largest speed has stayed above detail::mach_bound times c0 for two acoustic
+// crossings of the fluid, 2 drop.L / c0: one line on stderr, even with --quiet, since it concerns
+// the results' validity, not progress. A square start or a release excites an acoustic transient
+// whose peak passes the bound for a fraction of a crossing (the square drop's corners reach Mach
+// 0.2-0.4 in its first few milliseconds) and is gone after it; a flow that stays above the bound
+// longer is outside the weakly compressible model. Checked every step, so a run that leaves the
+// model's range briefly and often is still seen.
+void Run::check_mach() {
+  if (mach_warned_) return;
+  const int n = rs_.s.size();  // the real particles
+  double speed2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) speed2 = std::max(speed2, w_.prim.u[i] * w_.prim.u[i] + w_.prim.v[i] * w_.prim.v[i]);
+  const double mach = std::sqrt(speed2) / cfg_.eos.c0;
+  if (!(mach > detail::mach_bound)) {
+    mach_above_since_ = -1.0;
+    return;
+  }
+  if (mach_above_since_ < 0.0) mach_above_since_ = rs_.t;
+  if (rs_.t - mach_above_since_ < 2.0 * scene_.drop.L / cfg_.eos.c0) return;
+  mach_warned_ = true;
+  progress_.break_line();
+  std::fprintf(stderr, "%s\n", detail::mach_warning(mach, rs_.t, rs_.step, cfg_.eos.c0).c_str());
 }
 
 HistoryRow Run::history_row(double dt, DtLimiter lim) const {
@@ -393,10 +426,19 @@ void Run::write_csv_snapshot(const std::string& name, double time) {
   res_.timers.output += seconds_since(t0);
 }
 
+// A .vtp snapshot: the particles, and for snap_NNNNN.vtp the body and the walls beside it
+// (detail::pvd_entries lists them in run.pvd); unstable.vtp holds the particles only.
 void Run::write_snapshot(const std::string& name, double time) {
   const auto t0 = Clock::now();
-  write_file_atomic(opt_.out_dir / name, detail::snapshot_vtp(rs_.s, w_));
-  rs_.snapshots.emplace_back(time, name);
+  write_file_atomic(opt_.out_dir / name, detail::snapshot_vtp(rs_.s, w_, rs_.step, time));
+  if (name.starts_with("snap_")) {
+    if (has_body_)
+      write_file_atomic(opt_.out_dir / detail::part_file(name, "body"), detail::body_vtp(rs_.s, solids_, rs_.step, time));
+    if (!solids_.walls.empty())
+      write_file_atomic(opt_.out_dir / detail::part_file(name, "walls"),
+                        detail::walls_vtp(rs_.s, solids_, rs_.step, time));
+  }
+  rs_.snapshots.emplace_back(time, name);  // once its files are whole
   res_.timers.output += seconds_since(t0);
 }
 
@@ -409,7 +451,8 @@ void Run::write_outputs() {
   const auto t0 = Clock::now();
   write_history();
   write_file_atomic(opt_.out_dir / "final.csv", detail::final_table(rs_.s, w_, provenance_).str());
-  write_file_atomic(opt_.out_dir / "run.pvd", pvd_collection(rs_.snapshots));
+  write_file_atomic(opt_.out_dir / "run.pvd",
+                    pvd_collection(detail::pvd_entries(rs_.snapshots, has_body_, !solids_.walls.empty())));
   res_.timers.output += seconds_since(t0);
 }
 

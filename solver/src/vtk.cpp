@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iterator>
 #include <stdexcept>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -38,11 +39,20 @@ void append_base64(std::string& out, const std::vector<T>& v) {
 }
 
 template <class T>
-void append_array(std::string& out, const char* type, const std::string& name, int components,
-                  const std::vector<T>& v, VtkEncoding enc) {
-  out += fmt::format("        <DataArray type=\"{}\"", type);
+constexpr const char* vtk_type() {
+  if constexpr (std::is_same_v<T, double>) return "Float64";
+  else if constexpr (std::is_same_v<T, std::int32_t>) return "Int32";
+  else return "Int64";
+}
+
+// One <DataArray>; field data also states its tuple count (VTK reads it from there).
+template <class T>
+void append_array(std::string& out, const std::string& name, int components, const std::vector<T>& v,
+                  VtkEncoding enc, bool field = false) {
+  out += fmt::format("        <DataArray type=\"{}\"", vtk_type<T>());
   if (!name.empty()) out += fmt::format(" Name=\"{}\"", xml_attr(name));
   if (components > 1) out += fmt::format(" NumberOfComponents=\"{}\"", components);
+  if (field) out += fmt::format(" NumberOfTuples=\"{}\"", v.size() / static_cast<std::size_t>(components));
   out += enc == VtkEncoding::ascii ? " format=\"ascii\">\n" : " format=\"binary\">\n          ";
   if (enc == VtkEncoding::ascii) {
     auto it = std::back_inserter(out);
@@ -57,6 +67,36 @@ void append_array(std::string& out, const char* type, const std::string& name, i
     out += '\n';
   }
   out += "        </DataArray>\n";
+}
+
+void append_array(std::string& out, const VtkArray& a, VtkEncoding enc, bool field = false) {
+  std::visit([&](const auto& v) { append_array(out, a.name, a.components, v, enc, field); }, a.values);
+}
+
+// Each array of `arrays` must have `tuples` tuples (field data: at least one).
+void check_arrays(const char* where, const std::vector<VtkArray>& arrays, std::size_t tuples, bool field) {
+  for (const VtkArray& a : arrays) {
+    if (a.components < 1 || a.size() % static_cast<std::size_t>(a.components) != 0)
+      throw std::invalid_argument(fmt::format("vtp: {} array '{}' has {} values, not a multiple of {} components",
+                                              where, a.name, a.size(), a.components));
+    if (field ? a.tuples() == 0 : a.tuples() != tuples)
+      throw std::invalid_argument(fmt::format("vtp: {} array '{}' has {} tuples, expected {}", where, a.name,
+                                              a.tuples(), field ? std::string("at least 1") : std::to_string(tuples)));
+  }
+}
+
+void check_cells(const char* what, const std::vector<std::int64_t>& conn, const std::vector<std::int64_t>& offs,
+                 std::size_t n_points) {
+  std::int64_t prev = 0;
+  for (std::int64_t o : offs) {
+    if (o < prev) throw std::invalid_argument(fmt::format("vtp: {} offsets decrease", what));
+    prev = o;
+  }
+  if (prev != static_cast<std::int64_t>(conn.size()))
+    throw std::invalid_argument(fmt::format("vtp: {} offsets end at {}, connectivity has {}", what, prev, conn.size()));
+  for (std::int64_t p : conn)
+    if (p < 0 || p >= static_cast<std::int64_t>(n_points))
+      throw std::invalid_argument(fmt::format("vtp: {} cell names point {} of {}", what, p, n_points));
 }
 
 }  // namespace
@@ -84,6 +124,81 @@ std::string base64_encode(const unsigned char* data, std::size_t n) {
   return out;
 }
 
+std::size_t VtkArray::size() const {
+  return std::visit([](const auto& v) { return v.size(); }, values);
+}
+
+std::vector<double> vtk_xy0(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size())
+    throw std::invalid_argument(fmt::format("vtk_xy0: {} x values, {} y values", x.size(), y.size()));
+  std::vector<double> xyz(3 * x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    xyz[3 * i] = x[i];
+    xyz[3 * i + 1] = y[i];
+    xyz[3 * i + 2] = 0.0;
+  }
+  return xyz;
+}
+
+void VtkPolyData::add_vertex(std::int64_t point) {
+  vert_connectivity.push_back(point);
+  vert_offsets.push_back(static_cast<std::int64_t>(vert_connectivity.size()));
+}
+
+void VtkPolyData::add_line(const std::vector<std::int64_t>& pts) {
+  line_connectivity.insert(line_connectivity.end(), pts.begin(), pts.end());
+  line_offsets.push_back(static_cast<std::int64_t>(line_connectivity.size()));
+}
+
+std::string vtp_polydata(const VtkPolyData& pd, VtkEncoding enc) {
+  if (pd.points.size() % 3 != 0)
+    throw std::invalid_argument(fmt::format("vtp: {} point coordinates, not triples", pd.points.size()));
+  const std::size_t n = pd.n_points();
+  check_arrays("point", pd.point_data, n, false);
+  check_arrays("cell", pd.cell_data, pd.n_cells(), false);
+  check_arrays("field", pd.field_data, 0, true);
+  check_cells("vertex", pd.vert_connectivity, pd.vert_offsets, n);
+  check_cells("line", pd.line_connectivity, pd.line_offsets, n);
+
+  std::string out;
+  out += "<?xml version=\"1.0\"?>\n";
+  out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+  out += "  <PolyData>\n";
+  if (!pd.field_data.empty()) {
+    out += "    <FieldData>\n";
+    for (const VtkArray& a : pd.field_data) append_array(out, a, enc, true);
+    out += "    </FieldData>\n";
+  }
+  out += fmt::format(
+      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
+      "NumberOfPolys=\"0\">\n",
+      n, pd.vert_offsets.size(), pd.line_offsets.size());
+
+  out += "      <PointData";
+  if (!pd.scalars.empty()) out += fmt::format(" Scalars=\"{}\"", xml_attr(pd.scalars));
+  if (!pd.vectors.empty()) out += fmt::format(" Vectors=\"{}\"", xml_attr(pd.vectors));
+  out += ">\n";
+  for (const VtkArray& a : pd.point_data) append_array(out, a, enc);
+  out += "      </PointData>\n";
+  out += "      <CellData>\n";
+  for (const VtkArray& a : pd.cell_data) append_array(out, a, enc);
+  out += "      </CellData>\n";
+
+  out += "      <Points>\n";
+  append_array(out, "Points", 3, pd.points, enc);
+  out += "      </Points>\n";
+  out += "      <Verts>\n";
+  append_array(out, "connectivity", 1, pd.vert_connectivity, enc);
+  append_array(out, "offsets", 1, pd.vert_offsets, enc);
+  out += "      </Verts>\n";
+  out += "      <Lines>\n";
+  append_array(out, "connectivity", 1, pd.line_connectivity, enc);
+  append_array(out, "offsets", 1, pd.line_offsets, enc);
+  out += "      </Lines>\n";
+  out += "    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  return out;
+}
+
 std::string vtp_points(const std::vector<double>& x, const std::vector<double>& y,
                        const std::vector<VtkScalar>& scalars, const std::vector<VtkVector>& vectors,
                        VtkEncoding enc) {
@@ -99,64 +214,37 @@ std::string vtp_points(const std::vector<double>& x, const std::vector<double>& 
     check(name + ".x", v.first);
     check(name + ".y", v.second);
   }
-
-  std::string out;
-  out += "<?xml version=\"1.0\"?>\n";
-  out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
-  out += "  <PolyData>\n";
-  out += fmt::format(
-      "    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
-      "NumberOfPolys=\"0\">\n",
-      n);
-
-  out += "      <PointData";
-  if (!scalars.empty()) out += fmt::format(" Scalars=\"{}\"", xml_attr(scalars.front().first));
-  if (!vectors.empty()) out += fmt::format(" Vectors=\"{}\"", xml_attr(vectors.front().first));
-  out += ">\n";
-  for (const auto& [name, v] : scalars) append_array(out, "Float64", name, 1, *v, enc);
-  std::vector<double> xyz(3 * n);
-  for (const auto& [name, v] : vectors) {
-    for (std::size_t i = 0; i < n; ++i) {
-      xyz[3 * i] = (*v.first)[i];
-      xyz[3 * i + 1] = (*v.second)[i];
-      xyz[3 * i + 2] = 0.0;
-    }
-    append_array(out, "Float64", name, 3, xyz, enc);
-  }
-  out += "      </PointData>\n";
-
-  out += "      <Points>\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    xyz[3 * i] = x[i];
-    xyz[3 * i + 1] = y[i];
-    xyz[3 * i + 2] = 0.0;
-  }
-  append_array(out, "Float64", "Points", 3, xyz, enc);
-  out += "      </Points>\n";
-
+  VtkPolyData pd;
+  pd.points = vtk_xy0(x, y);
   // One vertex cell per point, so ParaView shows the points without a Glyph filter.
-  std::vector<std::int64_t> conn(n), offs(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    conn[i] = static_cast<std::int64_t>(i);
-    offs[i] = static_cast<std::int64_t>(i + 1);
-  }
-  out += "      <Verts>\n";
-  append_array(out, "Int64", "connectivity", 1, conn, enc);
-  append_array(out, "Int64", "offsets", 1, offs, enc);
-  out += "      </Verts>\n";
-  out += "    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  return out;
+  for (std::size_t i = 0; i < n; ++i) pd.add_vertex(static_cast<std::int64_t>(i));
+  for (const auto& [name, v] : scalars) pd.point_data.push_back({name, 1, *v});
+  for (const auto& [name, v] : vectors) pd.point_data.push_back({name, 3, vtk_xy0(*v.first, *v.second)});
+  if (!scalars.empty()) pd.scalars = scalars.front().first;
+  if (!vectors.empty()) pd.vectors = vectors.front().first;
+  return vtp_polydata(pd, enc);
 }
 
-std::string pvd_collection(const std::vector<std::pair<double, std::string>>& time_file) {
+std::string pvd_collection(const std::vector<PvdEntry>& entries) {
   std::string out;
   out += "<?xml version=\"1.0\"?>\n";
   out += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   out += "  <Collection>\n";
-  for (const auto& [t, file] : time_file)
-    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t, xml_attr(file));
+  for (const PvdEntry& e : entries) {
+    // Shortest round-trip digits: the time reads back as the very double of the file's TIME.
+    out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"", e.time, e.part,
+                       xml_attr(e.file));
+    if (!e.name.empty()) out += fmt::format(" name=\"{}\"", xml_attr(e.name));
+    out += "/>\n";
+  }
   out += "  </Collection>\n</VTKFile>\n";
   return out;
+}
+
+std::string pvd_collection(const std::vector<std::pair<double, std::string>>& time_file) {
+  std::vector<PvdEntry> entries;
+  for (const auto& [t, file] : time_file) entries.push_back({t, 0, file, ""});
+  return pvd_collection(entries);
 }
 
 }  // namespace fvpm

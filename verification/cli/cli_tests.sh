@@ -59,6 +59,15 @@ refused lattice_across_symmetry "lattice_across_symmetry.toml: key 'symmetry.x' 
 refused initial_in_body "initial_in_body.toml: key 'initial.from' = 'initial_in_body.csv': particle 2 at \\(0.5, 0.5\\) starts inside the body" -- \
   env -C "$bad" "$fvpm" run initial_in_body.toml
 expect missing_scene 2 "nonexistent.toml" -- "$fvpm" check "$tmp/nonexistent.toml"
+# `fvpm check` ends the resolved scene with '#' lines, its hash and a cost estimate from the
+# solver's own first step; its output is itself a scene, and checks to the same output.
+check check_estimate -- bash -c "'$fvpm' check '$scene' | grep -Eq '^# estimate: 625 particles, dt = [0-9.e-]+ s \(acoustic\), [0-9,]+ steps to t_end = 10 s, ~[0-9.]+ (s|min) on 1 thread .*us per particle-step, reference/cost.md'"
+check check_estimate_max_steps -- bash -c "'$fvpm' check '$scene' --set run.max_steps=30 | grep -Eq '^# estimate: .* 30 steps \(run.max_steps; t_end = 10 s needs [0-9,]+\)'"
+check check_output_is_scene -- bash -c "'$fvpm' check '$scene' >'$tmp/resolved.toml' && '$fvpm' check '$tmp/resolved.toml' | cmp -s - <('$fvpm' check '$scene')"
+# A start `fvpm run` refuses, `fvpm check` refuses too (it builds the initial state), printing nothing.
+expect check_lattice_in_wall 2 "lattice_in_wall.toml: key 'drop.centre' = \\(0, 0\\): particle 0 at .* starts inside wall.0" -- \
+  "$fvpm" check "$bad/lattice_in_wall.toml"
+check check_refused_prints_nothing -- [ ! -s "$tmp/out" ]
 expect bad_set 2 "--set: key 'fluid.mu' = -2" -- "$fvpm" run "$scene" --set fluid.mu=-2 --out "$tmp/r1"
 # /proc refuses new files even to root, so this folder is unwritable on every machine.
 expect unwritable_out 3 "/proc/fvpm_out" -- "$fvpm" run "$scene" --set run.t_end=0.01 --out /proc/fvpm_out --quiet
@@ -171,6 +180,14 @@ if [ "$(id -u)" = 0 ]; then
   check out_device_untouched -- test -c "$tmp/null"
 fi
 expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out ""
+
+# A run that stays past the weakly compressible bound is warned, once, even with --quiet; one
+# within it is not (verification/cli/mach_2mm_drop.toml).
+expect mach_warning 0 "^warning: Mach number [0-9.]+ at t = .* raise fluid\.c0 from 1 to at least [0-9.]+ m/s" -- \
+  "$fvpm" run "$here/mach_2mm_drop.toml" --out "$tmp/mach" --quiet
+check mach_warns_once -- test "$(grep -c Mach "$tmp/err")" -eq 1
+expect mach_below_bound 0 "" -- "$fvpm" run "$here/mach_2mm_drop.toml" --set fluid.c0=5 --out "$tmp/mach5" --quiet
+check mach_no_warning -- test ! -s "$tmp/err"
 
 # Every step writes a checkpoint holding every history row so far: much of the time is output.
 killrun=(run "$scene" --set drop.L_over_dx=10 --set run.t_end=0.3 --set output.snapshots=200

@@ -133,8 +133,18 @@ std::vector<CaseInfo>& case_registry() {
   return registry;
 }
 
-CaseRegistrar::CaseRegistrar(const char* name, const char* description, CaseFunction fn) {
-  case_registry().push_back({name, description, std::move(fn)});
+CaseRegistrar::CaseRegistrar(const char* name, const char* description, CaseFunction fn, std::optional<Tier> only_tier,
+                             std::filesystem::path folder) {
+  case_registry().push_back({name, description, std::move(fn), only_tier, std::move(folder)});
+}
+
+const char* tier_name(Tier tier) {
+  switch (tier) {
+    case Tier::quick: return "quick";
+    case Tier::full: return "full";
+    case Tier::regime: return "regime";
+  }
+  return "?";
 }
 
 }  // namespace fvpm::verify

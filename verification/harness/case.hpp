@@ -1,7 +1,8 @@
 #pragma once
 // A verification case is one function registered under a name (verification/cases/<name>/<name>.cpp).
 // It writes its data first (so a failing case still gets its report), then states gates.
-// Every gate's operator, threshold, reason and source live in verification/cases/<name>/gates.toml:
+// Every gate's operator, threshold, reason and source live in verification/cases/<name>/gates.toml
+// (a study, FVPM_STUDY: in the gates.toml of the folder it registers with):
 //   [gate.<gate_name>]
 //   op = "<="            # one of <=, <, >=, >, ==
 //   threshold = 1e-12
@@ -10,14 +11,16 @@
 // A gate starts as FAIL; NaN fails; a gate missing from the reference file is an error.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace fvpm::verify {
 
 // quick: minutes, in `make test`; full: paper resolutions, `make verify`; regime: full plus the
-// long sweeps that map a whole parameter space (`make regime`: the vella_impact regime diagram).
+// studies, long sweeps that map a whole parameter space (`make regime`).
 enum class Tier { quick, full, regime };
+const char* tier_name(Tier tier);
 
 struct GateResult {
   std::string case_name, gate, op, why, source;
@@ -64,15 +67,20 @@ class CaseContext {
 
 using CaseFunction = std::function<void(CaseContext&)>;
 
+// A verification case runs in every tier, its gates in <cases folder>/<name>/gates.toml. A study
+// (only_tier set) runs in that tier alone, and `folder` holds its gates.toml.
 struct CaseInfo {
   std::string name, description;
   CaseFunction run;
+  std::optional<Tier> only_tier;
+  std::filesystem::path folder;
 };
 
 std::vector<CaseInfo>& case_registry();
 
 struct CaseRegistrar {
-  CaseRegistrar(const char* name, const char* description, CaseFunction fn);
+  CaseRegistrar(const char* name, const char* description, CaseFunction fn, std::optional<Tier> only_tier = {},
+                std::filesystem::path folder = {});
 };
 
 #define FVPM_CASE_CAT2(a, b) a##b
@@ -82,6 +90,13 @@ struct CaseRegistrar {
   static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx);          \
   static ::fvpm::verify::CaseRegistrar FVPM_CASE_CAT(fvpm_case_reg_, NAME)(                \
       #NAME, DESCRIPTION, &FVPM_CASE_CAT(fvpm_case_, NAME));                               \
+  static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx)
+// FVPM_STUDY(name, Tier::regime, "folder of its gates.toml", "one-line description") { ... }: a case
+// that runs only in that tier.
+#define FVPM_STUDY(NAME, TIER, FOLDER, DESCRIPTION)                                        \
+  static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx);          \
+  static ::fvpm::verify::CaseRegistrar FVPM_CASE_CAT(fvpm_case_reg_, NAME)(                \
+      #NAME, DESCRIPTION, &FVPM_CASE_CAT(fvpm_case_, NAME), ::fvpm::verify::TIER, FOLDER); \
   static void FVPM_CASE_CAT(fvpm_case_, NAME)(::fvpm::verify::CaseContext & ctx)
 
 }  // namespace fvpm::verify

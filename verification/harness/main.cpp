@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,7 +56,8 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
 std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& out, const fs::path& cases_dir,
                                  Executor& executor) {
   try {
-    CaseContext ctx(c.name, tier, out, cases_dir / c.name / "gates.toml", &executor);
+    const fs::path gates = c.folder.empty() ? cases_dir / c.name / "gates.toml" : c.folder / "gates.toml";
+    CaseContext ctx(c.name, tier, out, gates, &executor);
     try {
       c.run(ctx);
       // A case that states no gate verifies nothing; count that as a failure, not a pass.
@@ -73,17 +75,27 @@ std::vector<GateResult> run_case(const CaseInfo& c, Tier tier, const fs::path& o
 }
 
 // Cases named with --case run in the order named, once each (`make regime` puts its longest
-// case first); without --case every case runs, by name. An unknown name is an error (nothing).
-std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& cases, const std::vector<std::string>& selected) {
+// case first); without --case every case of the tier runs, by name. A study runs only in its own
+// tier. An unknown name, or a study named outside its tier, is an error (nothing).
+std::optional<std::vector<CaseInfo>> select_cases(const std::vector<CaseInfo>& cases, const std::vector<std::string>& selected,
+                                                  Tier tier) {
   auto find = [&](const std::string& name) {
     return std::find_if(cases.begin(), cases.end(), [&](const CaseInfo& c) { return c.name == name; });
   };
-  for (const auto& name : selected)
-    if (find(name) == cases.end()) {
+  auto in_tier = [&](const CaseInfo& c) { return !c.only_tier || *c.only_tier == tier; };
+  for (const auto& name : selected) {
+    const auto c = find(name);
+    if (c == cases.end()) {
       fmt::print(stderr, "fvpm_verify: unknown case '{}' (see --list)\n", name);
       return std::nullopt;
     }
-  std::vector<CaseInfo> to_run = selected.empty() ? cases : std::vector<CaseInfo>{};
+    if (!in_tier(*c)) {
+      fmt::print(stderr, "fvpm_verify: '{}' runs in the {} tier only (see --list)\n", name, tier_name(*c->only_tier));
+      return std::nullopt;
+    }
+  }
+  std::vector<CaseInfo> to_run;
+  if (selected.empty()) std::copy_if(cases.begin(), cases.end(), std::back_inserter(to_run), in_tier);
   for (const auto& name : selected)
     if (std::none_of(to_run.begin(), to_run.end(), [&](const CaseInfo& c) { return c.name == name; }))
       to_run.push_back(*find(name));
@@ -147,6 +159,10 @@ std::optional<std::vector<CaseInfo>> sorted_cases() {
   return cases;
 }
 
+Tier tier_of(const Options& o) {
+  return o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
+}
+
 // The options that need each other; false after printing why not.
 bool options_consistent(const Options& o) {
   if (o.out_dir.empty()) {
@@ -158,7 +174,7 @@ bool options_consistent(const Options& o) {
 
 // Runs the cases in order, rewriting results.json after each; every gate's result.
 std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Options& o, Executor& executor) {
-  const Tier tier = o.tier_name == "regime" ? Tier::regime : o.tier_name == "full" ? Tier::full : Tier::quick;
+  const Tier tier = tier_of(o);
   const fs::path out = o.out_dir;
   fs::create_directories(out);
   fmt::print("fvpm_verify: solver processes: {}\n", executor.describe());
@@ -193,11 +209,13 @@ int main(int argc, char** argv) {
   const auto cases = sorted_cases();
   if (!cases) return 2;
   if (o.list) {
-    for (const auto& c : *cases) fmt::print("{:<24} {}\n", c.name, c.description);
+    for (const auto& c : *cases)
+      fmt::print("{:<24} {}{}\n", c.name, c.only_tier ? fmt::format("[{} tier only] ", tier_name(*c.only_tier)) : "",
+                 c.description);
     return 0;
   }
   if (!options_consistent(o)) return 2;
-  const auto to_run = select_cases(*cases, o.selected);
+  const auto to_run = select_cases(*cases, o.selected, tier_of(o));
   if (!to_run) return 2;
 
   std::unique_ptr<Executor> executor;

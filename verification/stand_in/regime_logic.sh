@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The regime tier's logic in seconds (`make regime` takes ~16 h on 2 cores): fvpm_verify --tier
-# regime --case vella_impact with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose float/sink
+# regime --case regime (the regime study) with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose float/sink
 # boundary F_syn(W, R, bath) is known, through one executor:
 #   local  this machine, --jobs 2;
 #   slurm  a single-node Slurm cluster that the test starts on localhost (verification/slurm/
@@ -45,13 +45,13 @@ if [ "$mode" = slurm ]; then
   # The duplicate submission below goes through the default.
   executor=(--executor slurm --jobs 2 --launcher 'srun --quiet -n1 -c{threads} {cmd}')
 fi
-# tier OUT EVENTS [fvpm_verify options]: the regime tier of vella_impact on the stand-in. It
+# tier OUT EVENTS [fvpm_verify options]: the regime study on the stand-in. It
 # becomes fvpm_verify, so run it in the background (`tier ... &`: $! is then fvpm_verify's pid) or
 # in a subshell.
 tier() {
   local out=$1 events=$2
   shift 2
-  FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$events exec "$verify" --tier regime --case vella_impact --out "$out" \
+  FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_LOG=$events exec "$verify" --tier regime --case regime --out "$out" \
     "${executor[@]}" "$@"
 }
 gate_values() {  # gate_values RESULTS_JSON: "gate value" lines
@@ -102,7 +102,7 @@ brackets() {
     !/^#/ && NF { printf "%.17g %.17g %.17g %.17g %.17g\n", val(cw), val(cr), val(cb) / 2, $cl, $ch }' "$file")
   [ "$n" -gt 0 ]
 }
-d=$out/vella_impact
+d=$out/regime
 check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 4
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
@@ -117,7 +117,7 @@ check no_run_twice -- test -z "$(awk '$2 == "start" { print $3 }' "$tmp/events" 
 check all_runs_ended -- test "$(grep -cE ' (start|restart) ' "$tmp/events")" -eq "$(grep -cE ' (end|stop) ' "$tmp/events")"
 # No barrier: a bisection's first run starts before the last of the runs it does not need ends.
 first_bisection=$(awk '$2 == "start" && $3 ~ /\/bisect_/ { print $1 }' "$tmp/events" | sort -g | head -1)
-last_other=$(awk '$2 == "end" && $3 ~ /\/(margin|pair|static|study|band|bath_at_rest|paper_(float|sink)($| |_graded|_R0.03_res))/ { print $1 }' \
+last_other=$(awk '$2 == "end" && $3 ~ /\/(margin|pair|study|band|paper_(float|sink)($| |_R0.03_res))/ { print $1 }' \
   "$tmp/events" | sort -g | tail -1)
 check no_barrier -- awk -v a="${first_bisection:-inf}" -v b="${last_other:-0}" 'BEGIN { exit !(a < b) }'
 
@@ -184,7 +184,11 @@ if [ "$mode" = slurm ]; then
   exit
 fi
 
-# ---- local only: gates, run-status, report pages, a failing bisection ----
+# ---- local only: the study's tier, gates, run-status, report pages, a failing bisection ----
+# The study runs in the regime tier only: --list says so, and naming it in another tier is refused.
+check study_listed_tier_only -- grep -q '^regime .*\[regime tier only\]' <("$verify" --list)
+"$verify" --tier full --case regime --out "$tmp/wrong_tier" > "$tmp/log_wrong_tier" 2>&1
+check study_refused_outside_tier -- test $? -eq 2
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
 for g in Fc_vs_model_R0.03_W0.2 Fc_vs_model_R0.03_W0.36 Fc_vs_model_R0.03_W0.6 Fc_vs_model_R0.03_W1 \
@@ -195,7 +199,7 @@ for g in Fc_vs_model_R0.03_W0.2 Fc_vs_model_R0.03_W0.36 Fc_vs_model_R0.03_W0.6 F
 done
 # The 2r/dx = 16 band gate is 1 exactly when the run at the band's upper edge sinks, i.e. when
 # F_syn lies below that edge (the floating paper run, 3.075, is below F_syn at R = 0.03).
-band_run=$(cd "$out/vella_impact/runs" && ls -d band_R0.03_res16_F* 2>/dev/null | head -1)
+band_run=$(cd "$d/runs" && ls -d band_R0.03_res16_F* 2>/dev/null | head -1)
 band_F=${band_run##*_F}
 band_expected=$(awk -v F="${band_F:-nan}" -v Fs="$("$stand_in" synthetic-Fc 0.36 0.03 4)" 'BEGIN { print (Fs < F) ? 1 : 0 }')
 check band_gate_value -- test -n "$band_run" -a "$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>);
@@ -206,7 +210,7 @@ check band_gate_value -- test -n "$band_run" -a "$(perl -MJSON::PP -e 'local $/;
 bash "$src/verification/run-status" "$out" "$stand_in" > "$tmp/status"
 awk 'NR > 1 && !NF { exit } NR > 1' "$tmp/status" > "$tmp/status_runs"
 check status_all_finished -- test "$(awk '$2 != "finished"' "$tmp/status_runs" | wc -l)" -eq 0 -a \
-  "$(wc -l < "$tmp/status_runs")" -eq "$(ls -d "$out"/vella_impact/runs/*/ | wc -l)"
+  "$(wc -l < "$tmp/status_runs")" -eq "$(ls -d "$d"/runs/*/ | wc -l)"
 status_bracket() {  # status_bracket PREFIX: "lo hi" as run-status shows them
   awk -v p="$1" '$1 == p { print $3, $4 }' "$tmp/status"
 }
@@ -230,11 +234,10 @@ kill "$holder"
 wait "$holder" 2>/dev/null
 echo 0 > "$held/exit_status"
 
-# The regime tier's report pages.
+# The study's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
 check report_ok -- test $? -eq 0
-for page in vella_impact_regime vella_impact_regime_R0.03 vella_impact_bath_size vella_impact_small_R \
-            vella_impact_radius_study work_precision_vella_impact; do
+for page in regime_R0.2 regime_R0.03 regime_bath_size regime_small_R regime_radius_study regime_bisection_cost; do
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
 
@@ -242,7 +245,7 @@ done
 # the gate fails with no value, the monotonicity gate counts the gap, the other brackets stand,
 # and the pages are still made.
 bad=$tmp/regime_failing
-FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_FAIL=bisect_R0.03_W1_ "$verify" --tier regime --case vella_impact \
+FVPM_VERIFY_SOLVER=$stand_in FVPM_STAND_IN_FAIL=bisect_R0.03_W1_ "$verify" --tier regime --case regime \
   --jobs 2 --out "$bad" > "$tmp/log_failing" 2>&1
 check failing_run_tier_completes -- test $? -eq 1
 gate_of() {  # gate_of NAME: "value pass" of a gate in $bad/results.json (value "null" when it has none)
@@ -252,13 +255,13 @@ gate_of() {  # gate_of NAME: "value pass" of a gate in $bad/results.json (value 
 }
 check failing_run_gate_fails -- test "$(gate_of Fc_vs_model_R0.03_W1)" = "null 0"
 check failing_run_counted -- test "$(gate_of boundary_decreasing_in_W)" = "1 0"
-awk '!/^#/ && NF && $3 != "nan"' "$bad/vella_impact/boundary_R0.03.dat" > "$tmp/found.dat"
+awk '!/^#/ && NF && $3 != "nan"' "$bad/regime/boundary_R0.03.dat" > "$tmp/found.dat"
 check failing_run_others_stand -- test "$(wc -l < "$tmp/found.dat")" -eq 3
 check failing_run_others_bracket -- brackets "$tmp/found.dat" 3 4 0.02 '$1' 0.03 4
 check status_shows_failed -- test "$(bash "$src/verification/run-status" "$bad" "$stand_in" |
   awk '$1 ~ /^bisect_R0.03_W1_/ && $2 == "failed" { n++ } END { print n + 0 }')" -eq 2
 bash "$src/reports/make-report" "$bad" "$tmp/report_failing" > "$tmp/report_failing.log" 2>&1
-check failing_run_report_ok -- test $? -eq 0 -a -s "$tmp/report_failing/vella_impact_regime_R0.03.png"
+check failing_run_report_ok -- test $? -eq 0 -a -s "$tmp/report_failing/regime_R0.03.png"
 
 echo "regime_logic (local): $pass passed, $fail failed"
 [ "$fail" -eq 0 ] || { echo "--- fvpm_verify:"; tail -40 "$tmp/log"; echo "--- make-report:"; cat "$tmp/report.log"; }

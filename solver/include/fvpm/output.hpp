@@ -22,6 +22,17 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 // link or not a folder (a FIFO, a device).
 void ensure_output_dir(const std::filesystem::path& dir);
 
+// A file a previous fvpm run wrote into its output folder that a new run may leave behind, not
+// overwrite: a snapshot (snap_NNNNN.vtp, snap_NNNNN_body.vtp, snap_NNNNN_walls.vtp,
+// snap_NNNNN.csv; five or more digits), run.pvd, unstable.vtp, checkpoint.bin. By name only.
+bool is_previous_run_file(const std::string& name);
+
+// Removes from `dir` the regular files is_previous_run_file names, never a link, a folder or
+// any other file, and returns their names, sorted. For a fresh run into a used folder: without
+// it, a run with fewer snapshots leaves the old run's later ones beside its own. Throws
+// std::runtime_error naming the file it cannot remove.
+std::vector<std::string> remove_previous_run_files(const std::filesystem::path& dir);
+
 // A CSV table: '#' comment lines, one header row, then rows of numbers (%.17g, so values read
 // back bit for bit; integer columns are written without a decimal point), then optional
 // trailing '#' lines (totals and checks that belong after the data).

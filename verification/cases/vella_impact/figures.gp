@@ -2,9 +2,8 @@
 # liquid bath floats or sinks (Moghimi & Quinlan 2018, section IV.D, Figs. 16-17; Vella & Metcalfe
 # 2007). Data: verification/cases/vella_impact/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
 # sqrt(l_c/g) = 1 s. Gates drawn (thresholds: the gate_<name> variables from
-# verification/cases/vella_impact/gates.toml, the paper's pair from its [reference] table): the band of
-# Fc_vs_model_R0.03_*, bath_at_rest (quick tier: quick_bath_at_rest), static_Fmax_vs_Wmax,
-# bath_Fc_change_W0.6.
+# verification/cases/vella_impact/gates.toml, the paper's pair from its [reference] table):
+# bath_at_rest (quick tier: quick_bath_at_rest), static_Fmax_vs_Wmax.
 
 FS_RED = '#d00000'
 INNER_C = '#6a9fcf'
@@ -14,11 +13,6 @@ psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_PO
 params = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs.dat')."'")
 paper_float = ref_paper_F_float   # the paper's floating and sinking runs (W = 0.36)
 paper_sink = ref_paper_F_sink
-# The model band of the R = 0.03 boundary: one band for the four weights (checked).
-GATE_BAND = gate_Fc_vs_model_R0_03_W0_36
-if (gate_Fc_vs_model_R0_03_W0_2 != GATE_BAND || gate_Fc_vs_model_R0_03_W0_6 != GATE_BAND || gate_Fc_vs_model_R0_03_W1 != GATE_BAND) {
-  print 'vella_impact figures: the Fc_vs_model gates differ between weights; the pages draw the W = 0.36 band'
-}
 
 # ---------------------------------------------------------------- 1. regime diagram (Fig. 16)
 fig = 'regime'
@@ -45,9 +39,8 @@ do for [ext in FIG_FORMATS] {
   load 'end_fig.gp'
 }
 
-# ---------------------------------------------------------------- 1b. regime diagram at R = 0.03 (the gated boundary)
-# Full tier: the paper's pair at R = 0.03; regime tier: also the bisections at four weights, gated
-# within the Fc_vs_model_R0.03_* band of the model at this R (shaded).
+# ---------------------------------------------------------------- 1b. regime diagram at R = 0.03
+# Full tier: the paper's pair at R = 0.03 against the model at this R.
 if (file_ok(dat('runs_R0.03.dat'))) {
   params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
   fig = 'regime_R0.03'
@@ -60,13 +53,8 @@ if (file_ok(dat('runs_R0.03.dat'))) {
     set xrange [0:1.2]
     set yrange [0:8]
     set key top right font ',8' spacing 0.85 samplen 2.5
-    set style fill transparent solid 0.18 noborder
-    # Regime tier: the paper's pair again at 2r/dx = 16 (pair_resolution.dat), drawn at W - 0.03.
-    res16 = file_ok(dat('pair_resolution.dat')) ? dat('pair_resolution.dat') : '/dev/null'
     # The paper's points first, so that FVPM's markers at the same W are drawn over them.
-    plot dat('model.dat') using 1:((1 - GATE_BAND) * $7):((1 + GATE_BAND) * $7) with filledcurves lc rgb '#0072B2' \
-           title sprintf('gate: within %g%% of the model', 100 * GATE_BAND), \
-         dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
+    plot dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
          dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
          '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
          '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: sinks (F = %g)', paper_sink), \
@@ -74,11 +62,7 @@ if (file_ok(dat('runs_R0.03.dat'))) {
          dat('runs_R0.03.dat') using 1:($4 > 0 ? $2 : 1/0) with points pt 9 ps psz(1.3) lc rgb '#D55E00' title 'FVPM run: sinks', \
          dat('runs_R0.03.dat') using 1:($3 + $4 == 0 ? $2 : 1/0) with points pt 2 ps psz(1.6) lc rgb '#000000' title 'FVPM run: undecided / error', \
          dat('boundary_R0.03.dat') using ($1 + 0.03):2:3:4 with yerrorbars pt 7 ps psz(1.0) lc rgb '#009E73' lw 2 \
-           title 'FVPM boundary (bisected bracket, drawn at W + 0.03)', \
-         res16 using (0.33):($1 == 16 && $3 > 0 ? $2 : 1/0) with points pt 6 ps psz(1.5) lw 2 lc rgb '#56B4E9' \
-           title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: floats (drawn at W - 0.03)'), \
-         res16 using (0.33):($1 == 16 && $4 > 0 ? $2 : 1/0) with points pt 8 ps psz(1.5) lw 2 lc rgb '#D55E00' \
-           title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: sinks (drawn at W - 0.03)')
+           title 'FVPM boundary (bisected bracket, drawn at W + 0.03)'
     load 'end_fig.gp'
   }
 }
@@ -377,109 +361,4 @@ do for [ext in FIG_FORMATS] {
   unset multiplot
   load 'end_fig.gp'
 }
-}
-
-# ---------------------------------------------------------------- 6. bath-size sensitivity (regime tier)
-if (file_ok(dat('bath_size.dat'))) {
-  # the scene note is longer than the page: one line per clause
-  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('bath_size.dat')."'")
-  fig = 'bath_size'
-  do for [ext in FIG_FORMATS] {
-    reset
-    load 'begin_fig.gp'
-    GATE_BATH_FC = gate_bath_Fc_change_W0_6
-    set title sprintf("Bath-size sensitivity of the critical Froude number (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'
-    set xlabel 'bath width / l_c [-]'
-    set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
-    set xrange [*:*]
-    set offsets graph 0.25, graph 0.25, graph 0.3, graph 0.3
-    set key top left
-    Fc0 = real(system("awk '!/^#/ && NF && $1 + 0 == $1 { print $5; exit }' '".dat('bath_size.dat')."'"))
-    plot dat('bath_size.dat') using 1:5:3:4 with yerrorbars pt 7 ps psz(1.5) lw 2 lc rgb '#009E73' title 'bisected bracket [lo, hi] and midpoint', \
-         Fc0 * (1 + GATE_BATH_FC) with lines ls GATE title sprintf('±%g%% of the smaller bath', 100 * GATE_BATH_FC), \
-         Fc0 * (1 - GATE_BATH_FC) with lines ls GATE notitle, \
-         Fc0 with lines ls REF notitle, \
-         dat('bath_size.dat') using 1:4:(sprintf('%g x %g l_c, %d particles', $1, $2, $6)) with labels offset 0,1 font ',9' notitle
-    load 'end_fig.gp'
-  }
-}
-
-# ---------------------------------------------------------------- 7. the paper's sinking run against R and 2r/dx (regime tier)
-if (file_ok(dat('radius_study.dat'))) {
-  study_note = system("awk '/^# W = / { sub(/^# /, \"\"); print; exit }' '".dat('radius_study.dat')."'")
-  F_study = real(system("awk '/^# W = / { for (k = 1; k <= NF; ++k) if ($k == \"F\") { v = $(k + 2); sub(/,$/, \"\", v); print v; exit } }' '".dat('radius_study.dat')."'"))
-  fig = 'radius_study'
-  do for [ext in FIG_FORMATS] {
-    reset
-    load 'begin_fig.gp'
-    set multiplot layout 1,2 title "The paper's sinking run against cylinder radius and resolution\n".study_note noenhanced font ',10'
-    set tmargin 6
-    # left: deepest point as a fraction of the sink depth
-    set xlabel 'R = r / l_c [-]'
-    set ylabel 'deepest centre depth / sink depth [-]'
-    set xrange [0:0.22]
-    set yrange [0:1.1]
-    set xtics 0.05
-    set link x2 via (pi * x * F_study**2 / 2) inverse (2 * x / (pi * F_study**2))
-    set x2tics 0.5 nomirror
-    set x2label 'slamming / largest capillary pull ≈ π R F^2/2 [-]' font ',9' offset 0,-0.3
-    set xtics nomirror
-    set key bottom left font ',9'
-    set label 1 'sinks (top 2 l_c sin(θ/2) below the surface)' at graph 0.03, first 1.03 font ',9' tc rgb '#555555'
-    plot 1 with lines ls GUIDE notitle, \
-         dat('radius_study.dat') using ($2 == 4 ? $1 : 1/0):6 with points pt 6 ps psz(1.8) lw 2 lc rgb '#0072B2' title '2r/dx = 4', \
-         dat('radius_study.dat') using ($2 == 8 ? $1 : 1/0):6 with points pt 7 ps psz(1.6) lc rgb '#0072B2' title '2r/dx = 8', \
-         dat('radius_study.dat') using ($2 == 16 ? $1 : 1/0):6 with points pt 9 ps psz(1.8) lc rgb '#D55E00' title '2r/dx = 16'
-    unset label 1
-    unset link x2
-    unset x2tics
-    unset x2label
-    # right: centre depth against time, one line per run
-    set xlabel 't (g/l_c)^{1/2} [-]'
-    set ylabel 'centre depth / l_c [-]'
-    set xrange [0:*]
-    set yrange [-0.3:3.1]  # room for the key above the sink depths
-    set xtics 0.2
-    set ytics 0.5
-    set key top left font ',8' spacing 0.9
-    set title "2r/dx = 4 thin, 8 medium, 16 wide pale;\ndotted: each R's sink depth" font ',9' noenhanced
-    n_runs = int(system("awk '!/^#/ && NF { n++ } END { print n + 0 }' '".dat('radius_study.dat')."'"))
-    run_R(k) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $1; exit } }' '%s'", k, dat('radius_study.dat'))))
-    run_res(k) = int(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $2; exit } }' '%s'", k, dat('radius_study.dat'))))
-    run_sink(k) = real(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print $5; exit } }' '%s'", k, dat('radius_study.dat'))))
-    run_graded(k) = int(system(sprintf("awk '!/^#/ && NF { if (++n == %d) { print ($12 > 0); exit } }' '%s'", k, dat('radius_study.dat'))))
-    R_col(R) = R > 0.15 ? '#D55E00' : (R > 0.075 ? '#0072B2' : '#009E73')
-    plot for [k = 1:n_runs] dat('radius_trajectories.dat') index sprintf('R%g_res%d', run_R(k), run_res(k)) using 1:2 \
-           with lines lw (run_res(k) == 4 ? 1 : (run_res(k) == 16 ? 6 : 2)) \
-           lc rgb (run_res(k) == 16 ? '#a0'.R_col(run_R(k))[2:7] : R_col(run_R(k))) \
-           title sprintf('R = %g, 2r/dx = %d%s', run_R(k), run_res(k), run_graded(k) ? ', graded' : ''), \
-         for [k = 1:n_runs] run_sink(k) with lines dt 3 lw 1.2 lc rgb (R_col(run_R(k))) notitle
-    unset multiplot
-    load 'end_fig.gp'
-  }
-}
-
-# ---------------------------------------------------------------- 8. F_c over the model against R (regime tier)
-if (file_ok(dat('small_R.dat'))) {
-  small_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('small_R.dat')."'")
-  fig = 'small_R'
-  do for [ext in FIG_FORMATS] {
-    reset
-    load 'begin_fig.gp'
-    set title "Critical Froude number of FVPM over the quasi-static model's, same R\n".small_note noenhanced font ',9'
-    set xlabel 'R = r / l_c [-]'
-    set ylabel 'F_c (FVPM) / F_c (quasi-static model) [-]'
-    set logscale x  # R = 0.03 and 0.05 apart enough for their labels
-    set xrange [0.02:0.3]
-    set yrange [0.8:2.8]
-    set xtics (0.02, 0.03, 0.05, 0.1, 0.2, 0.3)
-    set key top left font ',9'
-    set label 1 sprintf('gate: within %g%% of the model (dotted)', 100 * GATE_BAND) at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
-    plot 1 with lines ls REF title 'quasi-static model (docs/method.md 10.4)', \
-         1 + GATE_BAND with lines ls GATE notitle, 1 - GATE_BAND with lines ls GATE notitle, \
-         dat('small_R.dat') using 1:($5 / $6):($3 / $6):($4 / $6) with yerrorbars pt 7 ps psz(1.4) lw 2 \
-           lc rgb '#009E73' title 'FVPM: bisected bracket / model', \
-         dat('small_R.dat') using 1:($4 / $6):(sprintf('%.2f-%.2f x', $3 / $6, $4 / $6)) with labels offset 0,1.2 font ',9' notitle
-    load 'end_fig.gp'
-  }
 }

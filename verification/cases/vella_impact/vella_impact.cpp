@@ -1,12 +1,12 @@
 // A horizontal cylinder released onto a liquid bath floats or sinks (paper section IV.D, Figs.
 // 16-17; Vella & Metcalfe 2007): the quiescent bath (well-balanced gravity), float/sink outcomes
-// on either side of a wide margin, the paper's pair at W = 0.36, and the critical Froude number
-// by bisection against the quasi-static models of harness/vella_model.hpp.
+// on either side of a wide margin and of the quasi-static models of harness/vella_model.hpp, the
+// paper's pair at W = 0.36, and static floating.
 // Units: l_c = 1 m, sqrt(l_c/g) = 1 s, rho = 1, sigma = 1 (verification/cases/vella_impact/vella_impact.toml).
 // Every run is a separate `fvpm run` process through the executor (harness/impact_run.hpp); gates:
 // verification/cases/vella_impact/gates.toml; how and why: verification/cases/vella_impact/README.md.
-// The case body: plan the tier's runs, run them, bisect (the regime tier's part is
-// vella_impact_regime.cpp), write the report's tables, gate.
+// The case body: plan the tier's runs, run them, write the report's tables, gate. The regime tier
+// runs it as the full tier; vella_impact.hpp is what other code that makes the same runs uses.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,8 +30,8 @@ using namespace fvpm::verify;
 
 namespace fvpm::verify::vella {
 
-// This build's fvpm, or the program FVPM_VERIFY_SOLVER names: a stand-in that tests this case's
-// logic (bisections, tables, gates, report pages) in seconds rather than the regime tier's hours
+// This build's fvpm, or the program FVPM_VERIFY_SOLVER names: a stand-in that tests the logic of
+// code that makes these runs (bisections, tables, gates, report pages) in seconds rather than hours
 // (verification/stand_in/).
 const SolverProgram& solver() {
   static const SolverProgram program = [] {
@@ -68,6 +68,44 @@ std::string scene_note(const Impact& at) {
                      at.F_ref, at.two_r_over_dx, at.width, at.depth, graded);
 }
 
+// The regime diagram's tables at one radius (verification/cases/vella_impact/figures.gp "regime", "regime_R0.03").
+void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impact& at,
+                         const std::vector<const ImpactRun*>& runs, const std::vector<Bracket>& boundary) {
+  const double theta = at.theta_deg * pi / 180.0;
+  Rows table;
+  for (const ImpactRun* r : runs)
+    table.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth, r->t_decided,
+                     r->wall_seconds, double(r->particles), double(r->steps)});
+  const std::vector<std::string> note{scene_note(at)};
+  write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
+              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
+  // The barrier FVPM's boundary implies beyond the model's, W (F_c^2 - F_c,model^2) / 2 [sigma l_c], at
+  // both ends of the bracket: 0.34-0.70 at R = 0.03, of the same order at every W.
+  Rows bound;
+  for (const Bracket& b : boundary) {
+    const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
+    auto excess = [&](double F) { return 0.5 * b.W * (F * F - Fm * Fm); };
+    bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi)});
+  }
+  if (bound.empty()) bound.push_back(std::vector<double>(8, NAN));
+  write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix),
+              {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi"}, bound, note);
+}
+
+void write_model_table(CaseContext& ctx, const Impact& base) {
+  const double theta = base.theta_deg * pi / 180.0;
+  Rows model;
+  for (double W = 0.1; W <= 1.3001; W += 0.02)
+    model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
+                     W < 1.3 ? point_load_small_W(W) : NAN, critical_froude_fixed_angle(W, 0.01, theta),
+                     full_pull_froude_bound(W, theta), critical_froude_fixed_angle(W, paper_small_R, theta)});
+  // The model at R = 0.01 is the small-R end the R -> 0 bound is compared with.
+  write_table(ctx.data_dir() / "model.dat",
+              {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
+               fmt::format("Fc_fixed_angle_R{}", paper_small_R)},
+              model, {scene_note(base)});
+}
+
 namespace {
 
 // The static push (full tier): speed and duration.
@@ -100,33 +138,6 @@ Rows static_force_curve(double R, double theta) {
     rows.push_back({beta, fixed_angle_centre_depth(beta, R, theta), fixed_angle_force(beta, R, theta)});
   }
   return rows;
-}
-
-// The regime diagram's tables at one radius (verification/cases/vella_impact/figures.gp "regime", "regime_R0.03"):
-// runs<suffix>.dat, every run with its outcome, and boundary<suffix>.dat, the bisected brackets with
-// the models' F_c at that R.
-void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impact& at,
-                         const std::vector<const ImpactRun*>& runs, const std::vector<Bisection>& boundary) {
-  const double theta = at.theta_deg * pi / 180.0;
-  Rows table;
-  for (const ImpactRun* r : runs)
-    table.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth, r->t_decided,
-                     r->wall_seconds, double(r->particles), double(r->steps)});
-  const std::vector<std::string> note{scene_note(at)};
-  write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
-              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
-  // The barrier FVPM's boundary implies beyond the model's, W (F_c^2 - F_c,model^2) / 2 [sigma l_c], at
-  // both ends of the bracket: 0.34-0.70 at R = 0.03, of the same order at every W
-  // (verification/cases/vella_impact/README.md "Where the impact energy goes").
-  Rows bound;
-  for (const Bisection& b : boundary) {
-    const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
-    auto excess = [&](double F) { return 0.5 * b.W * (F * F - Fm * Fm); };
-    bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi)});
-  }
-  if (bound.empty()) bound.push_back(std::vector<double>(8, NAN));
-  write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix),
-              {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi"}, bound, note);
 }
 
 // A run's energy budget (harness/impact_energy.hpp) as a row of paper_pair_energy.dat: R, F, then
@@ -219,33 +230,27 @@ void write_paper_pairs(CaseContext& ctx, const std::vector<const ImpactRun*>& pa
   write_pair_model(ctx, pairs, in);
 }
 
-// ---- the tier's runs ----
+}  // namespace
 
-// Every tier: the bath alone and a pair far on either side of the boundary (F = 2 floats, F = 10
-// sinks at W = 0.36), which a sign error in the body force or the capillary pull turns around; in
-// the full tier's bath (2,000 particles on the symmetry line). A coarser bath (2r/dx = 6,
-// 3 x 2.2 l_c) is too near the boundary at F = 10: it only just sinks, depending on the lattice's
-// alignment.
-void plan_margins(TierRuns& t, const Impact& base) {
+// ---- the runs near the boundary (vella_impact.hpp) ----
+
+// Every tier: a pair far on either side of the boundary (F = 2 floats, F = 10 sinks at W = 0.36),
+// which a sign error in the body force or the capillary pull turns around; in the full tier's bath
+// (2,000 particles on the symmetry line). A coarser bath (2r/dx = 6, 3 x 2.2 l_c) is too near the
+// boundary at F = 10: it only just sinks, depending on the lattice's alignment.
+void plan_margins(DiagramRuns& t, const Impact& base) {
   t.slow.in = t.fast.in = base;
   t.slow.in.F = 2.0;
   t.fast.in.F = 10.0;
   t.slow.in.snapshots = t.fast.in.snapshots = 80;  // every 0.05 sqrt(l_c/g) until the outcome
   t.slow.tag = fmt::format("margin_F{}", t.slow.in.F);
   t.fast.tag = fmt::format("margin_F{}", t.fast.in.F);
-  // The bath alone for 10 sqrt(l_c/g) at dx = 0.1 l_c (the split balances a lattice bath exactly
-  // at any resolution; the whole bath at dx = 0.05 l_c costs 16 min for the same round-off result).
-  t.bath.in = base;
-  t.bath.in.body = false;
-  t.bath.in.t_end = 10.0;
-  t.bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
-  t.bath.tag = "bath_at_rest";
 }
 
-// Full tier, part 1: the paper's pair, and two more weights, each a pair on either side of the
+// Full tier: the paper's pair, and two more weights, each a pair on either side of the
 // quasi-static F_c by a wide margin (0.8x and 3x: the FVPM boundary lies above the model,
 // verification/cases/vella_impact/README.md "Why the boundary lies above the model").
-void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) {
+void plan_full_impacts(DiagramRuns& t, const CaseContext& ctx, const Impact& base) {
   const double theta = base.theta_deg * pi / 180.0;
   for (double W : {0.2, 0.6})
     for (double f : {0.8, 3.0}) {
@@ -258,17 +263,12 @@ void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) 
   t.paper_sink.in.F = ctx.reference_value("paper_F_sink");
   t.paper_float.tag = "paper_float";
   t.paper_sink.tag = "paper_sink";
-  // The paper's sinking run again on a graded bath (2 levels beyond 2 r: a third of the particles),
-  // the check that grading leaves the impact alone (the regime tier's small-R runs use it).
-  t.paper_sink_graded.in = t.paper_sink.in;
-  t.paper_sink_graded.in.coarsen_levels = 2;
-  t.paper_sink_graded.in.coarsen_beyond_r = 2.0;
-  t.paper_sink_graded.tag = "paper_sink_graded";
   // The paper's pair again at R = 0.03 (2r/dx = 8; a bath graded 4 levels beyond 3 r: 7,485
   // particles, 34,000-39,500 steps, the longest runs of the tier). The paper leaves R open; at R = 0.2
   // its sinking run floats, held by the slamming resistance pi R F^2 sigma that the quasi-static
   // model lacks. That resistance falls with R, and at R = 0.03 the FVPM boundary lies 10-59% above
-  // the model, growing with W (verification/cases/vella_impact/README.md "What `make regime` gives").
+  // the model, growing with W (verification/cases/vella_impact/README.md "Parameters the paper
+  // leaves open, and the choices").
   for (ImpactRun* r : {&t.small_float, &t.small_sink}) r->in = small_R_impact(base, base.W);
   t.small_float.in.F = t.paper_float.in.F;
   t.small_sink.in.F = t.paper_sink.in.F;
@@ -279,7 +279,39 @@ void plan_full_impacts(TierRuns& t, const CaseContext& ctx, const Impact& base) 
   t.small_float.in.snapshots = t.small_sink.in.snapshots = 80;
 }
 
-// Full tier, part 2: static floating. The limit from a body pushed down at 0.1 sqrt(g l_c) in the
+namespace {
+
+// ---- the tier's runs ----
+
+// Every run the case makes, by role: the diagram's and the case's own. Held in place while they
+// run (the run list points into it).
+struct TierRuns : DiagramRuns {
+  ImpactRun bath;                                 // every tier
+  ImpactRun paper_sink_graded, push;              // full tier
+  std::vector<ImpactRun> releases;                // full tier
+};
+
+// Every tier: the bath alone for 10 sqrt(l_c/g) at dx = 0.1 l_c (the split balances a lattice bath
+// exactly at any resolution; the whole bath at dx = 0.05 l_c costs 16 min for the same round-off
+// result).
+void plan_bath(TierRuns& t, const Impact& base) {
+  t.bath.in = base;
+  t.bath.in.body = false;
+  t.bath.in.t_end = 10.0;
+  t.bath.in.two_r_over_dx = 4;  // dx = 0.1 l_c
+  t.bath.tag = "bath_at_rest";
+}
+
+// Full tier: the paper's sinking run again on a graded bath (2 levels beyond 2 r: a third of the
+// particles), the check that grading leaves the impact alone (the small-R runs rest on it).
+void plan_graded(TierRuns& t) {
+  t.paper_sink_graded.in = t.paper_sink.in;
+  t.paper_sink_graded.in.coarsen_levels = 2;
+  t.paper_sink_graded.in.coarsen_beyond_r = 2.0;
+  t.paper_sink_graded.tag = "paper_sink_graded";
+}
+
+// Full tier: static floating. The limit from a body pushed down at 0.1 sqrt(g l_c) in the
 // same bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
 // verification/cases/vella_impact/README.md "Static floating"); and a body placed at rest on the
 // surface with 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the
@@ -302,11 +334,10 @@ void plan_full_statics(TierRuns& t, const Impact& base) {
   }
 }
 
-// The tier's runs, longest first, so the two solver processes finish together: the 2r/dx = 16 pair,
-// the R = 0.03 pair, the push, the releases, then the rest; the radius study last.
+// The tier's runs, longest first, so the two solver processes finish together: the R = 0.03 pair,
+// the push, the releases, then the rest.
 std::vector<ImpactRun*> run_order(TierRuns& t, const CaseContext& ctx) {
   std::vector<ImpactRun*> runs;
-  if (ctx.regime()) runs = {&t.fine_float, &t.fine_sink};
   if (!ctx.quick()) {
     runs.insert(runs.end(), {&t.small_float, &t.small_sink, &t.push});
     for (auto r = t.releases.rbegin(); r != t.releases.rend(); ++r) runs.push_back(&*r);
@@ -314,63 +345,21 @@ std::vector<ImpactRun*> run_order(TierRuns& t, const CaseContext& ctx) {
   runs.insert(runs.end(), {&t.bath, &t.slow, &t.fast});
   for (auto& r : t.brackets) runs.push_back(&r);
   if (!ctx.quick()) runs.insert(runs.end(), {&t.paper_float, &t.paper_sink, &t.paper_sink_graded});
-  for (auto& r : t.study) runs.push_back(&r);
   return runs;
 }
 
 // ---- tables for verification/cases/vella_impact/figures.gp ----
 
-// The regime diagrams (runs, bisected brackets, models), the bisections' cost and the bath-size
-// check. Quick and full tiers write the runs they have; the bisection tables are the regime tier's.
-void write_regime_data(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
-  const double theta = base.theta_deg * pi / 180.0;
+// The regime diagrams at R = 0.2 and (full tier) 0.03, with the runs the tier has and no bisected
+// bracket, and the models.
+void write_regime_data(CaseContext& ctx, const Impact& base, const TierRuns& t) {
   std::vector<const ImpactRun*> all{&t.slow, &t.fast};
   if (!ctx.quick()) all.insert(all.end(), {&t.paper_float, &t.paper_sink});
   for (auto& r : t.brackets) all.push_back(&r);
-  for (auto& b : bounds.at_R02)
-    for (auto& r : b.runs) all.push_back(&r);
-  for (auto& r : bounds.enlarged.runs) all.push_back(&r);
-  write_regime_tables(ctx, "", base, all, bounds.at_R02);
-  if (!ctx.quick()) {
-    std::vector<const ImpactRun*> all_small{&t.small_float, &t.small_sink};
-    for (auto& b : bounds.at_R003)
-      for (auto& r : b.runs)
-        if (r.tag != t.small_float.tag && r.tag != t.small_sink.tag) all_small.push_back(&r);
-    write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), t.small_float.in, all_small, bounds.at_R003);
-  }
-  Rows model;
-  for (double W = 0.1; W <= 1.3001; W += 0.02)
-    model.push_back({W, critical_froude_fixed_angle(W, base.R, theta), critical_froude_point_load(W),
-                     W < 1.3 ? point_load_small_W(W) : NAN, critical_froude_fixed_angle(W, 0.01, theta),
-                     full_pull_froude_bound(W, theta), critical_froude_fixed_angle(W, paper_small_R, theta)});
-  // The model at R = 0.01 is the small-R end the R -> 0 bound is compared with
-  // (verification/cases/vella_impact/README.md "Small R").
-  write_table(ctx.data_dir() / "model.dat",
-              {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
-               fmt::format("Fc_fixed_angle_R{}", paper_small_R)},
-              model, {scene_note(base)});
-  if (!bounds.at_R003.empty()) {
-    // Bracket of F_c against the wall time spent on it (reports/work_precision.gp); regime tier only.
-    std::vector<Rows> blocks;
-    std::vector<std::string> names;
-    for (const Bisection& b : bounds.at_R003) {
-      blocks.push_back(b.progress.empty() ? Rows{{NAN, NAN, NAN}} : b.progress);
-      names.push_back(fmt::format("bisection_W{}", b.W));
-    }
-    write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
-                 {fmt::format("R = {}: one row per round of runs that narrowed the bracket [lo, hi] of F_c; a round "
-                              "costs its longest run (W = {}: the full tier's pair is the first row)",
-                              paper_small_R, small_R_W)},
-                 names);
-  }
-  if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
-    const Bisection& b1 = bounds.enlarged;
-    auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
-    write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-                {{base.width, base.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
-                 {1.5 * base.width, 1.4 * base.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
-                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(base))});
-  }
+  write_regime_tables(ctx, "", base, all, {});
+  if (!ctx.quick())
+    write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), t.small_float.in, {&t.small_float, &t.small_sink}, {});
+  write_model_table(ctx, base);
 }
 
 // The bath alone: its speed history; returns the largest speed (NaN if the run failed).
@@ -471,7 +460,7 @@ void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double s
 
 using namespace fvpm::verify::vella;
 
-FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, critical Froude number vs quasi-static model") {
+FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes vs quasi-static model, static floating") {
   const bool quick = ctx.quick();
   if (solver().stand_in)
     std::printf("  vella_impact: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
@@ -479,31 +468,17 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   const Impact base;
   TierRuns t;
   plan_margins(t, base);
+  plan_bath(t, base);
   if (!quick) {
     plan_full_impacts(t, ctx, base);
+    plan_graded(t);
     plan_full_statics(t, base);
   }
-  if (ctx.regime()) plan_regime(t, ctx, base);
-  std::vector<ImpactRun*> runs = run_order(t, ctx);
-  Boundaries bounds;
-  if (ctx.regime()) {
-    // The R = 0.03 pair starts its weight's bisection, which runs it; the rest run beside them.
-    std::erase_if(runs, [&](const ImpactRun* r) { return r == &t.small_float || r == &t.small_sink; });
-    runs.insert(runs.begin() + 2, &t.fine_band);
-    bisect_boundaries(ctx, base, t, bounds, runs);
-  } else {
-    run_all(ctx, runs);
-  }
+  run_all(ctx, run_order(t, ctx));
 
-  write_regime_data(ctx, base, t, bounds);
+  write_regime_data(ctx, base, t);
   write_blocks(ctx.data_dir() / "trajectories.dat", trajectory_columns, {trajectory_block(t.slow), trajectory_block(t.fast)},
                {scene_note(base)}, {"slow_float_run", "fast_sink_run"});
-  if (ctx.regime()) {
-    write_small_R(ctx, base, bounds);
-    write_radius_study(ctx, base, t);
-    print_boundaries(base, bounds);
-    write_pair_resolution(ctx, {&t.small_float, &t.small_sink, &t.fine_float, &t.fine_sink, &t.fine_band});
-  }
   if (!quick) write_paper_pairs(ctx, {&t.paper_float, &t.paper_sink, &t.small_float, &t.small_sink});
   const double bath_max = write_bath(ctx, base, t.bath);
   double static_F_max = NAN;
@@ -517,5 +492,4 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes, c
   ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(t.slow, "floats"));
   ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(t.fast, "sinks"));
   if (!quick) gate_full(ctx, base, t, static_F_max);
-  if (ctx.regime()) gate_regime(ctx, base, t, bounds);
 }

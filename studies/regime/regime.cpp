@@ -1,8 +1,11 @@
-// The regime tier of the vella_impact case (vella_impact.cpp has the case and what it verifies):
-// the critical Froude number by bisection at four weights (R = 0.03) and at R = 0.2 and 0.05, the
-// bath-size check, the paper's pair and the band run at 2r/dx = 16, and the paper's sinking run
-// against resolution and radius; their tables and gates. Every run is an `fvpm run` process
-// (harness/impact_run.hpp); how and why: verification/cases/vella_impact/README.md.
+// The regime study: the float/sink boundary of the cylinder impact of the vella_impact case (paper
+// section IV.D, Fig. 16; Vella & Metcalfe 2007) mapped by bisection. The critical Froude number at
+// four weights (R = 0.03) and at R = 0.2 and 0.05, the bath-size check, the paper's pair and the
+// band run at 2r/dx = 16, and the paper's sinking run against resolution and radius; their tables
+// and gates. It runs in the regime tier only (`make regime`). The scenes are the case's
+// (verification/cases/vella_impact/vella_impact.hpp, harness/impact_scene.hpp); every run is an
+// `fvpm run` process through the executor (harness/impact_run.hpp), in <out>/regime/runs/. Gates:
+// studies/regime/gates.toml; findings: studies/regime/README.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,12 +20,56 @@
 
 #include "cases/vella_impact/vella_impact.hpp"
 #include "harness/bisection.hpp"
+#include "harness/case.hpp"
 #include "harness/impact_energy.hpp"
+#include "harness/impact_run.hpp"
+#include "harness/impact_scene.hpp"
+#include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 
-namespace fvpm::verify::vella {
+using namespace fvpm;
+using namespace fvpm::verify;
+using namespace fvpm::verify::vella;
 
 namespace {
+
+constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
+constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
+constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
+constexpr double weights_R02[] = {small_R_W, bath_check_W};  // the bisections at R = 0.2
+// The gate whose band (|F_c / F_c(model) - 1| <= threshold) the 2r/dx = 16 edge run tests.
+constexpr const char* model_band_gate = "Fc_vs_model_R0.03_W0.36";
+
+// The study's runs besides the bisections. The diagram's runs (vella_impact.hpp: the margins, the
+// model pairs, the paper's pair at R = 0.2 and 0.03) are the vella_impact full tier's scenes and
+// tags, made again here so the study's folder holds every run its pages draw. Held in place while
+// they run (the run list points into it).
+struct StudyRuns : DiagramRuns {
+  ImpactRun fine_float, fine_sink, fine_band;  // the paper's pair and the band run at 2r/dx = 16
+  std::vector<ImpactRun> study;                // the paper's sinking run against resolution and radius
+};
+
+// A bisection's runs as the study keeps them (tables, report pages); the bracketing itself is
+// harness/bisection.hpp.
+struct Bisection : Bracket {
+  std::string tag;  // its runs are tagged TAG_F<F> (reference/vella_impact_regime.csv)
+  std::vector<ImpactRun> runs;
+  Rows progress;  // {wall seconds so far, lo, hi}: the bracket against its cost (page bisection_cost)
+  double wall = 0;
+};
+
+std::vector<Bracket> brackets(const std::vector<Bisection>& bs) { return {bs.begin(), bs.end()}; }
+
+// The boundaries the study bisects.
+struct Boundaries {
+  std::vector<Bisection> at_R003;  // the regime boundary at R = 0.03, one per regime_start weight
+  std::vector<Bisection> at_R02;   // R = 0.2: W = 0.36 and the bath-size check's W = 0.6
+  Bisection enlarged;              // W = 0.6 again in the enlarged bath
+  const Bisection* bath_base = nullptr;  // its base-bath bisection, once both have run
+  Bisection small_R;               // W = 0.36 at R = 0.05
+  // W = 0.36 at the three radii: the excess over the model against R.
+  std::vector<std::pair<const Bisection*, double>> excess_chain(const Impact& base) const;
+};
 
 // Critical F by bisection (harness/bisection.hpp): the bracket's ends are run first (lo must float,
 // hi sink; an end on the wrong side becomes the other end, and the moved end goes 1.5x outward, hi
@@ -33,14 +80,14 @@ constexpr double F_max = 12.0;
 // The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
 // each a bracket by measurement (reference/vella_impact_regime_runs.csv): at W = 0.2, 1.05 x floats
 // and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats and 2 x
-// sinks. W = 0.36 starts from the full tier's pair instead (3.075, 3.342 = 1.077, 1.171 x). bisect()
-// moves an end that is on the wrong side.
+// sinks. W = 0.36 starts from the paper's pair at R = 0.03 instead (3.075, 3.342 = 1.077, 1.171 x).
+// bisect() moves an end that is on the wrong side.
 struct RegimeStart {
   double W, lo, hi;
 };
 constexpr RegimeStart regime_start[] = {{0.2, 1.05, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
 Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome : "error", r.wall_seconds}; }
-// `ends`: runs already made at lo and hi (the full tier's pair); when they bracket F_c, the bisection
+// `ends`: runs already made at lo and hi (the paper's pair); when they bracket F_c, the bisection
 // starts from them and does not run its ends again.
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
                  double width = 0.02, std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
@@ -74,15 +121,15 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
   return b;
 }
 
-// Regime tier: the paper's sinking run (W = 0.36, F = 3.342) at other resolutions and radii, one run
-// each; the deepest centre depth is the measure. Against 2r/dx at R = 0.2 it gives the
-// discretisation error of the outcome; against R (same W, F, Re, theta) the hydrodynamic part of the
-// resistance, which the quasi-static model leaves out: the slamming force ~ pi rho U^2 r is pi R F^2
-// in units of sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
+// The paper's sinking run (W = 0.36, F = 3.342) at other resolutions and radii, one run each; the
+// deepest centre depth is the measure. Against 2r/dx at R = 0.2 it gives the discretisation error
+// of the outcome; against R (same W, F, Re, theta) the hydrodynamic part of the resistance, which
+// the quasi-static model leaves out: the slamming force ~ pi rho U^2 r is pi R F^2 in units of
+// sigma, against at most 2 sigma of capillary pull, and it vanishes only as R -> 0
 // (verification/cases/vella_impact/README.md "Why the boundary lies above the model"). R = 0.2 at
-// 2r/dx = 8 is the full tier's paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3
-// levels beyond 3 r: 4,175 particles, ~10 min, against 32,000 uniform): the same resolution as
-// R = 0.2 and 0.1, so the depth chain compares radii only.
+// 2r/dx = 8 is the paper_sink run. R = 0.05 at 2r/dx = 8 runs on a graded bath (3 levels beyond
+// 3 r: 4,175 particles, ~10 min, against 32,000 uniform): the same resolution as R = 0.2 and 0.1,
+// so the depth chain compares radii only.
 struct StudyPoint {
   double R;
   int two_r_over_dx;
@@ -112,9 +159,9 @@ void bisect_with_bath_check(CaseContext& ctx, const Impact& base, double W, Boun
   out.bath_base = &res;
 }
 
-// The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: the full
-// tier's paper_sink run), or none.
-const ImpactRun* study_run(const TierRuns& t, const Impact& base, double R, int res) {
+// The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: paper_sink),
+// or none.
+const ImpactRun* study_run(const StudyRuns& t, const Impact& base, double R, int res) {
   if (R == base.R && res == base.two_r_over_dx) return &t.paper_sink;
   for (const ImpactRun& r : t.study)
     if (r.in.R == R && r.in.two_r_over_dx == res) return &r;
@@ -123,23 +170,24 @@ const ImpactRun* study_run(const TierRuns& t, const Impact& base, double R, int 
 
 // F_c at 2r/dx = 16 lies in the model band when a run at or above the band's lower edge floats (the
 // paper's floating run) and the run at its upper edge sinks; 1 then, else 0.
-void gate_band_at_res16(CaseContext& ctx, const Impact& base, const TierRuns& t) {
+void gate_band_at_res16(CaseContext& ctx, const Impact& base, const StudyRuns& t) {
   const double Fm = model_Fc_small_R(base);
   const double band = ctx.gate_threshold(model_band_gate);
   const double below = t.fine_float.in.F >= (1.0 - band) * Fm ? outcome_is(t.fine_float, "floats") : 0.0;
   const double above = outcome_is(t.fine_band, "sinks");
-  std::printf("  vella_impact: 2r/dx = 16, W = %g: F = %.4f %s, F = %.4f (%.3g x the model's %.4f) %s, F = %.4f %s\n", base.W,
+  std::printf("  regime: 2r/dx = 16, W = %g: F = %.4f %s, F = %.4f (%.3g x the model's %.4f) %s, F = %.4f %s\n", base.W,
               t.fine_float.in.F, t.fine_float.outcome.c_str(), t.fine_band.in.F, t.fine_band.in.F / Fm, Fm,
               t.fine_band.outcome.c_str(), t.fine_sink.in.F, t.fine_sink.outcome.c_str());
   ctx.gate(fmt::format("Fc_in_band_R{}_W{}_res{}", paper_small_R, base.W, t.fine_band.in.two_r_over_dx), below * above);
 }
 
-}  // namespace
-
-// Regime tier: the R = 0.03 pair at the paper's resolution, 2r/dx = 16, on a bath graded one level
-// more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c; 25,670 particles, 77,000-93,000 steps,
-// the longest runs of any tier), and the paper's sinking run at other resolutions and radii.
-void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
+// The diagram's runs (vella_impact.hpp), then the R = 0.03 pair at the paper's resolution,
+// 2r/dx = 16, on a bath graded one level more (5 beyond 3 r: the coarsest spacing stays 0.12 l_c;
+// 25,670 particles, 77,000-93,000 steps, the longest runs of the study), and the paper's sinking
+// run at other resolutions and radii.
+void plan_study(StudyRuns& t, const CaseContext& ctx, const Impact& base) {
+  plan_margins(t, base);
+  plan_full_impacts(t, ctx, base);
   for (ImpactRun* r : {&t.fine_float, &t.fine_sink}) {
     r->in = small_R_impact(base, base.W);
     r->in.two_r_over_dx = 2 * base.two_r_over_dx;
@@ -151,8 +199,8 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   t.fine_sink.tag = fmt::format("paper_sink_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx);
   // The model band's upper edge at the same resolution: with the floating paper run (3.075, above
   // the band's lower edge 0.85 x 2.854) it decides whether F_c at 2r/dx = 16 lies in the band, in
-  // one run where a bisection would take four (4.2-4.4 h each; verification/cases/vella_impact/
-  // README.md "The band at 2r/dx = 16").
+  // one run where a bisection would take four (4.2-4.4 h each; studies/regime/README.md "The band
+  // at 2r/dx = 16").
   const double Fm = model_Fc_small_R(base);
   t.fine_band = make_run(t.fine_float.in, (1.0 + ctx.gate_threshold(model_band_gate)) * Fm,
                          fmt::format("band_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx));
@@ -165,14 +213,25 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
   }
 }
 
-// Regime tier: every bisection side by side, each starting as soon as its own inputs exist (no
-// barrier), sharing the executor's places with the runs that need no bisection; each one's runs,
-// and so its bracket, are the same as when run alone.
-// - The regime boundary: F_c at four weights, at R = 0.03 on the full tier's graded bath, the radius
-//   of the gated paper pair. There the liquid's inertia, which the quasi-static model leaves out, is
-//   small (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36;
-//   verification/cases/vella_impact/README.md "Small R"). W = 0.36 starts from the full tier's pair
-//   (it runs them first), the other weights from regime_start.
+// The runs no bisection needs, longest first, so the solver processes finish together: the
+// 2r/dx = 16 pair and band run, the margins, the model pairs, the paper's pair at R = 0.2; the
+// radius study last. The R = 0.03 pair starts its weight's bisection, which runs it.
+std::vector<ImpactRun*> beside_bisections(StudyRuns& t) {
+  std::vector<ImpactRun*> runs{&t.fine_float, &t.fine_sink, &t.fine_band, &t.slow, &t.fast};
+  for (auto& r : t.brackets) runs.push_back(&r);
+  runs.insert(runs.end(), {&t.paper_float, &t.paper_sink});
+  for (auto& r : t.study) runs.push_back(&r);
+  return runs;
+}
+
+// Every bisection side by side, each starting as soon as its own inputs exist (no barrier),
+// sharing the executor's places with the runs that need no bisection; each one's runs, and so its
+// bracket, are the same as when run alone.
+// - The regime boundary: F_c at four weights, at R = 0.03 on the graded bath of the paper's pair
+//   there. There the liquid's inertia, which the quasi-static model leaves out, is small
+//   (slamming / largest capillary pull ~ pi R F^2 / 2 ~ 0.5 at W = 0.36; studies/regime/README.md
+//   "Small R"). W = 0.36 starts from that pair (it runs them first), the other weights from
+//   regime_start.
 // - R = 0.2: F_c at W = 0.36 (the excess over the model against R) and W = 0.6 (the bath-size
 //   check), from the bracket [0.8, 3] x F_c(model): at this R the FVPM boundary lies 2.5x above the
 //   model (verification/cases/vella_impact/README.md "Why the boundary lies above the model").
@@ -180,8 +239,8 @@ void plan_regime(TierRuns& t, const CaseContext& ctx, const Impact& base) {
 //   particles, ~10 min a run): the test of the slamming explanation. The excess of F_c over the
 //   quasi-static model for the same R must fall with R, from 0.2 to 0.05 to 0.03. The bracket starts
 //   at [1.1, 1.3] x the model; bisect() moves an end that is on the wrong side.
-// `beside`: the tier's runs that no bisection needs, longest first, run in the same pool.
-void bisect_boundaries(CaseContext& ctx, const Impact& base, TierRuns& t, Boundaries& out,
+// `beside`: the runs that no bisection needs, longest first, run in the same pool.
+void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Boundaries& out,
                        const std::vector<ImpactRun*>& beside) {
   const double theta = base.theta_deg * pi / 180.0;
   std::vector<std::function<void()>> bisections;
@@ -223,14 +282,53 @@ std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const 
   return {{at_02, base.R}, {&small_R, small_R_radius}, {at_003, paper_small_R}};
 }
 
-// The R = 0.03 pair at 2r/dx = 8 (full tier) and 16 (regime tier): pair_resolution.dat.
+// ---- tables for studies/regime/figures.gp ----
+
+// The regime diagrams at R = 0.2 and 0.03 (every run, the bisected brackets, the models), the
+// bisections' cost and the bath-size check.
+void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {
+  std::vector<const ImpactRun*> all{&t.slow, &t.fast, &t.paper_float, &t.paper_sink};
+  for (auto& r : t.brackets) all.push_back(&r);
+  for (auto& b : bounds.at_R02)
+    for (auto& r : b.runs) all.push_back(&r);
+  for (auto& r : bounds.enlarged.runs) all.push_back(&r);
+  write_regime_tables(ctx, "", base, all, brackets(bounds.at_R02));
+  std::vector<const ImpactRun*> all_small{&t.small_float, &t.small_sink};
+  for (auto& b : bounds.at_R003)
+    for (auto& r : b.runs)
+      if (r.tag != t.small_float.tag && r.tag != t.small_sink.tag) all_small.push_back(&r);
+  write_regime_tables(ctx, fmt::format("_R{}", paper_small_R), t.small_float.in, all_small, brackets(bounds.at_R003));
+  write_model_table(ctx, base);
+  // Bracket of F_c against the wall time spent on it (page bisection_cost).
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  for (const Bisection& b : bounds.at_R003) {
+    blocks.push_back(b.progress.empty() ? Rows{{NAN, NAN, NAN}} : b.progress);
+    names.push_back(fmt::format("bisection_W{}", b.W));
+  }
+  write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
+               {fmt::format("R = {}: one row per round of runs that narrowed the bracket [lo, hi] of F_c; a round "
+                            "costs its longest run (W = {}: the paper's pair is the first row)",
+                            paper_small_R, small_R_W)},
+               names);
+  if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
+    const Bisection& b1 = bounds.enlarged;
+    auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
+    write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
+                {{base.width, base.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
+                 {1.5 * base.width, 1.4 * base.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
+                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(base))});
+  }
+}
+
+// The R = 0.03 pair at 2r/dx = 8 and 16, and the band run: pair_resolution.dat.
 void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>& runs) {
   Rows table;
   for (const ImpactRun* r : runs) {
     table.push_back({double(r->in.two_r_over_dx), r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth,
                      depth_fraction(*r), r->t_decided, double(r->particles), double(r->steps), r->wall_seconds,
                      double(r->in.coarsen_levels)});
-    std::printf("  vella_impact: R = %g, F = %g, 2r/dx = %d: %s, deepest centre %.4f l_c, decided at t = %.4f (%ld steps, %.0f s)\n",
+    std::printf("  regime: R = %g, F = %g, 2r/dx = %d: %s, deepest centre %.4f l_c, decided at t = %.4f (%ld steps, %.0f s)\n",
                 r->in.R, r->in.F, r->in.two_r_over_dx, r->outcome.c_str(), r->max_depth, r->t_decided, r->steps, r->wall_seconds);
   }
   write_table(ctx.data_dir() / "pair_resolution.dat",
@@ -239,7 +337,7 @@ void write_pair_resolution(CaseContext& ctx, const std::vector<const ImpactRun*>
               table, {scene_note(runs.front()->in) + "; 2r/dx = 16 graded one level more"});
 }
 
-// F_c over the model against R at W = 0.36 (verification/cases/vella_impact/figures.gp "small_R"; regime tier).
+// F_c over the model against R at W = 0.36 (page small_R).
 void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bounds) {
   const double theta = base.theta_deg * pi / 180.0;
   Rows rows;
@@ -248,7 +346,7 @@ void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bound
     const double Fm = critical_froude_fixed_angle(b->W, R, theta);
     rows.push_back({R, b->W, b->lo, b->hi, b->Fc(), Fm, b->Fc() / Fm - 1.0,
                     b->runs.empty() ? NAN : double(b->runs.front().particles), b->wall});
-    std::printf("  vella_impact: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
+    std::printf("  regime: W = %g, R = %g: bisected F_c in [%.4f, %.4f]; model %.4f\n", b->W, R, b->lo, b->hi, Fm);
   }
   write_table(ctx.data_dir() / "small_R.dat",
               {"R", "W", "lo", "hi", "Fc", "Fc_model", "excess", "particles", "wall_s"}, rows,
@@ -257,8 +355,8 @@ void write_small_R(CaseContext& ctx, const Impact& base, const Boundaries& bound
                            small_R_radius, paper_small_R)});
 }
 
-// The paper's sinking run against resolution and radius (regime tier; verification/cases/vella_impact/figures.gp "radius_study").
-void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t) {
+// The paper's sinking run against resolution and radius (page radius_study).
+void write_radius_study(CaseContext& ctx, const Impact& base, const StudyRuns& t) {
   Rows rows;
   std::vector<Rows> blocks;
   std::vector<std::string> names;
@@ -270,7 +368,7 @@ void write_radius_study(CaseContext& ctx, const Impact& base, const TierRuns& t)
                     double(r->particles), double(r->steps), r->wall_seconds, double(r->in.coarsen_levels)});
     blocks.push_back(trajectory_block(*r));
     names.push_back(fmt::format("R{}_res{}", r->in.R, r->in.two_r_over_dx));
-    std::printf("  vella_impact: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
+    std::printf("  regime: W = %g, F = %g, R = %g, 2r/dx = %d: deepest centre %.4f l_c = %.3f of the sink depth (%s)\n",
                 r->in.W, r->in.F, r->in.R, r->in.two_r_over_dx, r->max_depth, depth_fraction(*r), r->outcome.c_str());
   }
   const std::string note = fmt::format("W = {}, F = {}, theta = {} deg, Re = {} at F = {}, bath {} x {} l_c, symmetry line",
@@ -288,18 +386,20 @@ void print_boundaries(const Impact& base, const Boundaries& bounds) {
     for (const Bisection& b : *set) {
       const double R = set == &bounds.at_R003 ? paper_small_R : base.R;
       const double Fm = critical_froude_fixed_angle(b.W, R, theta);
-      std::printf("  vella_impact: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
+      std::printf("  regime: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
                   "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
                   b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
                   0.5 * b.W * (b.hi * b.hi - Fm * Fm));
     }
   if (bounds.bath_base)
-    std::printf("  vella_impact: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
+    std::printf("  regime: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
                 base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width, 1.4 * base.depth,
                 bounds.enlarged.lo, bounds.enlarged.hi);
 }
 
-// Every bisection's F_c against the bracket the tier measured before (reference/
+// ---- gates (studies/regime/gates.toml) ----
+
+// Every bisection's F_c against the bracket the study measured before (reference/
 // vella_impact_regime.csv, with its revision and command): the largest relative change of the
 // midpoint. NaN when a bisection found no boundary or has no stored bracket.
 double largest_change_from_reference(const CaseContext& ctx, const Boundaries& bounds) {
@@ -313,7 +413,7 @@ double largest_change_from_reference(const CaseContext& ctx, const Boundaries& b
   for (const Bisection* b : all) {
     const auto it = stored.find(b->tag);
     const double change = it == stored.end() ? NAN : b->Fc() / it->second - 1.0;
-    std::printf("  vella_impact: %s: F_c %.4f, stored %.4f: %+.2f%%\n", b->tag.c_str(), b->Fc(),
+    std::printf("  regime: %s: F_c %.4f, stored %.4f: %+.2f%%\n", b->tag.c_str(), b->Fc(),
                 it == stored.end() ? NAN : it->second, 100.0 * change);
     largest = std::isfinite(change) ? std::max(largest, std::abs(change)) : NAN;
     if (std::isnan(largest)) break;
@@ -321,7 +421,7 @@ double largest_change_from_reference(const CaseContext& ctx, const Boundaries& b
   return largest;
 }
 
-void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const Boundaries& bounds) {
+void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {
   const double theta = base.theta_deg * pi / 180.0;
   ctx.gate("Fc_vs_reference", largest_change_from_reference(ctx, bounds));
   ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx), outcome_is(t.fine_float, "floats"));
@@ -360,4 +460,24 @@ void gate_regime(CaseContext& ctx, const Impact& base, const TierRuns& t, const 
   ctx.gate("model_excess_falls_with_R", excess_violations);
 }
 
-}  // namespace fvpm::verify::vella
+}  // namespace
+
+FVPM_STUDY(regime, Tier::regime, FVPM_SOURCE_DIR "/studies/regime",
+           "cylinder impact's regime diagram: critical Froude number by bisection against the quasi-static model") {
+  if (solver().stand_in)
+    std::printf("  regime: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
+                solver().path.c_str());
+  const Impact base;
+  StudyRuns t;
+  plan_study(t, ctx, base);
+  Boundaries bounds;
+  const std::vector<ImpactRun*> beside = beside_bisections(t);
+  bisect_boundaries(ctx, base, t, bounds, beside);
+
+  write_diagrams(ctx, base, t, bounds);
+  write_small_R(ctx, base, bounds);
+  write_radius_study(ctx, base, t);
+  print_boundaries(base, bounds);
+  write_pair_resolution(ctx, {&t.small_float, &t.small_sink, &t.fine_float, &t.fine_sink, &t.fine_band});
+  gate_regime(ctx, base, t, bounds);
+}
