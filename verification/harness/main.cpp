@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fvpm/output.hpp"
+#include "fvpm/run_info.hpp"
 #include "harness/case.hpp"
 #include "harness/executor.hpp"
 
@@ -35,10 +36,15 @@ Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(); }
 // Rewritten after every case (a temporary file renamed over it), so a crash or timeout later keeps what already ran.
 void write_results(const fs::path& out, const std::vector<GateResult>& results, const std::string& tier) {
   Json j = Json::array();
+  // Every entry names the build that computed it, so a report made later from another checkout
+  // still says which code the numbers are of.
+  const fvpm::RunInfo build = fvpm::run_info();
   for (const auto& r : results)
     j.push_back({{"case", r.case_name}, {"gate", r.gate}, {"value", number_or_null(r.value)},
                  {"op", r.op}, {"threshold", number_or_null(r.threshold)}, {"pass", r.pass},
-                 {"why", r.why}, {"source", r.source}, {"tier", tier}});
+                 {"why", r.why}, {"source", r.source}, {"tier", tier}, {"revision", build.git_revision},
+                 {"source_hash", build.source_hash},
+                 {"build", fmt::format("{} {} {}", build.compiler, build.flags, build.build_type)}});
   fvpm::write_file_atomic(out / "results.json", j.dump(2) + "\n");
   // The same gates as a Markdown table (the gates table of docs/verification.md points here).
   std::string md = "| case | gate | value | op | threshold | result | why |\n|---|---|---|---|---|---|---|\n";
