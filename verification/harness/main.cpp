@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@
 
 #include "fvpm/output.hpp"
 #include "fvpm/run_info.hpp"
+#include "fvpm/scene.hpp"
 #include "harness/case.hpp"
 #include "harness/executor.hpp"
 
@@ -33,8 +35,23 @@ namespace {
 using Json = nlohmann::ordered_json;
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(); }
 
+// Each case's scene files (every *.toml of its folder but gates.toml) by name, with their resolved
+// scene hash (the hash in summary.json and resume.key; `fvpm check` prints it).
+using SceneHashes = std::map<std::string, Json>;
+Json scene_hashes(const fs::path& folder) {
+  std::map<std::string, std::string> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.path().extension() == ".toml" && e.path().filename() != "gates.toml")
+      found[e.path().filename().string()] = fvpm::hash_hex(fvpm::load_scene(e.path().string()).scene_hash());
+  Json j = Json::object();
+  for (const auto& [name, hash] : found) j[name] = hash;
+  return j;
+}
+
 // Rewritten after every case (a temporary file renamed over it), so a crash or timeout later keeps what already ran.
-void write_results(const fs::path& out, const std::vector<GateResult>& results, const std::string& tier) {
+void write_results(const fs::path& out, const std::vector<GateResult>& results, const std::string& tier,
+                   const SceneHashes& scenes = {}) {
   Json j = Json::array();
   // Every entry names the build that computed it, so a report made later from another checkout
   // still says which code the numbers are of.
@@ -44,7 +61,8 @@ void write_results(const fs::path& out, const std::vector<GateResult>& results, 
                  {"op", r.op}, {"threshold", number_or_null(r.threshold)}, {"pass", r.pass},
                  {"why", r.why}, {"source", r.source}, {"tier", tier}, {"revision", build.git_revision},
                  {"source_hash", build.source_hash},
-                 {"build", fmt::format("{} {} {}", build.compiler, build.flags, build.build_type)}});
+                 {"build", fmt::format("{} {} {}", build.compiler, build.flags, build.build_type)},
+                 {"scenes", scenes.count(r.case_name) ? scenes.at(r.case_name) : Json::object()}});
   fvpm::write_file_atomic(out / "results.json", j.dump(2) + "\n");
   // The same gates as a Markdown table (the gates table of docs/verification.md points here).
   std::string md = "| case | gate | value | op | threshold | result | why |\n|---|---|---|---|---|---|---|\n";
@@ -185,7 +203,9 @@ std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Opt
   fs::create_directories(out);
   fmt::print("fvpm_verify: solver processes: {}\n", executor.describe());
   std::vector<GateResult> all;
+  SceneHashes scenes;
   for (const auto& c : to_run) {
+    scenes[c.name] = scene_hashes(c.folder.empty() ? fs::path(o.cases_dir) / c.name : c.folder);
     fmt::print("== {} ({} tier): {}\n", c.name, o.tier_name, c.description);
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
@@ -195,7 +215,7 @@ std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Opt
     fmt::print("== {}: {:.2f} s wall\n", c.name, seconds);
     std::fflush(stdout);
     all.insert(all.end(), got.begin(), got.end());
-    write_results(out, all, o.tier_name);
+    write_results(out, all, o.tier_name, scenes);
   }
   if (all.empty()) write_results(out, all, o.tier_name);  // still leave a (empty) results.json
   return all;

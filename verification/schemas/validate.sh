@@ -86,7 +86,7 @@ expect(len(gates) > 0 and all(g["case"] == "beta_closure" and g["tier"] == "quic
        "verify/results.json: no beta_closure gates of the quick tier")
 ran = {"case": "x", "gate": "ran", "value": None, "op": "", "threshold": None, "pass": False,
        "why": "an exception", "source": "harness", "tier": "quick", "revision": "0123456789ab",
-       "source_hash": "0123456789abcdef", "build": "GCC 12.2.0 -O2 Release"}
+       "source_hash": "0123456789abcdef", "build": "GCC 12.2.0 -O2 Release", "scenes": {}}
 valid(results, [ran], "a failed 'ran' gate")
 
 # Fields the schemas do not name are allowed everywhere.
