@@ -106,6 +106,11 @@ endif()
 enable_testing()
 add_test(NAME unit COMMAND fvpm_unit)
 add_test(NAME cli COMMAND bash ${CMAKE_SOURCE_DIR}/verification/cli/cli_tests.sh $<TARGET_FILE:fvpm> ${CMAKE_SOURCE_DIR})
+# Hostile input and a failing machine (full disk, no memory): documented exit code, one line, the
+# output folder as it was (verification/hostile/).
+add_test(NAME hostile COMMAND bash ${CMAKE_SOURCE_DIR}/verification/hostile/hostile.sh $<TARGET_FILE:fvpm>
+         $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR})
+set_tests_properties(hostile PROPERTIES TIMEOUT 600)
 add_test(NAME verify_quick COMMAND fvpm_verify --tier quick --out ${CMAKE_BINARY_DIR}/verification-quick)
 set_tests_properties(verify_quick PROPERTIES TIMEOUT 1200 FIXTURES_SETUP quick_data)
 # The quick tier's report (make-report: gnuplot pages, phases table, report.pdf), so a broken

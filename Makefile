@@ -56,7 +56,8 @@ bench: build
 	@$(BUILD)/fvpm_bench --benchmark_out=$(BUILD)/bench/bench.json --benchmark_out_format=json \
 	   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
-# libFuzzer on the scene parser and the CSV readers (clang; not part of the tests).
+# libFuzzer on the scene parser, the CSV readers and the checkpoint decoder (clang; not part of the
+# tests). FUZZ_SECONDS per target.
 FUZZ_SECONDS ?= 60
 fuzz:
 	@bash verification/fuzz/run-fuzz $(CURDIR) $(BUILD) $(FUZZ_SECONDS)

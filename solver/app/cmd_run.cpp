@@ -4,11 +4,15 @@
 
 #include <signal.h>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 
-#include "fvpm/checkpoint.hpp"
+#include <fmt/format.h>
+
+#include "failure.hpp"
+#include "fvpm/errors.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/scene.hpp"
 #include "fvpm/simulation.hpp"
@@ -38,25 +42,24 @@ void install_stop_handlers() {
 int stopped_early(const fvpm::RunResult& r) {
   std::cerr << "stopped (" << r.stop_reason << ") at step " << r.steps << ", t = " << r.t_final
             << " s; continue with --restart " << r.checkpoint.string() << "\n";
-  return r.stop == fvpm::StopKind::signal ? exit_signal_base + r.stop_signal : exit_walltime;
+  return r.stop == fvpm::StopKind::signal ? fvpm::exit_signal_base + r.stop_signal : fvpm::exit_walltime;
+}
+
+// Command-line values CLI11 lets through: NaN passes its PositiveNumber check.
+void check_args(const RunArgs& args) {
+  if (args.out.empty()) throw fvpm::InputError("fvpm run: --out is empty: name the output folder");
+  if (!(std::isfinite(args.walltime) && args.walltime >= 0))
+    throw fvpm::InputError(fmt::format("fvpm run: --walltime {}: must be a finite number of seconds > 0", args.walltime));
+  if (args.restart_given && args.restart.empty())
+    throw fvpm::InputError("fvpm run: --restart is empty: name the checkpoint file");
 }
 
 }  // namespace
 
 int cmd_run(const RunArgs& args) {
-  constexpr int exit_ok = 0, exit_bad_input = 2, exit_io = 3, exit_unstable = 4;
-  fvpm::Scene scene;
   try {
-    scene = fvpm::load_scene(args.scene, args.sets);
-  } catch (const fvpm::SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
-  }
-  if (args.out.empty()) {  // an empty folder name would run and write nothing
-    std::cerr << "fvpm run: --out is empty: name the output folder\n";
-    return exit_bad_input;
-  }
-  try {
+    check_args(args);
+    const fvpm::Scene scene = fvpm::load_scene(args.scene, args.sets);
     fvpm::RunOptions opt;
     opt.out_dir = args.out;
     opt.quiet = args.quiet;
@@ -70,24 +73,8 @@ int cmd_run(const RunArgs& args) {
     if (!args.quiet)
       std::cerr << "done: " << r.steps << " steps, " << r.state.size() << " particles, KE* = " << r.KE_star
                 << ", eps_p = " << r.final.eps_p << ", " << r.particle_steps_per_second << " particle-steps/s\n";
-    return exit_ok;
-  } catch (const fvpm::CheckpointError& e) {  // names the file
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const fvpm::InstabilityError& e) {
-    std::cerr << args.scene << ": " << e.what() << "\n";
-    return exit_unstable;
-  } catch (const fvpm::GeometryError& e) {
-    std::cerr << args.scene << ": " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << args.scene << ": " << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "fvpm run: " << e.what() << "\n";
-    return exit_io;
-  } catch (const std::runtime_error& e) {  // output folder or file could not be written
-    std::cerr << "fvpm run: " << e.what() << "\n";
-    return exit_io;
+    return fvpm::exit_ok;
+  } catch (...) {
+    return report_failure("run", args.scene);
   }
 }

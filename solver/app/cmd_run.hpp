@@ -3,9 +3,6 @@
 #include <string>
 #include <vector>
 
-constexpr int exit_walltime = 5;           // stopped before --walltime, checkpoint written
-constexpr int exit_signal_base = 128;      // + signal number (130 SIGINT, 143 SIGTERM), checkpoint written
-
 struct RunArgs {
   std::string scene;
   std::vector<std::string> sets;
@@ -13,6 +10,7 @@ struct RunArgs {
   bool quiet = false;
   long checkpoint_every = 0;  // [steps] 0: none
   std::string restart;        // checkpoint file to continue from
+  bool restart_given = false; // --restart was on the command line (an empty value is refused)
   double walltime = 0;        // [s] 0: no limit
 };
 

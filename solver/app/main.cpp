@@ -1,6 +1,6 @@
-// The `fvpm` command. Exit codes: 0 ok, 2 bad input (scene, cloud, checkpoint, arguments), 3 I/O
-// failure, 4 unstable run, 5 stopped at the wall-time limit, 128 + N stopped by signal N,
-// 1 anything unexpected.
+// The `fvpm` command. Exit codes (fvpm/errors.hpp): 0 ok, 2 bad input (scene, cloud, checkpoint,
+// arguments), 3 a path that cannot be read or written, 4 unstable run, 5 stopped at the wall-time
+// limit, 128 + N stopped by signal N, 1 an internal error (a bug).
 #include <omp.h>
 
 #include <cmath>
@@ -15,6 +15,8 @@
 
 #include "cmd_check.hpp"
 #include "cmd_run.hpp"
+#include "failure.hpp"
+#include "fvpm/errors.hpp"
 #include "fvpm/checkpoint.hpp"
 #include "fvpm/cloud_io.hpp"
 #include "fvpm/geometry.hpp"
@@ -26,11 +28,12 @@
 
 namespace {
 
-constexpr int exit_ok = 0, exit_bad_input = 2, exit_io = 3;
+using fvpm::exit_bad_input;
+using fvpm::exit_ok;
 
 // Bad command-line values; reported like bad file content (exit 2).
-struct ArgError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ArgError : fvpm::InputError {
+  using fvpm::InputError::InputError;
 };
 
 std::vector<double> numbers(const std::string& option, const std::string& text, std::size_t count,
@@ -76,9 +79,8 @@ int cmd_checkpoint(const std::string& path) {
                              path, fvpm::checkpoint_format_version, fvpm::hash_hex(c.scene_hash), r.step, r.t,
                              r.s.size(), r.history.size(), r.snapshots.size());
     return exit_ok;
-  } catch (const fvpm::CheckpointError& e) {
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
+  } catch (...) {
+    return report_failure("checkpoint", path);
   }
 }
 
@@ -87,50 +89,37 @@ int cmd_keys() {
   return exit_ok;
 }
 
-// Geometry of a given cloud: for checking compute_geometry against other codes or by hand.
-int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& wall_args,
-                 const std::vector<std::string>& disc_args, const std::string& out_path, const std::string& argv_text) {
-  fvpm::Cloud c;
+// --wall and --disc values as solids.
+fvpm::Solids solids_of(const std::vector<std::string>& wall_args, const std::vector<std::string>& disc_args) {
   fvpm::Solids solids;
-  try {
-    c = fvpm::load_cloud_csv(cloud_path);
-    for (const auto& w : wall_args) {
-      const auto v = numbers("--wall", w, 4, "px,py,nx,ny");
-      const fvpm::Vec2 n(v[2], v[3]);
-      if (n.norm() == 0.0) throw ArgError(fmt::format("--wall '{}': normal must be non-zero", w));
-      fvpm::Wall wall;
-      wall.point = fvpm::Vec2(v[0], v[1]);
-      wall.normal = n / n.norm();  // the geometry wants a unit normal
-      solids.walls.push_back(wall);
-    }
-    for (const auto& d : disc_args) {
-      const auto v = numbers("--disc", d, 3, "cx,cy,r");
-      if (!(v[2] > 0)) throw ArgError(fmt::format("--disc '{}': radius must be > 0", d));
-      fvpm::Disc disc;
-      disc.centre = fvpm::Vec2(v[0], v[1]);
-      disc.radius = v[2];
-      solids.discs.push_back(disc);
-    }
-  } catch (const fvpm::CloudError& e) {
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const ArgError& e) {
-    std::cerr << e.what() << "\n";
-    return exit_bad_input;
-  } catch (const std::runtime_error& e) {  // the cloud file could not be read
-    std::cerr << e.what() << "\n";
-    return exit_io;
+  for (const auto& w : wall_args) {
+    const auto v = numbers("--wall", w, 4, "px,py,nx,ny");
+    const fvpm::Vec2 n(v[2], v[3]);
+    if (n.norm() == 0.0) throw ArgError(fmt::format("--wall '{}': normal must be non-zero", w));
+    fvpm::Wall wall;
+    wall.point = fvpm::Vec2(v[0], v[1]);
+    wall.normal = n / n.norm();  // the geometry wants a unit normal
+    solids.walls.push_back(wall);
   }
+  for (const auto& d : disc_args) {
+    const auto v = numbers("--disc", d, 3, "cx,cy,r");
+    if (!(v[2] > 0)) throw ArgError(fmt::format("--disc '{}': radius must be > 0", d));
+    fvpm::Disc disc;
+    disc.centre = fvpm::Vec2(v[0], v[1]);
+    disc.radius = v[2];
+    solids.discs.push_back(disc);
+  }
+  return solids;
+}
 
+// The geometry table of a cloud: one row a particle, the totals as footer lines. Refuses a result
+// that is not finite (a cloud whose scales overflow the arithmetic).
+fvpm::CsvTable geometry_table(const fvpm::Cloud& c, const fvpm::Solids& solids, const std::string& cloud_path,
+                              const std::string& argv_text) {
   fvpm::NeighbourList nbr;
   fvpm::Geometry g;
-  try {
-    fvpm::build_neighbours(c.x, c.y, c.R, nbr);
-    fvpm::compute_geometry(c.x, c.y, c.R, solids, nbr, g);
-  } catch (const fvpm::GeometryError& e) {
-    std::cerr << cloud_path << ": " << e.what() << "\n";
-    return exit_bad_input;
-  }
+  fvpm::build_neighbours(c.x, c.y, c.R, nbr);
+  fvpm::compute_geometry(c.x, c.y, c.R, solids, nbr, g);
 
   using K = fvpm::CsvTable::Kind;
   fvpm::CsvTable t;
@@ -153,11 +142,16 @@ int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& 
         sf += g.solid_faces[f].beta;
         solid_total[g.solid_faces[f].solid] += g.solid_faces[f].beta;
       }
+    const double row[] = {double(i), c.x[i], c.y[i], c.R[i], g.V[i], g.E[i].x(), g.E[i].y(), sb.x(), sb.y(),
+                          double(g.free_surface[i]), sf.x(), sf.y()};
+    for (double v : row)
+      if (!std::isfinite(v))
+        throw fvpm::GeometryError(fmt::format("particle {} at ({}, {}), R = {}: its geometry is not finite (the "
+                                              "cloud's lengths overflow the arithmetic)", i, c.x[i], c.y[i], c.R[i]));
     volume += g.V[i];
     // Closure sum_j beta_ij + sum_b beta_ib + E_i = 0 holds exactly; its residual is the check.
     closure = std::max(closure, (sb + sf + g.E[i]).norm());
-    t.row({double(i), c.x[i], c.y[i], c.R[i], g.V[i], g.E[i].x(), g.E[i].y(), sb.x(), sb.y(),
-           double(g.free_surface[i]), sf.x(), sf.y()});
+    t.row(std::vector<double>(std::begin(row), std::end(row)));
   }
   t.footer("total_volume: " + g17(volume));
   for (std::size_t w = 0; w < solids.walls.size(); ++w)
@@ -167,14 +161,20 @@ int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& 
     t.footer(fmt::format("disc.{}.total_beta: {},{}", d, g17(b.x()), g17(b.y())));
   }
   t.footer("max_closure_residual: " + g17(closure));
+  return t;
+}
 
+// Geometry of a given cloud: for checking compute_geometry against other codes or by hand.
+int cmd_geometry(const std::string& cloud_path, const std::vector<std::string>& wall_args,
+                 const std::vector<std::string>& disc_args, const std::string& out_path, const std::string& argv_text) {
   try {
-    fvpm::write_file_atomic(out_path, t.str());
-  } catch (const std::runtime_error& e) {
-    std::cerr << e.what() << "\n";
-    return exit_io;
+    const fvpm::Solids solids = solids_of(wall_args, disc_args);
+    const fvpm::Cloud c = fvpm::load_cloud_csv(cloud_path);
+    fvpm::write_file_atomic(out_path, geometry_table(c, solids, cloud_path, argv_text).str());
+    return exit_ok;
+  } catch (...) {
+    return report_failure("geometry", cloud_path);
   }
-  return exit_ok;
 }
 
 // A repeatable option taking one value per flag, so a positional after it stays positional.
@@ -217,10 +217,11 @@ void add_run(CLI::App& app, Commands& c) {
   c.run->add_option("--walltime", r.walltime, "stop with a checkpoint before this many wall-clock seconds (exit 5)")
       ->check(CLI::PositiveNumber);
   c.run->footer(
-      "Exit codes: 0 done; 2 bad input (scene, particles inside a solid, refused checkpoint); 3 output not\n"
-      "writable; 4 unstable; 5 stopped before --walltime; 130 SIGINT, 143 SIGTERM (128 + signal). On 5 and on\n"
-      "a signal the step in progress is finished, OUT/checkpoint.bin and the outputs so far are written;\n"
-      "continue with --restart OUT/checkpoint.bin.");
+      "Exit codes: 0 done; 1 internal error (a bug); 2 bad input (scene, --set, cloud, checkpoint, arguments,\n"
+      "a start the solver refuses; nothing written); 3 a path that cannot be read or written, or no memory;\n"
+      "4 unstable; 5 stopped before --walltime; 130 SIGINT, 143 SIGTERM (128 + signal). On 5 and on a signal\n"
+      "the step in progress is finished, OUT/checkpoint.bin and the outputs so far are written; continue\n"
+      "with --restart OUT/checkpoint.bin. docs/outputs.md, \"Exit codes\".");
 }
 
 void add_commands(CLI::App& app, Commands& c) {
@@ -232,8 +233,8 @@ void add_commands(CLI::App& app, Commands& c) {
   c.check->footer(
       "Builds the initial state and its first stage as `fvpm run` would, and ends the TOML with '#' lines:\n"
       "the scene hash and an estimate (particles, first dt and its limit, steps, wall time). Exit codes: 0\n"
-      "valid; 2 bad input (the scene, particles inside a solid, a bad initial.from cloud); 4 unstable at\n"
-      "the first stage.");
+      "valid; 2 bad input (the scene, particles inside a solid, a bad initial.from cloud, an absurd time\n"
+      "step); 3 a file that cannot be read; 4 unstable at the first stage.");
   c.keys = app.add_subcommand("keys", "list every scene key with its range, units and default");
   c.checkpoint = app.add_subcommand("checkpoint", "validate a checkpoint file and print what it holds");
   c.checkpoint->add_option("file", c.checkpoint_path, "checkpoint file (fvpm run --checkpoint-every, --walltime)")
@@ -252,7 +253,11 @@ int dispatch(const Commands& c, int argc, char** argv) {
     for (int k = 0; k < argc; ++k) argv_text += (k ? " " : "") + std::string(argv[k]);
     return cmd_geometry(c.cloud_path, c.walls, c.discs, c.out_path, argv_text);
   }
-  if (*c.run) return cmd_run(c.run_args);
+  if (*c.run) {
+    RunArgs args = c.run_args;
+    args.restart_given = c.run->count("--restart") > 0;
+    return cmd_run(args);
+  }
   return 1;
 }
 
@@ -270,8 +275,7 @@ int main(int argc, char** argv) {
   }
   try {
     return dispatch(commands, argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "fvpm: internal error: " << e.what() << "\n";
-    return 1;
+  } catch (...) {
+    return report_failure("", "");
   }
 }

@@ -2,8 +2,10 @@
 // to read, so the two directions cannot drift apart.
 #include "fvpm/checkpoint.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iterator>
@@ -12,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/input_file.hpp"
 #include "fvpm/output.hpp"
 
 namespace fvpm {
@@ -100,7 +103,8 @@ struct Reader {
   void operator()(std::string& s) { s = take(count(1)); }
   void operator()(std::vector<double>& v) {
     v.resize(count(sizeof(double)));
-    std::memcpy(v.data(), take(v.size() * sizeof(double)).data(), v.size() * sizeof(double));
+    const std::string_view raw_bytes = take(v.size() * sizeof(double));
+    if (!v.empty()) std::memcpy(v.data(), raw_bytes.data(), raw_bytes.size());  // memcpy of null is UB
   }
   template <class T, class Fields>
   void sequence(std::vector<T>& v, Fields fields) {
@@ -240,6 +244,30 @@ void check_particles(const ParticleState& s, const Reader& file) {
   if (n == 0) file.fail("checkpoint holds no particles");
 }
 
+// The state a step starts from must be a possible one: a valid checksum only says the bytes are
+// as written. History rows may hold NaN (an undefined diagnostic) and are not checked.
+void check_finite_state(const RunState& rs, const Reader& file) {
+  auto finite = [&](double v, const char* name) {
+    if (!std::isfinite(v)) file.fail(fmt::format("{} = {}: must be finite", name, v));
+  };
+  finite(rs.t, "t");
+  finite(rs.wall_seconds, "wall_seconds");
+  finite(rs.body_max_depth, "body_max_depth");
+  if (!(rs.t >= 0)) file.fail(fmt::format("t = {}: must be >= 0", rs.t));
+  finite(rs.dt_first, "dt_first");
+  if (std::isnan(rs.tau)) file.fail("tau = nan: must be a number");  // +inf without surface tension
+  const ParticleState& s = rs.s;
+  const std::pair<const std::vector<double>*, const char*> fields[] = {
+      {&s.x, "x"}, {&s.y, "y"}, {&s.m, "m"}, {&s.px, "px"}, {&s.py, "py"}, {&s.R, "R"}, {&s.V_evolved, "V_evolved"},
+      {&s.body, "body"}, {&rs.x_built, "x_built"}, {&rs.y_built, "y_built"}};
+  for (const auto& [v, name] : fields)
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (!std::isfinite((*v)[i])) file.fail(fmt::format("{}[{}] = {}: must be finite", name, i, (*v)[i]));
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (!(s.m[i] > 0) || !(s.R[i] > 0))
+      file.fail(fmt::format("particle {}: m = {}, R = {}: must be > 0", i, s.m[i], s.R[i]));
+}
+
 // The last list build: none yet, or the n real particles' positions then plus one per ghost.
 void check_neighbour_build(const RunState& rs, const Reader& file) {
   const std::size_t n = rs.s.x.size(), built = rs.x_built.size();
@@ -278,6 +306,7 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source) 
   In contents{c.scene_hash, c.run};
   read_blocks(file, contents);
   check_particles(c.run.s, file);
+  check_finite_state(c.run, file);
   check_neighbour_build(c.run, file);
   return c;
 }
@@ -287,15 +316,10 @@ void write_checkpoint(const std::filesystem::path& path, const RunState& state, 
 }
 
 Checkpoint load_checkpoint(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(errno)));
-  std::string bytes;
-  char buf[1 << 16];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
-  const int err = std::ferror(f) ? errno : 0;
-  std::fclose(f);
-  if (err) throw CheckpointError(fmt::format("{}: cannot read checkpoint: {}", path.string(), std::strerror(err)));
-  return decode_checkpoint(bytes, path.string());
+  // Read whole: no larger than the machine's memory can hold.
+  const std::uintmax_t memory = physical_memory_bytes();
+  const std::uintmax_t limit = memory > 0 ? std::min(checkpoint_file_limit, memory / 2) : checkpoint_file_limit;
+  return decode_checkpoint(read_input_file(path, limit, "checkpoint"), path.string());
 }
 
 RunState read_checkpoint(const std::filesystem::path& path, std::uint64_t scene_hash) {

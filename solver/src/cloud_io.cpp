@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/input_file.hpp"
+
 namespace fvpm {
 
 namespace {
@@ -74,14 +76,15 @@ CsvColumns read_csv_columns(std::istream& in, const std::string& src, const std:
       const auto r = std::from_chars(first, last, v);
       if (first == last || r.ec != std::errc() || r.ptr != last)
         throw CloudError(fmt::format("{}:{}: column '{}' = '{}': not a number", src, lineno, wanted[w], s));
-      if (!std::isfinite(v))
-        throw CloudError(fmt::format("{}:{}: column '{}' = {}: must be finite", src, lineno, wanted[w], s));
+      // Within 1e100 every square and product the geometry forms stays finite.
+      if (!std::isfinite(v) || std::abs(v) > 1e100)
+        throw CloudError(fmt::format("{}:{}: column '{}' = {}: must be finite and within +-1e100", src, lineno, wanted[w], s));
       if (wanted[w] == "R" && !(v > 0))
         throw CloudError(fmt::format("{}:{}: column 'R' = {}: must be > 0", src, lineno, s));
       c[w].push_back(v);
     }
   }
-  if (in.bad()) throw std::runtime_error(fmt::format("{}: read error", src));
+  if (in.bad()) throw IoError(fmt::format("{}: read error", src));
   std::string names;
   for (const auto& w : wanted) names += (names.empty() ? "" : ",") + w;
   if (!have_header) throw CloudError(fmt::format("{}: no header line (expected columns {})", src, names));
@@ -95,14 +98,12 @@ Cloud read_cloud_csv(std::istream& in, const std::string& src) {
 }
 
 CsvColumns load_csv_columns(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
+  std::ifstream in = open_input_file(path, csv_file_limit, "CSV file");
   return read_csv_columns(in, path.string(), wanted);
 }
 
 Cloud load_cloud_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read: {}", path.string(), std::strerror(errno)));
+  std::ifstream in = open_input_file(path, csv_file_limit, "cloud file");
   return read_cloud_csv(in, path.string());
 }
 

@@ -55,11 +55,10 @@ RunEstimate estimate_from(int particles, double dt, DtLimiter limiter, double t_
 }
 
 RunEstimate estimate_run(const Scene& scene) {
-  Scene first = scene;
-  first.run.max_steps = 0;  // start, stage 1 and stable_dt of step 0, then stop
   RunOptions opt;
-  opt.quiet = true;  // and no out_dir: nothing is written
-  const RunResult r = run_simulation(first, opt);
+  opt.stop_at_step = 0;  // start, stage 1 and stable_dt of step 0, then stop
+  opt.quiet = true;      // and no out_dir: nothing is written
+  const RunResult r = run_simulation(scene, opt);
   // run_simulation has set the thread count the run would use (run.threads, or OpenMP's default).
   const HistoryRow& h0 = r.history.front();
   return estimate_from(r.state.size(), h0.dt, h0.limiter, scene.run.t_end, scene.run.max_steps,

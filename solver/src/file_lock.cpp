@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/errors.hpp"
+
 namespace fvpm {
 
 namespace {
@@ -24,7 +26,7 @@ std::string host_name() {
 
 FileLock::FileLock(std::filesystem::path file) : file_(std::move(file)) {
   fd_ = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open '{}': {}", file_.string(), std::strerror(errno)));
+  if (fd_ < 0) throw IoError(fmt::format("cannot open '{}': {}", file_.string(), std::strerror(errno)));
   if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) take();
 }
 
@@ -33,7 +35,7 @@ void FileLock::wait() {
     if (::flock(fd_, LOCK_EX) == 0)
       take();
     else if (errno != EINTR)
-      throw std::runtime_error(fmt::format("cannot lock '{}': {}", file_.string(), std::strerror(errno)));
+      throw IoError(fmt::format("cannot lock '{}': {}", file_.string(), std::strerror(errno)));
   }
 }
 
@@ -41,7 +43,7 @@ void FileLock::take() {
   held_ = true;
   const std::string who = fmt::format("{} {}\n", host_name(), ::getpid());
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, who.data(), who.size(), 0) != static_cast<ssize_t>(who.size()))
-    throw std::runtime_error(fmt::format("cannot write '{}': {}", file_.string(), std::strerror(errno)));
+    throw IoError(fmt::format("cannot write '{}': {}", file_.string(), std::strerror(errno)));
 }
 
 std::string FileLock::holder_line() const {

@@ -49,7 +49,7 @@ void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, 
   }
   for (int i = 0; i < s.size(); ++i)
     if (!(s.x[i] > line.x))
-      throw std::invalid_argument(fmt::format("key 'symmetry.x' = {}: particle {} at ({}, {}) is not on the modelled side x > {}",
+      throw GeometryError(fmt::format("key 'symmetry.x' = {}: particle {} at ({}, {}) is not on the modelled side x > {}",
                                               line.x, i, s.x[i], s.y[i], line.x));
   const double rmax = s.R.empty() ? 0.0 : *std::max_element(s.R.begin(), s.R.end());
   std::vector<int> src;

@@ -8,6 +8,10 @@
 
 #include <omp.h>
 
+#include <fmt/format.h>
+
+#include "fvpm/errors.hpp"
+
 namespace fvpm {
 namespace {
 
@@ -81,6 +85,9 @@ CellGrid cell_grid(const std::vector<double>& x, const std::vector<double>& y, c
     g.y0 = std::min(g.y0, y[i]); ymax = std::max(ymax, y[i]);
     g.rmax = std::max(g.rmax, R[i]);
   }
+  if (!std::isfinite(xmax - g.x0) || !std::isfinite(ymax - g.y0))  // the cell count below would be NaN
+    throw InstabilityError(fmt::format("neighbour search: the particles span ({:.3g}, {:.3g}) to ({:.3g}, {:.3g}) m",
+                                       g.x0, g.y0, xmax, ymax));
   const double m = static_cast<double>(ids.size());
   // Cells enlarged if the box would need far more cells than the class has particles.
   while ((std::floor((xmax - g.x0) / h) + 1) * (std::floor((ymax - g.y0) / h) + 1) > 4.0 * m + 16) h *= 2.0;
@@ -134,7 +141,7 @@ void build_neighbours(const std::vector<double>& x, const std::vector<double>& y
   if (n == 0) { out.offset.assign(1, 0); out.index.clear(); out.rev.clear(); return; }
   for (int i = 0; i < n; ++i)  // a NaN would slip through min/max below and index a random cell
     if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !(R[i] > 0.0) || !std::isfinite(R[i]))
-      throw std::runtime_error("neighbour search: particle " + std::to_string(i) +
+      throw InstabilityError("neighbour search: particle " + std::to_string(i) +
                                " has a non-finite position or a non-positive radius");
   const std::vector<CellGrid> grids = size_class_grids(x, y, R, skin);
   fill_csr(n, [&](int i, auto&& emit) {

@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/errors.hpp"
+
 namespace fvpm {
 
 namespace fs = std::filesystem;
@@ -29,7 +31,7 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
   const fs::path tmp = temporary_name(path);
   // stdio rather than iostreams: every failing call sets errno, so the message can say why.
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+  if (!f) throw IoError(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
   const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0;
   int err = wrote ? 0 : errno;
   if (std::fclose(f) != 0 && err == 0) err = errno;
@@ -42,24 +44,24 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
   const std::string why = err ? std::strerror(err) : ec.message();
   std::error_code ignored;
   fs::remove(tmp, ignored);
-  throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), why));
+  throw IoError(fmt::format("cannot write '{}': {}", path.string(), why));
 }
 
 void ensure_output_dir(const fs::path& dir) {
   std::error_code ec;
   // Never through a link: the files would land wherever it points.
   if (fs::is_symlink(fs::symlink_status(dir, ec)))
-    throw std::runtime_error(fmt::format("output folder '{}' is a symbolic link; give the folder itself", dir.string()));
+    throw IoError(fmt::format("output folder '{}' is a symbolic link; give the folder itself", dir.string()));
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw std::runtime_error(fmt::format("output folder '{}' exists but is not a folder", dir.string()));
+    throw IoError(fmt::format("output folder '{}' exists but is not a folder", dir.string()));
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("output folder '{}': cannot create: {}", dir.string(), ec.message()));
+  if (ec) throw IoError(fmt::format("output folder '{}': cannot create: {}", dir.string(), ec.message()));
   // Permission bits do not tell the whole story (read-only mounts, root, ACLs): try a file.
   // Named as a temporary (*.tmp): a run killed right here leaves nothing that looks like a result.
   const fs::path probe = dir / ".fvpm_write_probe.tmp";
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f)
-    throw std::runtime_error(fmt::format("output folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));
+    throw IoError(fmt::format("output folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));
   std::fclose(f);
   fs::remove(probe, ec);
 }
@@ -86,12 +88,12 @@ std::vector<std::string> remove_previous_run_files(const fs::path& dir) {
     // symlink_status: a link named like a snapshot is not a file fvpm wrote (it renames regular files).
     if (is_previous_run_file(name) && fs::is_regular_file(it->symlink_status())) names.push_back(name);
   }
-  if (ec) throw std::runtime_error(fmt::format("output folder '{}': cannot list: {}", dir.string(), ec.message()));
+  if (ec) throw IoError(fmt::format("output folder '{}': cannot list: {}", dir.string(), ec.message()));
   std::sort(names.begin(), names.end());
   for (const std::string& name : names) {  // listed first: no removal while the folder is read
     std::error_code rm;
     if (!fs::remove(dir / name, rm) && rm)
-      throw std::runtime_error(fmt::format("cannot remove '{}' of a previous run: {}", (dir / name).string(), rm.message()));
+      throw IoError(fmt::format("cannot remove '{}' of a previous run: {}", (dir / name).string(), rm.message()));
   }
   return names;
 }

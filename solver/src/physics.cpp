@@ -27,6 +27,13 @@ double now() {
 // A face this small carries no flux worth its ill-conditioned normal (docs/method.md 5.4).
 constexpr double min_face_over_R = 1e-13;
 
+// Fastest solid: the discs' velocities (ParticleState::body, 4 numbers a disc); walls are fixed.
+double max_body_speed(const ParticleState& s) {
+  double speed = 0.0;
+  for (std::size_t k = 0; k + 3 < s.body.size(); k += 4) speed = std::max(speed, std::hypot(s.body[k + 2], s.body[k + 3]));
+  return speed;
+}
+
 }  // namespace
 
 const char* to_string(DtLimiter l) {
@@ -35,6 +42,7 @@ const char* to_string(DtLimiter l) {
     case DtLimiter::viscous: return "viscous";
     case DtLimiter::capillary: return "capillary";
     case DtLimiter::gravity: return "gravity";
+    case DtLimiter::body: return "body";
     case DtLimiter::end_time: return "end_time";
   }
   return "?";
@@ -436,11 +444,12 @@ double Physics::stable_dt(const ParticleState& s, const StageWork& w, DtLimiter&
   }
   const double rho0 = cfg_.eos.rho0;
   const double candidates[] = {dt_a, dt_viscous(rho0, h_min, cfg_.mu), dt_capillary(rho0, h_min, cfg_.sigma),
-                               dt_gravity(h_min, cfg_.g.norm())};
-  const DtLimiter names[] = {DtLimiter::acoustic, DtLimiter::viscous, DtLimiter::capillary, DtLimiter::gravity};
+                               dt_gravity(h_min, cfg_.g.norm()), dt_body(h_min, cfg_.cfl, max_body_speed(s))};
+  const DtLimiter names[] = {DtLimiter::acoustic, DtLimiter::viscous, DtLimiter::capillary, DtLimiter::gravity,
+                             DtLimiter::body};
   double dt = candidates[0];
   limiter = names[0];
-  for (int k = 1; k < 4; ++k)
+  for (int k = 1; k < 5; ++k)
     if (candidates[k] < dt) { dt = candidates[k]; limiter = names[k]; }
   return dt;
 }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "fvpm/input_file.hpp"
 #include "scene_keys.hpp"
 
 namespace fvpm {
@@ -237,12 +238,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(fmt::format("{}: cannot read scene file: {}", path, std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SceneError(fmt::format("{}: cannot read scene file: {}", path, std::strerror(errno)));
-  return parse_scene(ss.str(), path, overrides);
+  return parse_scene(read_input_file(path, scene_file_limit, "scene file"), path, overrides);
 }
 
 std::uint64_t fnv1a64(std::string_view text) {

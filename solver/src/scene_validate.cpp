@@ -1,6 +1,9 @@
 // validate_scene: every key against its table entry (scene_keys.cpp), then the checks that span
 // several keys. A scene that passes can be set up: no later stage meets an impossible input.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <fmt/format.h>
@@ -12,6 +15,8 @@ namespace fvpm {
 using namespace scene_detail;
 
 namespace {
+
+constexpr double max_lattice_cells = 1e9;
 
 // Every key's value against its kind and allowed values, as if it had been read from a file.
 void check_fields(Scene& s, const std::string& source) {
@@ -102,6 +107,15 @@ void check_drop(const Scene& s, const std::string& source) {
          fmt::format("the bath has no lattice row (height < dx/2 = {} m): the fluid is empty",
                      shortest(0.5 * s.drop.L / s.drop.L_over_dx)),
          "");
+  // The lattice is laid cell by cell: bound the cells before any is visited (lattice_rows is an int).
+  const double rows = s.drop.shape == "rectangle" && s.drop.height > 0 ? s.drop.height / (s.drop.L / s.drop.L_over_dx)
+                                                                       : s.drop.L_over_dx;
+  if (!(s.drop.L_over_dx * rows <= max_lattice_cells)) {
+    const bool tall = s.drop.shape == "rectangle" && rows > s.drop.L_over_dx;
+    fail(source, tall ? "drop.height" : "drop.L_over_dx", tall ? shortest(s.drop.height) : std::to_string(s.drop.L_over_dx),
+         fmt::format("the lattice has {} x {:.4g} cells, more than {:.0e}", s.drop.L_over_dx, rows, max_lattice_cells),
+         tall ? "m" : "");
+  }
   // Every point must lie inside some support circle, or the fluid has holes that the geometry
   // reports as free surface. A square lattice needs R > dx/sqrt2; displacing every particle by up
   // to jitter*dx per coordinate moves the worst point away by up to sqrt2*jitter*dx more.
@@ -113,12 +127,26 @@ void check_drop(const Scene& s, const std::string& source) {
          "");
 }
 
+// run.name goes into CSV comment lines, JSON and the progress line: no line break, quote, comma
+// or control character can reach them.
+void check_name(const Scene& s, const std::string& source) {
+  const std::string& name = s.run.name;
+  const bool safe = !name.empty() && name.size() <= 100 && name.front() != ' ' && name.back() != ' ' &&
+                    std::all_of(name.begin(), name.end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) || (c != 0 && std::strchr(" ._+-=", c) != nullptr);
+                    });
+  if (!safe)
+    fail(source, "run.name", toml_quote(name),
+         "must be 1 to 100 letters, digits, spaces (not at the ends) or . _ + - =", "");
+}
+
 }  // namespace
 
 void validate_scene(const Scene& scene) {
   Scene s = scene;  // the bindings hand out mutable references; read them from a copy
   const std::string& source = s.source.empty() ? std::string("<scene>") : s.source;
   check_fields(s, source);
+  check_name(s, source);
   check_body_clear_of_walls(s, source);
   check_symmetry(s, source);
   check_drop(s, source);

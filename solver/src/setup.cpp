@@ -1,7 +1,9 @@
 #include "fvpm/setup.hpp"
 
 #include "fvpm/cloud_io.hpp"
+#include "fvpm/input_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -12,6 +14,19 @@
 #include <fmt/format.h>
 
 namespace fvpm {
+
+long max_particles() {
+  const double memory = static_cast<double>(physical_memory_bytes());
+  return memory > 0 ? static_cast<long>(std::min(memory / bytes_per_particle, 2e9)) : 2000000000L;
+}
+
+void check_fits_in_memory(const Scene& scene, double particles, const std::string& key_value) {
+  if (particles <= static_cast<double>(max_particles())) return;
+  throw SceneError(fmt::format("{}: {}: {:.3g} particles need ~{:.3g} GB (~{:.0f} KB each), more than this "
+                               "machine's {:.3g} GB",
+                               scene.source, key_value, particles, particles * bytes_per_particle * 1e-9,
+                               bytes_per_particle / 1024, static_cast<double>(physical_memory_bytes()) * 1e-9));
+}
 
 double lattice_spacing(const Scene& scene) { return scene.drop.L / scene.drop.L_over_dx; }
 
@@ -55,6 +70,7 @@ struct LatticeContext {
   Vec2 body_c;
   double body_r;  // lattice points closer than this to the body centre are left out; -1 = no body
   std::mt19937_64 rng;
+  long cap = max_particles();
 
   explicit LatticeContext(const Scene& sc)
       : scene(sc), dx(lattice_spacing(sc)), L(sc.drop.L), n(sc.drop.L_over_dx),
@@ -65,6 +81,19 @@ struct LatticeContext {
   bool in_body(const Vec2& p) const { return (p - body_c).norm() < body_r; }
   // Explicit uniform in [-1, 1): std distributions are implementation-defined.
   double uniform() { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; }
+  // Every particle laid goes through here: a lattice larger than memory is refused while it is
+  // still 24 bytes a particle.
+  void add(ParticleState& s, std::vector<double>& R, const Vec2& p, double radius) {
+    if (static_cast<long>(s.x.size()) >= cap) {
+      const bool tall = scene.drop.shape == "rectangle" && n_up > n;
+      check_fits_in_memory(scene, static_cast<double>(n) * n_up,
+                           tall ? fmt::format("key 'drop.height' = {}", scene.drop.height)
+                                : fmt::format("key 'drop.L_over_dx' = {}", scene.drop.L_over_dx));
+    }
+    s.x.push_back(p.x());
+    s.y.push_back(p.y());
+    R.push_back(radius);
+  }
 };
 
 // Drop resting on a wall, laid in the wall frame: normal N into the fluid, tangent T = (N_y, -N_x)
@@ -74,7 +103,7 @@ struct LatticeContext {
 void lay_on_wall(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
   const Scene& scene = c.scene;
   if (scene.drop.on_wall >= static_cast<int>(scene.walls.size()))
-    throw std::invalid_argument("drop.on_wall = " + std::to_string(scene.drop.on_wall) + " names no [[wall]]");
+    throw SceneError(fmt::format("{}: key 'drop.on_wall' = {}: names no [[wall]]", scene.source, scene.drop.on_wall));
   const auto& w = scene.walls[scene.drop.on_wall];
   const Vec2 N = Vec2(w.normal_x, w.normal_y).normalized(), T(N.y(), -N.x()), P0(w.point_x, w.point_y);
   const Vec2 centre(scene.drop.centre_x, scene.drop.centre_y);
@@ -94,9 +123,7 @@ void lay_on_wall(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
       }
       const Vec2 p = base + t * T + h * N;
       if (B == 1 ? c.in_body(p) : (p - c.body_c).norm() < scene.body.radius + 0.5 * B * dx) continue;
-      s.x.push_back(p.x());
-      s.y.push_back(p.y());
-      R.push_back(rho * B * dx);
+      c.add(s, R, p, rho * B * dx);
     }
 }
 
@@ -112,10 +139,9 @@ void lay_free(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
         px += scene.drop.jitter * dx * c.uniform();
         py += scene.drop.jitter * dx * c.uniform();
       }
-      if (c.in_body(Vec2(px + scene.drop.centre_x, py + scene.drop.centre_y))) continue;
-      s.x.push_back(px + scene.drop.centre_x);
-      s.y.push_back(py + scene.drop.centre_y);
-      R.push_back(scene.kernel.R_over_dx * dx);
+      const Vec2 p(px + scene.drop.centre_x, py + scene.drop.centre_y);
+      if (c.in_body(p)) continue;
+      c.add(s, R, p, scene.kernel.R_over_dx * dx);
     }
 }
 
@@ -123,7 +149,8 @@ void lay_free(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
 
 ParticleState make_drop_lattice(const Scene& scene) {
   if (scene.drop.shape != "circle" && scene.drop.shape != "rectangle" && scene.drop.shape != "square")
-    throw std::invalid_argument("drop.shape '" + scene.drop.shape + "' is not square, circle or rectangle");
+    throw SceneError(fmt::format("{}: key 'drop.shape' = '{}': not square, circle or rectangle", scene.source,
+                                 scene.drop.shape));
   LatticeContext c(scene);
   ParticleState s;
   std::vector<double> R;  // support radii: uniform, or by level on a graded lattice
@@ -168,21 +195,43 @@ std::string solid_name(const Solids& solids, int b) {
   return b < static_cast<int>(solids.walls.size()) ? fmt::format("wall.{}", b) : std::string("the body");
 }
 
-// A start the geometry cannot represent is an input error, named by the key that produced it (the
-// caller adds the file): no particles at all, or a centre inside a wall or the body. Checked
+// A start the geometry cannot represent is an input error, named by the scene file and the key
+// that produced it: no particles at all, or a centre inside a wall or the body. Checked
 // before the first geometry sweep, which would only say "inside solid b".
 void check_initial_state(const Scene& scene, const ParticleState& s, const Solids& solids) {
   if (s.size() == 0)  // a lattice only: a cloud file without particles is refused by its reader
-    throw std::invalid_argument(fmt::format("key 'body.radius' = {}: the body covers every lattice point of the drop: "
-                                            "the fluid is empty", scene.body.radius));
+    throw SceneError(fmt::format("{}: key 'body.radius' = {}: the body covers every lattice point of the drop: "
+                                 "the fluid is empty", scene.source, scene.body.radius));
   const std::string key = scene.initial.from.empty()
                               ? fmt::format("key 'drop.centre' = ({}, {})", scene.drop.centre_x, scene.drop.centre_y)
                               : fmt::format("key 'initial.from' = '{}'", scene.initial.from);
+  // Two particles at one centre have no face between them: the geometry of the pair is undefined.
+  std::vector<int> order(static_cast<std::size_t>(s.size()));
+  for (int i = 0; i < s.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::pair(s.x[a], s.y[a]) < std::pair(s.x[b], s.y[b]); });
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const int a = std::min(order[k - 1], order[k]), b = std::max(order[k - 1], order[k]);
+    if (s.x[a] == s.x[b] && s.y[a] == s.y[b])
+      throw SceneError(fmt::format("{}: {}: particles {} and {} have the same centre ({}, {})", scene.source, key, a, b,
+                                   s.x[a], s.y[a]));
+  }
   for (int b = 0; b < solids.count(); ++b)
     for (int i = 0; i < s.size(); ++i)
       if (!(fluid_distance(solids, b, Vec2(s.x[i], s.y[i])) > 0.0))
-        throw std::invalid_argument(fmt::format("{}: particle {} at ({}, {}) starts inside {}", key, i, s.x[i], s.y[i],
-                                                solid_name(solids, b)));
+        throw SceneError(fmt::format("{}: {}: particle {} at ({}, {}) starts inside {}", scene.source, key, i, s.x[i],
+                                     s.y[i], solid_name(solids, b)));
+}
+
+// The initial.from cloud; its errors name the scene and the key as well as the CSV file and line.
+CsvColumns load_initial_columns(const Scene& scene) {
+  const std::string key = fmt::format("{}: key 'initial.from' = '{}'", scene.source, scene.initial.from);
+  try {
+    return load_csv_columns(scene.initial.from, {"x", "y", "u", "v", "m", "R"});
+  } catch (const IoError& e) {
+    throw IoError(fmt::format("{}: {}", key, e.what()));
+  } catch (const InputError& e) {
+    throw SceneError(fmt::format("{}: {}", key, e.what()));
+  }
 }
 
 }  // namespace
@@ -196,7 +245,8 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
     check_initial_state(scene, s, solids);  // before initialise_at_rest sweeps the geometry
     initialise_at_rest(s, solids, scene.fluid.rho0, symmetry_line(scene));
   } else {
-    CsvColumns c = load_csv_columns(scene.initial.from, {"x", "y", "u", "v", "m", "R"});
+    CsvColumns c = load_initial_columns(scene);
+    check_fits_in_memory(scene, static_cast<double>(c[0].size()), fmt::format("key 'initial.from' = '{}'", scene.initial.from));
     const int n = static_cast<int>(c[0].size());
     s.x = c[0];
     s.y = c[1];
@@ -206,8 +256,8 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
     s.py.resize(n);
     for (int i = 0; i < n; ++i) {
       if (!(s.m[i] > 0.0))
-        throw std::invalid_argument(scene.initial.from + ": particle " + std::to_string(i) + ": m = " +
-                                    std::to_string(s.m[i]) + ": must be > 0");
+        throw SceneError(fmt::format("{}: key 'initial.from' = '{}': particle {}: m = {}: must be > 0", scene.source,
+                                     scene.initial.from, i, s.m[i]));
       s.px[i] = scene.initial.zero_velocity ? 0.0 : s.m[i] * c[2][i];
       s.py[i] = scene.initial.zero_velocity ? 0.0 : s.m[i] * c[3][i];
     }

@@ -109,6 +109,45 @@ RunState start_state(const Scene& scene, const Solids& solids, const RunOptions&
   return rs;
 }
 
+// The scene key whose value sets a time-step limit, with that value, for a refusal.
+std::string limit_key(const Scene& scene, DtLimiter lim) {
+  switch (lim) {
+    case DtLimiter::viscous: return fmt::format("key 'fluid.mu' = {}", scene.fluid.mu);
+    case DtLimiter::capillary: return fmt::format("key 'fluid.sigma' = {}", scene.fluid.sigma);
+    case DtLimiter::gravity: return fmt::format("key 'gravity.g_y' = {}", scene.gravity.g_y);
+    case DtLimiter::body:
+      return fmt::format("keys 'body.velocity_x', 'body.velocity_y' = ({}, {})", scene.body.velocity_x,
+                         scene.body.velocity_y);
+    default: return fmt::format("key 'fluid.c0' = {}", scene.fluid.c0);
+  }
+}
+
+// A fresh start's first stage and time step, computed before the output folder is touched: a
+// start that is unstable at once, or whose time step no run could finish with, is refused and
+// leaves nothing behind. Returns the first dt.
+double preflight(const Scene& scene, const Physics& physics, const RunState& rs) {
+  constexpr double min_dt_fraction = 1e-12, max_implied_steps = 1e9;
+  Integrator integrator(scene.run.rk_stages);
+  StageWork w;
+  PhaseTimers timers;
+  try {
+    integrator.begin_step(rs.s, physics, w, timers);
+  } catch (const SolidCrossingError& e) {
+    throw SceneError(fmt::format("{}: particle {} at ({:.6g}, {:.6g}) starts on solid {} (signed distance {:.3g} m)",
+                                 scene.source, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
+  }
+  check_state(rs.s, w, 0, rs.t);
+  DtLimiter lim;
+  const double dt = physics.stable_dt(rs.s, w, lim), t_end = scene.run.t_end;
+  const double steps = std::min(t_end / dt, static_cast<double>(scene.run.max_steps));
+  if (!(dt >= min_dt_fraction * t_end) || steps > max_implied_steps)
+    throw SceneError(fmt::format("{}: {}: the first time step is {:.3g} s ({} limit), {:.3g} steps to "
+                                 "run.t_end = {} s; refused below {:g} x t_end or above {:g} steps",
+                                 scene.source, limit_key(scene, lim), dt, to_string(lim), t_end / dt, t_end,
+                                 min_dt_fraction, max_implied_steps));
+  return dt;
+}
+
 // Why the run should stop before the step at hand, if it should.
 std::optional<StopKind> stop_request(const RunOptions& opt, long step, double elapsed, double longest_step) {
   if (opt.stop_signal && *opt.stop_signal) return StopKind::signal;
@@ -144,7 +183,7 @@ std::unique_ptr<FileLock> claim_output(const RunOptions& opt) {
   ensure_output_dir(opt.out_dir);
   auto lock = std::make_unique<FileLock>(opt.out_dir / ".fvpm.lock");
   if (!lock->held())
-    throw std::runtime_error(fmt::format("output folder '{}' is in use: {}; wait for that run or choose another --out",
+    throw IoError(fmt::format("output folder '{}' is in use: {}; wait for that run or choose another --out",
                                          opt.out_dir.string(), lock->holder_line()));
   if (opt.restart.empty()) remove_previous_run_files(opt.out_dir);
   return lock;
@@ -159,8 +198,8 @@ RunInfo session_info() {
 
 // One process's part of a run (its start, or its restart from a checkpoint): what its start sets
 // up and its step loop and end share. The members are initialised in declaration order, which is
-// the set-up order: a refused restart file (start_state) stops the run before claim_output creates
-// anything.
+// the set-up order: a refused restart file (start_state) or a refused start (preflight) stops the
+// run before claim_output creates anything.
 class Run {
  public:
   Run(const Scene& scene, const RunOptions& opt);
@@ -196,6 +235,7 @@ class Run {
   const Solids solids_;
   RunState rs_;  // start_state also sets cfg_.hydro
   const Physics physics_;
+  const double preflight_dt_;                 // 0 for a restart
   const std::unique_ptr<FileLock> out_lock_;  // held for the run's lifetime
   const bool write_;
   Integrator integrator_;
@@ -218,7 +258,8 @@ class Run {
 
 Run::Run(const Scene& scene, const RunOptions& opt)
     : scene_(scene), opt_(opt), t_start_(Clock::now()), cfg_(physics_config(scene)), solids_(scene_solids(scene)),
-      rs_(start_state(scene, solids_, opt, cfg_)), physics_(cfg_, solids_), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
+      rs_(start_state(scene, solids_, opt, cfg_)), physics_(cfg_, solids_),
+      preflight_dt_(opt.restart.empty() ? preflight(scene, physics_, rs_) : 0.0), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
       integrator_(scene.run.rk_stages), info_(session_info()), provenance_(provenance_lines(info_, scene)),
       contact_(scene.drop.on_wall >= 0), has_body_(!solids_.discs.empty()),
       body_solid_(static_cast<int>(solids_.walls.size())),
@@ -288,6 +329,8 @@ double Run::begin_step(DtLimiter& lim) {
     integrator_.begin_step(rs_.s, physics_, w_, res_.timers);
   } catch (const SolidCrossingError& e) {
     throw crossed(e);
+  } catch (const InstabilityError& e) {  // the neighbour search met a position the last step made
+    throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: {}", rs_.step, rs_.t, e.what()));
   }
   check_state(rs_.s, w_, rs_.step, rs_.t);
   check_mach();

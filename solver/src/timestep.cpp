@@ -27,4 +27,9 @@ double dt_gravity(double dx, double g) {
     return 0.25 * std::sqrt(dx / ga);
 }
 
+double dt_body(double dx, double cfl, double body_speed) {
+    if (!(body_speed > 0.0)) return inf;
+    return cfl * dx / body_speed;
+}
+
 }  // namespace fvpm

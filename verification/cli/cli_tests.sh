@@ -58,7 +58,7 @@ refused lattice_across_symmetry "lattice_across_symmetry.toml: key 'symmetry.x' 
 # The cloud file's path is relative to the working folder: run from bad_scenes/.
 refused initial_in_body "initial_in_body.toml: key 'initial.from' = 'initial_in_body.csv': particle 2 at \\(0.5, 0.5\\) starts inside the body" -- \
   env -C "$bad" "$fvpm" run initial_in_body.toml
-expect missing_scene 2 "nonexistent.toml" -- "$fvpm" check "$tmp/nonexistent.toml"
+expect missing_scene 3 "nonexistent.toml: cannot read scene file: No such file" -- "$fvpm" check "$tmp/nonexistent.toml"
 # `fvpm check` ends the resolved scene with '#' lines, its hash and a cost estimate from the
 # solver's own first step; its output is itself a scene, and checks to the same output.
 check check_estimate -- bash -c "'$fvpm' check '$scene' | grep -Eq '^# estimate: 625 particles, dt = [0-9.e-]+ s \(acoustic\), [0-9,]+ steps to t_end = 10 s, ~[0-9.]+ (s|min) on 1 thread .*us per particle-step, reference/cost.md'"
@@ -102,7 +102,7 @@ expect restart_other_scene 2 "checkpoint.bin: checkpoint of scene [0-9a-f]{16}, 
   "$fvpm" run "$scene" "${small[@]}" --set fluid.mu=0.02 --restart "$ck/checkpoint.bin" --out "$tmp/r2"
 expect restart_not_checkpoint 2 "laplace.toml: not an fvpm checkpoint" -- \
   "$fvpm" run "$scene" "${small[@]}" --restart "$scene" --out "$tmp/r2"
-expect restart_missing 2 "none.bin: cannot read checkpoint" -- \
+expect restart_missing 3 "none.bin: cannot read checkpoint: No such file" -- \
   "$fvpm" run "$scene" "${small[@]}" --restart "$tmp/none.bin" --out "$tmp/r2"
 check refused_restart_writes_nothing -- [ ! -e "$tmp/r2" ]
 cp "$ck/final.csv" "$tmp/final_whole.csv"
@@ -180,6 +180,12 @@ if [ "$(id -u)" = 0 ]; then
   check out_device_untouched -- test -c "$tmp/null"
 fi
 expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" --set run.max_steps=2 --quiet --out ""
+
+# A prescribed body faster than the fluid's signal speed sets the time step itself (dt_limiter 5):
+# it crosses at most cfl x h per step instead of passing through the fluid between two stages.
+expect fast_body 0 "" -- "$fvpm" run "$src/examples/cylinder_impact.toml" --set body.density=0 --set body.velocity_y=-3000 \
+  --set run.max_steps=5 --out "$tmp/fast_body" --quiet
+check fast_body_limits_dt -- test "$(awk -F, '!/^#/ && n++ == 1 {print $4}' "$tmp/fast_body/history.csv")" = 5
 
 # A run that stays past the weakly compressible bound is warned, once, even with --quiet; one
 # within it is not (verification/cli/mach_2mm_drop.toml).

@@ -1,17 +1,23 @@
 // fvpm_verify: runs the registered verification cases and writes <out>/results.json.
-// Exit status: 0 all gates passed, 1 a gate failed (or none ran), 2 bad command line, 130 / 143
+// Exit status: 0 all gates passed; 1 a gate failed (or none ran), or an internal error (its message
+// says so); 2 bad command line or --cases folder; 3 --out cannot be created or written; 130 / 143
 // stopped by SIGINT / SIGTERM (the runs in flight stopped at their checkpoints; the same command
 // continues them).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -188,12 +194,29 @@ Tier tier_of(const Options& o) {
 }
 
 // The options that need each other; false after printing why not.
-bool options_consistent(const Options& o) {
+// 0 when the options can be used, else the exit code, after a one-line message: checked before
+// anything runs.
+int options_refused(const Options& o) {
+  std::error_code ec;
   if (o.out_dir.empty()) {
     fmt::print(stderr, "fvpm_verify: --out DIR is required (see --help)\n");
-    return false;
+    return 2;
   }
-  return true;
+  if (!fs::is_directory(o.cases_dir, ec)) {
+    fmt::print(stderr, "fvpm_verify: --cases '{}': not a folder of case folders\n", o.cases_dir);
+    return 2;
+  }
+  if (fs::is_symlink(o.out_dir, ec) || (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))) {
+    fmt::print(stderr, "fvpm_verify: --out '{}' exists and is not a folder\n", o.out_dir);
+    return 3;
+  }
+  fs::create_directories(o.out_dir, ec);
+  if (ec || access(o.out_dir.c_str(), W_OK) != 0) {
+    fmt::print(stderr, "fvpm_verify: --out '{}': cannot create or write: {}\n", o.out_dir,
+               ec ? ec.message() : std::string(std::strerror(errno)));
+    return 3;
+  }
+  return 0;
 }
 
 // Runs the cases in order, rewriting results.json after each; every gate's result.
@@ -221,6 +244,24 @@ std::vector<GateResult> run_cases(const std::vector<CaseInfo>& to_run, const Opt
   return all;
 }
 
+// Runs the selected cases on the chosen executor; the exit status.
+int verify(const std::vector<CaseInfo>& to_run, const Options& o) {
+  std::unique_ptr<Executor> executor;
+  try {
+    executor = make_executor(o.executor);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "fvpm_verify: {}\n", e.what());
+    return 2;
+  }
+  watch_signals(*executor);  // before any thread starts: every thread inherits the blocked signals
+  const std::vector<GateResult> all = run_cases(to_run, o, *executor);
+  if (const int signal = executor->stopping()) return 128 + signal;
+  const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
+  const auto failed = static_cast<long>(all.size()) - passed;
+  fmt::print("{} passed, {} failed\n", passed, failed);
+  return (failed > 0 || all.empty()) ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,22 +281,16 @@ int main(int argc, char** argv) {
                  c.description);
     return 0;
   }
-  if (!options_consistent(o)) return 2;
   const auto to_run = select_cases(*cases, o.selected, tier_of(o));
   if (!to_run) return 2;
-
-  std::unique_ptr<Executor> executor;
+  if (const int refused = options_refused(o)) return refused;
   try {
-    executor = make_executor(o.executor);
-  } catch (const std::invalid_argument& e) {
+    return verify(*to_run, o);
+  } catch (const fs::filesystem_error& e) {  // results.json or a run folder could not be written
     fmt::print(stderr, "fvpm_verify: {}\n", e.what());
-    return 2;
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "fvpm_verify: internal error (a bug: please report it with the command): {}\n", e.what());
+    return 1;
   }
-  watch_signals(*executor);  // before any thread starts: every thread inherits the blocked signals
-  const std::vector<GateResult> all = run_cases(*to_run, o, *executor);
-  if (const int signal = executor->stopping()) return 128 + signal;
-  const auto passed = std::count_if(all.begin(), all.end(), [](const GateResult& r) { return r.pass; });
-  const auto failed = static_cast<long>(all.size()) - passed;
-  fmt::print("{} passed, {} failed\n", passed, failed);
-  return (failed > 0 || all.empty()) ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -219,6 +220,28 @@ TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[c
   require_refused(encode_checkpoint(odd, 7), "ghost source");
 }
 
+TEST_CASE("checkpoint: a valid checksum over an impossible state is refused", "[checkpoint]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  RunState bad = sample_state();
+  bad.t = nan;
+  require_refused(encode_checkpoint(bad, 7), "t = nan: must be finite");
+  bad = sample_state();
+  bad.t = -1.0;
+  require_refused(encode_checkpoint(bad, 7), "t = -1: must be >= 0");
+  bad = sample_state();
+  bad.s.px[3] = inf;
+  require_refused(encode_checkpoint(bad, 7), "px[3] = inf: must be finite");
+  bad = sample_state();
+  bad.s.m[2] = 0.0;
+  require_refused(encode_checkpoint(bad, 7), "particle 2: m = 0");
+  bad = sample_state();
+  bad.tau = nan;
+  require_refused(encode_checkpoint(bad, 7), "tau = nan");
+  bad = sample_state();
+  bad.tau = inf;  // no surface tension: no Rayleigh period
+  CHECK_NOTHROW(decode_checkpoint(encode_checkpoint(bad, 7), "ck.bin"));
+}
+
 TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]") {
   const TempDir dir("fvpm_test_checkpoint_read");
   const fs::path path = dir.path / "checkpoint.bin";
@@ -232,6 +255,8 @@ TEST_CASE("checkpoint: read_checkpoint names the file it refuses", "[checkpoint]
   REQUIRE_THROWS_WITH(read_checkpoint(path, 7),
                       Catch::Contains(path.string() + ": checkpoint of scene 0000000000000008, not of this scene"));
   REQUIRE_THROWS_WITH(read_checkpoint(dir.path / "none.bin", 7), Catch::Contains("none.bin: cannot read checkpoint"));
+  REQUIRE_THROWS_AS(read_checkpoint(dir.path / "none.bin", 7), IoError);  // a path, not its content: exit 3
+  REQUIRE_THROWS_AS(read_checkpoint(dir.path, 7), IoError);               // a folder
 }
 
 TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (half bath on a symmetry line)",

@@ -40,8 +40,8 @@ TEST_CASE("cloud_io: bad content gives one line naming file and line", "[cloud_i
   CHECK(error_of("x,y,R\n1,2,\n") == "cloud.csv:2: column 'R' = '': not a number");
   CHECK(error_of("x,y,R\n1,2,0\n") == "cloud.csv:2: column 'R' = 0: must be > 0");
   CHECK(error_of("x,y,R\n1,2,-0.5\n") == "cloud.csv:2: column 'R' = -0.5: must be > 0");
-  CHECK(error_of("x,y,R\nnan,2,0.5\n") == "cloud.csv:2: column 'x' = nan: must be finite");
-  CHECK(error_of("x,y,R\n1,inf,0.5\n") == "cloud.csv:2: column 'y' = inf: must be finite");
+  CHECK(error_of("x,y,R\nnan,2,0.5\n") == "cloud.csv:2: column 'x' = nan: must be finite and within +-1e100");
+  CHECK(error_of("x,y,R\n1,inf,0.5\n") == "cloud.csv:2: column 'y' = inf: must be finite and within +-1e100");
   CHECK(error_of("x,y,R\n1,2\n") == "cloud.csv:2: 2 fields, the header has 3");
   CHECK(error_of("x,y,R,x\n1,2,3,4\n") == "cloud.csv:1: column 'x' appears twice in the header");
   CHECK(error_of("# only comments\n") == "cloud.csv: no header line (expected columns x,y,R)");

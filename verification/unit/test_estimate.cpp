@@ -101,5 +101,5 @@ TEST_CASE("estimate: a start the solver refuses is refused", "[estimate]") {
   // The drop's lattice straddles a wall through its centre.
   Scene s = laplace({"drop.L_over_dx=10"});
   s.walls.push_back(Scene::WallSpec{});  // the line y = 0, fluid above
-  CHECK_THROWS_AS(estimate_run(s), std::invalid_argument);
+  CHECK_THROWS_AS(estimate_run(s), fvpm::SceneError);
 }

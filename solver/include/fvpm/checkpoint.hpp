@@ -35,12 +35,12 @@
 // (from the scene's initial particles).
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "fvpm/errors.hpp"
 #include "fvpm/simulation.hpp"
 
 namespace fvpm {
@@ -48,8 +48,8 @@ namespace fvpm {
 constexpr std::uint32_t checkpoint_format_version = 1;
 
 // A checkpoint that cannot be used: one line naming the file and what is wrong with it.
-struct CheckpointError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct CheckpointError : InputError {
+  using InputError::InputError;
 };
 
 // Everything the run loop carries from one step to the next, at the top of step `step` (before

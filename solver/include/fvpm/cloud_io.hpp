@@ -4,15 +4,16 @@
 // `fvpm geometry` writes, so its output can be fed back.
 #include <filesystem>
 #include <istream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fvpm/errors.hpp"
+
 namespace fvpm {
 
-// Bad content: one line, "SOURCE:LINE: ...". (I/O failures throw plain std::runtime_error.)
-struct CloudError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// Bad content: one line, "SOURCE:LINE: ...". (A file that cannot be read throws IoError.)
+struct CloudError : InputError {
+  using InputError::InputError;
 };
 
 struct Cloud {
@@ -28,7 +29,7 @@ CsvColumns read_csv_columns(std::istream& in, const std::string& source_name, co
 CsvColumns load_csv_columns(const std::filesystem::path& path, const std::vector<std::string>& wanted);
 
 Cloud read_cloud_csv(std::istream& in, const std::string& source_name);
-// Throws std::runtime_error if the file cannot be read, CloudError if its content is bad.
+// Throws IoError if the file cannot be read, CloudError if its content is bad.
 Cloud load_cloud_csv(const std::filesystem::path& path);
 
 }  // namespace fvpm

@@ -34,10 +34,11 @@ struct RunEstimate {
 // `threads`: what the run would ask OpenMP for (>= 1).
 RunEstimate estimate_from(int particles, double dt, DtLimiter limiter, double t_end, long max_steps, int threads);
 
-// The scene's initial state and first stage, built by the solver itself: run_simulation with
-// run.max_steps = 0, in memory, quiet (its start, stage 1 and stable_dt, then no step). Then
-// estimate_from. Throws what run_simulation throws at its start (std::invalid_argument for a start
-// inside a solid, CloudError, InstabilityError, ...). Sets the OpenMP thread count as the run would.
+// The scene's initial state and first stage, built by the solver itself: run_simulation stopped
+// at step 0, in memory, quiet (its start, stage 1 and stable_dt, then no step). Then
+// estimate_from. Throws what run_simulation throws at its start (SceneError for a start inside a
+// solid or an absurd time step, IoError, InstabilityError, ...). Sets the OpenMP thread count as
+// the run would.
 RunEstimate estimate_run(const Scene& scene);
 
 // One line, e.g. for verification/cases/laplace/laplace.toml: "estimate: 625 particles, dt = 0.000476 s

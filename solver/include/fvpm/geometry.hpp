@@ -6,10 +6,10 @@
 // Kernel weights w_i = 1 (docs/method.md [A2]). Closure: sum_j beta_ij + sum_b beta_ib + E_i = 0.
 #include <cstdint>
 #include <limits>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fvpm/errors.hpp"
 #include "fvpm/neighbours.hpp"
 #include "fvpm/solids.hpp"
 #include "fvpm/vec2.hpp"
@@ -17,8 +17,8 @@
 namespace fvpm {
 
 // Raised for configurations the geometry cannot represent (centre inside a solid, ...).
-struct GeometryError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct GeometryError : InputError {
+  using InputError::InputError;
 };
 
 // End of an exposed arc: another particle's circle (a free-surface vertex), a solid surface

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fvpm/errors.hpp"
 #include "fvpm/flux.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/hydrostatic.hpp"
@@ -96,7 +97,7 @@ struct Rates {
   }
 };
 
-enum class DtLimiter { acoustic, viscous, capillary, gravity, end_time };
+enum class DtLimiter { acoustic, viscous, capillary, gravity, end_time, body };  // stored by value in checkpoints
 const char* to_string(DtLimiter l);
 
 class Physics {
@@ -132,11 +133,6 @@ class Physics {
 
 // Initial body entries of ParticleState::body for these solids (centres and velocities).
 std::vector<double> initial_body_state(const Solids& solids);
-
-// Stops a run that went unstable: one line naming step, time, particle and quantity.
-struct InstabilityError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // A particle centre reached a solid (Physics::prepare checks before the geometry, which cannot
 // represent it). The run loop turns it into an InstabilityError with the step and time.

@@ -5,16 +5,17 @@
 // the key reference are all driven by that table, so adding a key is one line there plus the
 // member here. Defaults are the member initialisers below (the table reads them from Scene{}).
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "fvpm/errors.hpp"
+
 namespace fvpm {
 
 // Every message is one line: "SOURCE: key 'fluid.mu' = -1: must be >= 0 [Pa s]".
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct SceneError : InputError {
+  using InputError::InputError;
 };
 
 struct Scene {

@@ -1,12 +1,25 @@
 #pragma once
 // Initial particle sets from the scene: lattice drops (docs/method.md 8.4). Masses are rho0 * V_i with
 // the exact geometric volume, so every particle starts at rho0 (p = 0) whatever its exposure.
+#include <string>
+
 #include "fvpm/hydrostatic.hpp"
 #include "fvpm/mirror.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/scene.hpp"
 
 namespace fvpm {
+
+// Memory a particle needs in a run, an upper bound [bytes]: the peak resident size grows by
+// 3.1 KB per particle (square drop, 1e4 to 9e4 particles, one thread).
+inline constexpr double bytes_per_particle = 4096;
+
+// The most particles this machine's memory holds at bytes_per_particle.
+long max_particles();
+
+// Refuses a start of `particles` particles that would not fit in memory: SceneError naming the
+// scene, `key_value` ("key 'drop.height' = 1e7") and the estimate.
+void check_fits_in_memory(const Scene& scene, double particles, const std::string& key_value);
 
 // Centres and radii of the scene's drop: square lattice of spacing dx = L / L_over_dx,
 // centres at (k + 1/2) dx, optionally jittered (fixed seed), support radius R_over_dx * dx.

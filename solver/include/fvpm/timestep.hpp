@@ -14,4 +14,9 @@ double dt_capillary(double rho, double dx, double sigma);
 // Body force: dt <= 0.25 sqrt(dx / |g|)  (docs/method.md 8.3). +inf if g == 0.
 double dt_gravity(double dx, double g);
 
+// A moving solid crosses at most cfl * dx per step: dt <= cfl dx / |V_body|. The fluid's response
+// is in the acoustic limit; this one keeps a body faster than the fluid can follow from passing
+// through it between two geometry updates. +inf if no body moves.
+double dt_body(double dx, double cfl, double body_speed);
+
 }  // namespace fvpm
