@@ -1,6 +1,7 @@
 // Output files: atomic writes, folder checks, CSV tables.
 #include "fvpm/output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,10 +29,24 @@ fs::path temporary_name(const fs::path& path) {
 }
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
+  // The rename below would replace whatever has the name: never a link, a device, a FIFO or a
+  // folder (as root, `--out /dev/null` would otherwise put a regular file in its place).
+  std::error_code status_ec;
+  const fs::file_status st = fs::symlink_status(path, status_ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw IoError(fmt::format("cannot write '{}': it exists and is not a regular file (a link, device, FIFO or "
+                              "folder); it is left as it is",
+                              path.string()));
   const fs::path tmp = temporary_name(path);
-  // stdio rather than iostreams: every failing call sets errno, so the message can say why.
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw IoError(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+  // A new file only (O_EXCL), never through a link at the temporary's name (O_NOFOLLOW). stdio on
+  // it rather than iostreams: every failing call sets errno, so the message can say why.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  std::FILE* f = fd >= 0 ? ::fdopen(fd, "wb") : nullptr;
+  if (!f) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    throw IoError(fmt::format("cannot write '{}': {}", path.string(), std::strerror(err)));
+  }
   const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0;
   int err = wrote ? 0 : errno;
   if (std::fclose(f) != 0 && err == 0) err = errno;

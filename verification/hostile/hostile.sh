@@ -59,6 +59,21 @@ expect restart_fifo 3 "fifo: cannot read checkpoint: not a regular file" -- "$fv
 expect cloud_device 3 "/dev/zero: cannot read cloud file: not a regular file" -- "$fvpm" geometry /dev/zero --out OUT/g.csv
 expect cloud_too_large 2 "huge.csv: [0-9]+ bytes, more than the cloud file limit" -- "$fvpm" geometry "$tmp/huge.csv" --out OUT/g.csv
 
+# --- output files that are not regular files: refused, and left as they are ---
+cloud=$src/verification/cli/bad_cloud_nan.csv
+printf 'x,y,R\n0,0,0.6\n1,0,0.6\n' >"$tmp/pair.csv"
+echo kept >"$tmp/target.txt"; ln -s "$tmp/target.txt" "$tmp/link.csv"; mkfifo "$tmp/fifo.csv"
+expect out_file_link 3 "cannot write '.*link.csv': it exists and is not a regular file" -- "$fvpm" geometry pair.csv --out "$tmp/link.csv"
+expect out_file_fifo 3 "cannot write '.*fifo.csv': it exists and is not a regular file" -- "$fvpm" geometry pair.csv --out "$tmp/fifo.csv"
+expect out_file_folder 3 "cannot write '.*folder': it exists and is not a regular file" -- "$fvpm" geometry pair.csv --out "$tmp/folder"
+if [ "$(id -u)" = 0 ]; then  # a private null device: as root a rename over it would replace it
+  mknod "$tmp/null.csv" c 1 3
+  expect out_file_device 3 "cannot write '.*null.csv': it exists and is not a regular file" -- "$fvpm" geometry pair.csv --out "$tmp/null.csv"
+  [ -c "$tmp/null.csv" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL out_file_device: the device was replaced"; }
+fi
+[ -L "$tmp/link.csv" ] && [ -p "$tmp/fifo.csv" ] && [ "$(cat "$tmp/target.txt")" = kept ] && pass=$((pass + 1)) ||
+  { fail=$((fail + 1)); echo "FAIL out_file: a link, its target or a FIFO was changed"; }
+
 # --- scenes whose consequences are absurd: refused before anything is allocated or written ---
 expect bath_height 2 "key 'drop.height' = 10000000: the lattice has 25 x 2.5e\\+08 cells" -- \
   "$fvpm" run "$scene" --set drop.shape=rectangle --set drop.height=1e7 --out OUT
@@ -126,8 +141,7 @@ expect restart_nan_t 2 "nan_t.bin: t = nan: must be finite" -- "$fvpm" run "$sce
 expect walltime_nan 2 "--walltime nan: must be a finite number" -- "$fvpm" run "$scene" "${small[@]}" --walltime nan --out OUT
 expect restart_empty 2 "--restart is empty" -- "$fvpm" run "$scene" "${small[@]}" --restart "" --out OUT
 expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" "${small[@]}" --out ""
-expect geometry_wall 2 "--wall '1,2,0,0': normal must be non-zero" -- \
-  "$fvpm" geometry "$src/verification/cli/bad_cloud_nan.csv" --wall 1,2,0,0 --out OUT/g.csv
+expect geometry_wall 2 "--wall '1,2,0,0': normal must be non-zero" -- "$fvpm" geometry "$cloud" --wall 1,2,0,0 --out OUT/g.csv
 expect verify_out_proc 3 "fvpm_verify: --out '/proc/fvpm_x': cannot create" -- "$verify" --tier quick --case laplace --out /proc/fvpm_x
 expect verify_out_device 3 "fvpm_verify: --out '/dev/null' exists and is not a folder" -- "$verify" --tier quick --case laplace --out /dev/null
 expect verify_cases_missing 2 "fvpm_verify: --cases '/missing': not a folder" -- "$verify" --tier quick --cases /missing --out OUT
