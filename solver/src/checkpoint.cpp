@@ -16,6 +16,7 @@
 
 #include "fvpm/input_file.hpp"
 #include "fvpm/output.hpp"
+#include "fvpm/scene.hpp"
 
 namespace fvpm {
 namespace {

@@ -10,7 +10,8 @@
 #include "fvpm/output.hpp"
 #include "fvpm/physics.hpp"
 #include "fvpm/run_info.hpp"
-#include "fvpm/simulation.hpp"
+#include "fvpm/run_state.hpp"
+#include "fvpm/scene.hpp"
 #include "fvpm/vtk.hpp"
 
 namespace fvpm::detail {

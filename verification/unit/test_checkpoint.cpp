@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fvpm/checkpoint.hpp"
+#include "fvpm/simulation.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/setup.hpp"
 #include "test_files.hpp"

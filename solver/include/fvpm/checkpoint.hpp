@@ -41,7 +41,7 @@
 #include <vector>
 
 #include "fvpm/errors.hpp"
-#include "fvpm/simulation.hpp"
+#include "fvpm/run_state.hpp"
 
 namespace fvpm {
 
@@ -50,24 +50,6 @@ constexpr std::uint32_t checkpoint_format_version = 1;
 // A checkpoint that cannot be used: one line naming the file and what is wrong with it.
 struct CheckpointError : InputError {
   using InputError::InputError;
-};
-
-// Everything the run loop carries from one step to the next, at the top of step `step` (before
-// its first stage). A run starts from a default RunState with the scene's initial particles.
-struct RunState {
-  long step = 0;
-  double t = 0;              // [s]
-  double dt_first = 0;       // dt of step 0: the time-step collapse test is relative to it [s]
-  double tau = 0;            // Rayleigh period measured at step 0 (t* in the history) [s]
-  double wall_seconds = 0;   // wall time up to this state, across restarts [s]
-  int next_snapshot = 0;     // index of the next .vtp snapshot
-  ParticleState s;
-  double body_max_depth = -1e300;  // BodyWatch::max_depth() so far [m]
-  std::vector<HistoryRow> history;
-  std::vector<std::pair<double, std::string>> snapshots;  // (t, file name) written so far
-  // The last neighbour-list build (StageWork): empty before the first step.
-  std::vector<double> x_built, y_built;
-  std::vector<int> ghost_src;
 };
 
 // A checkpoint file's contents.

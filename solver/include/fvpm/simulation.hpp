@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fvpm/diagnostics.hpp"
+#include "fvpm/run_state.hpp"
 #include "fvpm/scene.hpp"
 
 namespace fvpm {
@@ -25,60 +25,6 @@ struct RunOptions {
   // Non-zero (a signal number, set by the caller's signal handler): finish the step in progress,
   // checkpoint, write the outputs so far and stop. The library installs no handler itself.
   const volatile std::sig_atomic_t* stop_signal = nullptr;
-};
-
-// How a run ended: t_end, max_steps and body_decided (the float/sink classifier of a [body]
-// decided, body_watch.hpp) complete it; the others stop it early, after a checkpoint.
-enum class StopKind { t_end, max_steps, walltime, signal, at_step, body_decided };
-
-// Particle positions and free-surface flags at one time, for figures; velocity, density and mass
-// too, so a case can form energies at that time (the history rows hold only sums).
-struct Capture {
-  double t = 0;
-  std::vector<double> x, y;
-  std::vector<std::uint8_t> free_surface;
-  std::vector<double> body;  // ParticleState::body at that time
-  std::vector<double> u, v, rho, m;
-};
-
-struct HistoryRow {
-  double t = 0, t_star = 0, dt = 0, KE_star = 0, u_star = 0, wall = 0;
-  DtLimiter limiter = DtLimiter::acoustic;
-  Diagnostics d;
-  // The first disc, when the scene has a [body]: centre, velocity, fluid force, contact points.
-  Vec2 body_centre{0, 0}, body_velocity{0, 0}, body_force{0, 0};
-  int body_contacts = 0;
-};
-
-// Float/sink result of a scene with a dynamic [body] and body.sink_depth > 0 (body_watch.hpp).
-struct ImpactResult {
-  bool watched = false;
-  std::string outcome = "open";  // open | floats | sinks
-  double t_decided = -1, max_depth = 0, datum = 0;
-  std::string evidence;
-};
-
-struct RunResult {
-  std::vector<HistoryRow> history;
-  std::vector<Capture> captures;
-  ParticleState state;  // final state
-  Geometry geometry;    // and its geometry
-  Primitives prim;
-  Diagnostics final;
-  double t_final = 0, tau = 0, E_surface = 0;  // tau: Rayleigh period (eq. 18); E_surface: KE* scale
-  double KE_star = 0, u_star = 0;
-  long steps = 0;
-  double wall_seconds = 0, particle_steps_per_second = 0;  // this process (the phase timers' span)
-  double wall_seconds_before = 0;  // a restarted run's wall time before this process (from its checkpoint)
-  int threads = 1;
-  PhaseTimers timers;
-  StopKind stop = StopKind::t_end;
-  int stop_signal = 0;               // the signal, for StopKind::signal
-  std::string stop_reason;           // "t_end", "max_steps", "walltime", "stop_at_step", "signal SIGINT", ...
-  long first_step = 0;               // > 0 after a restart
-  long neighbour_builds = 0;         // in this process
-  std::filesystem::path checkpoint;  // last checkpoint written; empty: none
-  ImpactResult impact;
 };
 
 // Physics settings of a scene.
