@@ -1,0 +1,34 @@
+#pragma once
+// The linear, inviscid, deep-liquid response of a free surface to a line load (docs/method.md
+// 10.8): the dynamic reference for prescribed-speed pushes of a small cylinder, whose excess over
+// the static meniscus force vanishes as the speed does.
+//
+// Units as vella_model.hpp: lengths in l_c, time in sqrt(l_c / g), forces per unit length in
+// sigma. Dispersion omega^2 = k + k^3. A line load P(t) at x = 0 depresses the surface there by
+// Z(t) = int_0^t K(t - s) P(s) ds, with the step response
+//   M(s) = int_0^s K = (1/pi) int_0^inf (1 - cos(omega(k) s)) / (1 + k^2) dk,   M(0) = 0, M(inf) = 1/2,
+// so a load held long enough gives the static P = 2 Z.
+#include <vector>
+
+namespace fvpm::verify {
+
+// Wavenumber of angular frequency omega >= 0: the real root of k^3 + k = omega^2.
+double line_load_wavenumber(double omega);
+
+// The step response M(s), s >= 0 (GSL QAWF on the frequency integral). Throws std::runtime_error
+// when the quadrature does not converge.
+double line_load_step_response(double s);
+
+// The load P(t_n) that pushes the contact point down at constant speed U, Z(t) = U t, on
+// t_n = n dt, n = 1..steps (first-kind Volterra equation, P piecewise constant on each interval,
+// collocated at its end). Requires U > 0, dt > 0, steps >= 1.
+std::vector<double> line_load_push(double U, double dt, int steps);
+
+// The vertical meniscus force of a load P with the slope saturated: 2 sin(atan(P / 2)), which is
+// P at small P and at most 2 (the largest capillary pull).
+double saturated_line_force(double P);
+
+// The saturated force at contact depth Z of a push at speed U, with `steps` intervals up to Z.
+double line_load_push_force(double U, double Z, int steps = 800);
+
+}  // namespace fvpm::verify
