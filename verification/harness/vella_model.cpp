@@ -131,6 +131,13 @@ double centre_depth_rate(double beta, double R, double theta) {
   return std::cos(0.5 * alpha_of(beta, theta)) + R * std::sin(beta);
 }
 
+// dF/dbeta of fixed_angle_force (d alpha / d beta = 1, d Z_cl / d beta = cos(alpha/2)).
+double force_rate(double beta, double R, double theta) {
+  const double a = alpha_of(beta, theta), Zcl = 2.0 * std::sin(0.5 * a);
+  return 2.0 * std::cos(a) + 2.0 * R * (std::cos(beta) * Zcl + std::sin(beta) * std::cos(0.5 * a)) +
+         2.0 * R * R * std::sin(beta) * std::sin(beta);
+}
+
 // beta of the first-touch state Z_c = -R. Z_c(0) = -2 cos(theta/2) - R <= -R and
 // Z_c(pi - theta) = R cos theta >= -R, and Z_c increases with beta.
 double first_touch_beta(double R, double theta) {
@@ -237,6 +244,30 @@ double fixed_angle_force(double beta, double R, double theta_rad) {
   return 2.0 * std::sin(a) + 2.0 * R * std::sin(beta) * Zcl + R * R * (beta - std::sin(beta) * std::cos(beta));
 }
 
+double fixed_angle_datum_depth(double beta, double R, double theta_rad, double bath_width) {
+  return fixed_angle_centre_depth(beta, R, theta_rad) - fixed_angle_force(beta, R, theta_rad) / bath_width;
+}
+
+double fixed_angle_force_at_depth(double Z_c, double R, double theta_rad, double bath_width) {
+  if (!(R > 0) || !(theta_rad > 0) || theta_rad > kPi || !(bath_width > 0))
+    throw std::invalid_argument("fixed_angle_force_at_depth: need R > 0, 0 < theta <= pi, bath_width > 0");
+  GslHandlerOff off;
+  const double b0 = first_touch_beta(R, theta_rad);
+  const Fn depth = [&](double b) { return fixed_angle_datum_depth(b, R, theta_rad, bath_width) - Z_c; };
+  if (!(depth(b0) <= 0.0) || !(depth(kPi) >= 0.0))
+    throw std::invalid_argument("fixed_angle_force_at_depth: depth outside first touch .. menisci meet");
+  // The datum depth rises monotonically along the path while L_b exceeds max F'/(dZ_c/dbeta),
+  // which holds by a wide margin for the baths used (L_b >= 4); a grid finds the first crossing.
+  constexpr int kGrid = 2000;
+  double b_prev = b0;
+  for (int i = 1; i <= kGrid; ++i) {
+    const double b = b0 + (kPi - b0) * i / kGrid;
+    if (depth(b) >= 0.0) return fixed_angle_force(brent_root(depth, b_prev, b), R, theta_rad);
+    b_prev = b;
+  }
+  return fixed_angle_force(kPi, R, theta_rad);
+}
+
 double fixed_angle_work(double Z_c, double R, double theta_rad) {
   if (!(R > 0) || !(theta_rad > 0) || theta_rad > kPi) throw std::invalid_argument("fixed_angle_work: need R > 0, 0 < theta <= pi");
   if (Z_c <= -R) return 0.0;
@@ -260,7 +291,7 @@ double fixed_angle_work(double Z_c, double R, double theta_rad) {
 // bracketed on a grid and refined with Brent, and G is a cumulative GSL quadrature between them. G at
 // beta = pi can exceed G at the unstable equilibrium (F rises above W again before the menisci meet),
 // which is why the maximum is taken over all candidates rather than at the first.
-double critical_froude_fixed_angle(double W, double R, double theta_rad, ImpactStart start) {
+double critical_froude_fixed_angle(double W, double R, double theta_rad, ImpactStart start, double bath_width) {
   if (!(W > 0) || R < 0 || !(theta_rad > 0) || theta_rad > kPi)
     throw std::invalid_argument("critical_froude_fixed_angle: need W > 0, R >= 0, 0 < theta <= pi");
   if (R == 0 && theta_rad != kPi)
@@ -287,15 +318,20 @@ double critical_froude_fixed_angle(double W, double R, double theta_rad, ImpactS
       b_from = b;
     }
   };
+  if (!(bath_width > 0)) throw std::invalid_argument("critical_froude_fixed_angle: need bath_width > 0");
+  // In a bath of width L_b the level rises by F / L_b (Keller): the body's depth below the initial
+  // level grows by the local depth's rate less F'(beta) / L_b.
   const Fn force = [&](double b) { return fixed_angle_force(b, R, theta_rad); };
-  const Fn depth_rate = [&](double b) { return centre_depth_rate(b, R, theta_rad); };
+  const Fn depth_rate = [&](double b) {
+    return centre_depth_rate(b, R, theta_rad) - force_rate(b, R, theta_rad) / bath_width;
+  };
   const double beta_flat = kPi - theta_rad;
   if (start == ImpactStart::first_touch) {
     follow(first_touch_beta(R, theta_rad), kPi, force, depth_rate);
   } else {
     // Flat interface: Z_c = -R cos beta, only the hydrostatic pressure on the wetted segment acts.
     const Fn flat_force = [&](double b) { return R * R * (b - std::sin(b) * std::cos(b)); };
-    const Fn flat_rate = [&](double b) { return R * std::sin(b); };
+    const Fn flat_rate = [&](double b) { return R * std::sin(b) - 2.0 * R * R * std::sin(b) * std::sin(b) / bath_width; };
     follow(0.0, beta_flat, flat_force, flat_rate);
     follow(beta_flat, kPi, force, depth_rate);
   }

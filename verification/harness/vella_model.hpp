@@ -10,6 +10,7 @@
 // All three models are quasi-static: the meniscus is the static 2-D Laplace-Young profile at every
 // instant, with no added mass, no dissipation and no contact-angle hysteresis. They bracket the
 // physics rather than reproduce it; the FVPM comparison must use the same R and theta.
+#include <limits>
 #include <vector>
 
 namespace fvpm::verify {
@@ -98,8 +99,18 @@ enum class ImpactStart {
 // Critical impact Froude number of the fixed-angle model (criterion in vella_model.cpp): 0 if the
 // body cannot be held at all. theta = pi with R -> 0 is the point load. Assumes the body sinks once the menisci meet over its top (beta = pi),
 // which holds for D > 1. Requires 0 < theta <= pi, and R > 0 unless theta = pi.
+// bath_width: the bath's full width L_b [l_c]. By Keller's theorem the liquid displaced by body
+// and menisci is F / (rho g), so the level rises by F / L_b and the body's depth below the initial
+// level is the fixed-angle depth less F / L_b (docs/method.md 10.4); infinity: an infinite bath.
 double critical_froude_fixed_angle(double W, double R, double theta_rad,
-                                   ImpactStart start = ImpactStart::first_touch);
+                                   ImpactStart start = ImpactStart::first_touch,
+                                   double bath_width = std::numeric_limits<double>::infinity());
+
+// Finite bath of full width L_b: the centre depth below the initial level at state beta,
+// fixed_angle_centre_depth - fixed_angle_force / L_b; and the static force at centre depth Z_c
+// below the initial level (first touch to menisci meet), the slow push's quasi-static limit.
+double fixed_angle_datum_depth(double beta, double R, double theta_rad, double bath_width);
+double fixed_angle_force_at_depth(double Z_c, double R, double theta_rad, double bath_width);
 
 // ---- Static floating, docs/method.md 10.5 ----
 // Weight supported with the contact line at psi (same balance as fixed_angle_force with beta = psi).

@@ -237,3 +237,32 @@ TEST_CASE("static floating: docs/method.md 10.5 table and the R -> 0 limits", "[
   // psi = pi - theta: flat interface, only the circular segment below the undisturbed level.
   CHECK(static_W(kPi / 2, 0.5, deg(90)) == Approx(0.25 * kPi / 2).epsilon(1e-14));
 }
+
+TEST_CASE("fixed angle in a finite bath: the level rises by F / L_b", "[vella]") {
+  const double theta = deg(100), R = 0.03;
+  // A bath wide enough is the infinite bath.
+  for (double W : {0.2, 0.36, 1.0})
+    CHECK(critical_froude_fixed_angle(W, R, theta, ImpactStart::first_touch, 1e9) ==
+          Approx(critical_froude_fixed_angle(W, R, theta)).epsilon(1e-6));
+  // The menisci meet higher up, by F(pi) / L_b.
+  CHECK(fixed_angle_datum_depth(kPi, R, theta, 4.0) ==
+        Approx(fixed_angle_centre_depth(kPi, R, theta) - fixed_angle_force(kPi, R, theta) / 4.0).epsilon(1e-14));
+  // A light body is stopped less: its sink depth comes closer (F_c falls with the bath width).
+  CHECK(critical_froude_fixed_angle(0.2, R, theta, ImpactStart::first_touch, 4.0) <
+        critical_froude_fixed_angle(0.2, R, theta, ImpactStart::first_touch, 8.0));
+  CHECK(critical_froude_fixed_angle(0.2, R, theta, ImpactStart::first_touch, 8.0) < critical_froude_fixed_angle(0.2, R, theta));
+}
+
+TEST_CASE("fixed angle in a finite bath: the force at a depth below the initial level", "[vella]") {
+  const double theta = deg(100), R = 0.2;
+  // The inverse of the datum depth along the path.
+  for (double beta : {1.6, 2.2, 2.9}) {  // first touch is at beta ~ pi - theta = 1.40
+    const double z = fixed_angle_datum_depth(beta, R, theta, 4.0);
+    CHECK(fixed_angle_force_at_depth(z, R, theta, 4.0) == Approx(fixed_angle_force(beta, R, theta)).epsilon(1e-9));
+  }
+  // The level rise puts the body deeper in the liquid at the same depth below the initial level,
+  // so the static force there is larger.
+  for (double z : {0.2, 0.5, 0.9})
+    CHECK(fixed_angle_force_at_depth(z, R, theta, 4.0) > fixed_angle_force_at_depth(z, R, theta, 1e12));
+  CHECK_THROWS_AS(fixed_angle_force_at_depth(5.0, R, theta, 4.0), std::invalid_argument);
+}
