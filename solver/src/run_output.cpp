@@ -216,7 +216,7 @@ CsvTable history_head(const std::vector<std::string>& provenance, bool contact, 
   if (body)
     t.comment("body_x, body_y [m], body_u, body_v [m/s]: centre and velocity of the disc; body_Fx, body_Fy: fluid "
               "force on it [N/m] (pressure incl. hydrostatic, shear, capillary); body_contacts: contact points");
-  t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time");
+  t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time, 5 body");
   if (contact)
     t.comment("contact angle through the liquid [deg] (docs/method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
               "theta_area from sum V_i = R_c^2 (theta - sin theta cos theta), theta_d paper Fig. 3 at the contact "
