@@ -311,14 +311,15 @@ if (file_ok(dat('static_push.dat'))) {
     set xlabel 'centre depth below the initial surface / l_c [-]'
     set ylabel 'upward force / σ [-]'
     set xrange [-0.4:1.8]
-    set yrange [-0.5:3]
-    set key bottom right font ',9'
+    set yrange [-0.5:4]
+    set key top left font ',9'
     GATE_STATIC = gate_static_Fmax_vs_Wmax
     set object 1 rectangle from graph 0, first (1 - GATE_STATIC) * W_max to graph 1, first (1 + GATE_STATIC) * W_max \
         fc rgb '#e8e8e8' fs solid 1.0 noborder behind
     plot dat('static_push.dat') index 'pushed_run' using 2:4 with lines lt 8 lw 1 title 'FVPM, every history row', \
          dat('static_push_mean.dat') using 2:3 with lines lt 1 lw 2.5 title 'FVPM, mean over 1 (l_c/g)^{1/2}', \
          dat('static_model.dat') using 2:3 with lines ls REF title 'fixed-angle model, infinite bath (docs/method.md 10.5)', \
+         dat('static_model.dat') using 4:3 with lines lt 3 lw 2 dt 2 title 'fixed-angle model, level rising by F / 4 l_c (docs/method.md 10.4)', \
          W_max with lines lt 2 lw 1.5 title sprintf('W_{max} = %.3f (model); shaded: gate ±%g%%', W_max, 100 * GATE_STATIC)
     load 'end_fig.gp'
   }

@@ -111,6 +111,10 @@ namespace {
 // The static push (full tier): speed and duration.
 constexpr double push_speed = 0.1;   // [sqrt(g l_c)]
 constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
+// The slow push is gated against the level-rise model from this centre depth [l_c] to the model's
+// force maximum: nearer first touch (-R) the force is under half its maximum and a relative
+// deviation measures the entry transient, not the statics.
+constexpr double push_gate_from = 0.2;
 // The static releases (full tier): weights as fractions of W_max (0.9 and 1.1, either side of the
 // static limit) and a time limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at
 // R = 0.2, theta = 100 deg).
@@ -131,13 +135,31 @@ Rows window_mean_force(const Rows& trajectory, double window) {
 }
 
 // The fixed-angle model's vertical force against centre depth (infinite bath), for the report.
-Rows static_force_curve(double R, double theta) {
+Rows static_force_curve(double R, double theta, double bath_width = INFINITY) {
   Rows rows;
   for (int k = 0; k <= 200; ++k) {
     const double beta = (pi - theta) + theta * k / 200.0;
-    rows.push_back({beta, fixed_angle_centre_depth(beta, R, theta), fixed_angle_force(beta, R, theta)});
+    rows.push_back({beta, fixed_angle_centre_depth(beta, R, theta), fixed_angle_force(beta, R, theta),
+                    fixed_angle_datum_depth(beta, R, theta, bath_width)});
   }
   return rows;
+}
+
+// The slow push against its quasi-static limit, the fixed-angle force with the bath's level rise
+// (docs/method.md 10.4) at the same centre depth below the initial level: the largest
+// |F_mean / F_model - 1| over push_gate_from <= Z_c <= the model's force maximum. NaN without data.
+double push_vs_level_rise(const Rows& mean, const Impact& base) {
+  const double theta = base.theta_deg * pi / 180.0;
+  double top_depth = NAN, top_force = -1;
+  for (const auto& c : static_force_curve(base.R, theta, base.width))
+    if (c[2] > top_force) top_force = c[2], top_depth = c[3];
+  double worst = NAN;
+  for (const auto& row : mean) {
+    if (!(row[1] >= push_gate_from && row[1] <= top_depth)) continue;
+    const double dev = std::abs(row[2] / fixed_angle_force_at_depth(row[1], base.R, theta, base.width) - 1.0);
+    worst = std::isnan(worst) ? dev : std::max(worst, dev);
+  }
+  return worst;
 }
 
 // A run's energy budget (harness/impact_energy.hpp) as a row of paper_pair_energy.dat: R, F, then
@@ -374,12 +396,18 @@ double write_bath(CaseContext& ctx, const Impact& base, const ImpactRun& bath) {
 
 // The push's force, raw and window-averaged, and the model's force curve; returns the largest mean
 // force and the centre depth where it occurs (NaN if the run failed).
-std::pair<double, double> write_static_push(CaseContext& ctx, const Impact& base, const ImpactRun& push) {
+struct StaticPush {
+  double F_max = NAN, at_depth = NAN;  // largest mean force and the centre depth where it occurs
+  double vs_level_rise = NAN;          // push_vs_level_rise
+};
+
+StaticPush write_static_push(CaseContext& ctx, const Impact& base, const ImpactRun& push) {
   const double theta = base.theta_deg * pi / 180.0;
   double F_max = NAN, at_depth = NAN;
   Rows mean = window_mean_force(push.trajectory, 1.0);
   for (const auto& row : mean)
     if (!(row[2] <= F_max)) F_max = row[2], at_depth = row[1];
+  const double vs_level_rise = push.error.empty() ? push_vs_level_rise(mean, base) : NAN;
   if (mean.empty()) mean.push_back({NAN, NAN, NAN});
   write_blocks(ctx.data_dir() / "static_push.dat", trajectory_columns, {trajectory_block(push)},
                {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
@@ -389,11 +417,15 @@ std::pair<double, double> write_static_push(CaseContext& ctx, const Impact& base
                {"pushed_run"});
   write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
               {"force averaged over 1 sqrt(l_c/g), centred"});
-  write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y"}, static_force_curve(base.R, theta),
-              {fmt::format("fixed-angle model, R = {}, theta = {} deg, infinite bath", base.R, base.theta_deg)});
-  std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f\n", F_max,
-              at_depth, static_W_max(base.R, theta));
-  return {F_max, at_depth};
+  write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y", "centre_depth_level_rise"},
+              static_force_curve(base.R, theta, base.width),
+              {fmt::format("fixed-angle model, R = {}, theta = {} deg: centre depth in an infinite bath, and below the "
+                           "initial level of the {} l_c bath whose level rises by F / {}", base.R, base.theta_deg,
+                           base.width, base.width)});
+  std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f; "
+              "largest deviation from the level-rise model %.4f\n", F_max, at_depth, static_W_max(base.R, theta),
+              vs_level_rise);
+  return {F_max, at_depth, vs_level_rise};
 }
 
 // The static releases' outcomes and trajectories, with the push's depth of the force maximum.
@@ -422,7 +454,7 @@ void write_static_releases(CaseContext& ctx, const Impact& base, const std::vect
 
 // ---- gates (verification/cases/vella_impact/gates.toml) ----
 
-void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double static_F_max) {
+void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, const StaticPush& push) {
   const double theta = base.theta_deg * pi / 180.0;
   ctx.gate("paper_floats", outcome_is(t.paper_float, "floats"));
   ctx.gate("paper_sinks", outcome_is(t.paper_sink, "sinks"));
@@ -441,7 +473,8 @@ void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, double s
     balance = std::max(balance, std::abs(e.residual) / e.impact_energy);
   }
   ctx.gate("body_energy_balance", balance);
-  ctx.gate("static_Fmax_vs_Wmax", std::abs(static_F_max / static_W_max(base.R, theta) - 1.0));
+  ctx.gate("static_Fmax_vs_Wmax", std::abs(push.F_max / static_W_max(base.R, theta) - 1.0));
+  ctx.gate("static_push_vs_level_rise_R0.2", push.vs_level_rise);
   for (const ImpactRun& r : t.releases) {
     const bool light = r.in.W < static_W_max(base.R, theta);
     ctx.gate(fmt::format("static_release_{}_{}Wmax", light ? "floats" : "sinks", light ? "0.9" : "1.1"),
@@ -481,15 +514,14 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes vs
                {scene_note(base)}, {"slow_float_run", "fast_sink_run"});
   if (!quick) write_paper_pairs(ctx, {&t.paper_float, &t.paper_sink, &t.small_float, &t.small_sink});
   const double bath_max = write_bath(ctx, base, t.bath);
-  double static_F_max = NAN;
+  StaticPush push;
   if (!quick) {
-    const auto [F_max_push, push_max_depth] = write_static_push(ctx, base, t.push);
-    static_F_max = F_max_push;
-    write_static_releases(ctx, base, t.releases, push_max_depth);
+    push = write_static_push(ctx, base, t.push);
+    write_static_releases(ctx, base, t.releases, push.at_depth);
   }
 
   ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
   ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(t.slow, "floats"));
   ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(t.fast, "sinks"));
-  if (!quick) gate_full(ctx, base, t, static_F_max);
+  if (!quick) gate_full(ctx, base, t, push);
 }
