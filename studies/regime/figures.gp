@@ -2,17 +2,18 @@
 # impact (Moghimi & Quinlan 2018, section IV.D, Fig. 16; Vella & Metcalfe 2007) by bisection. Data:
 # studies/regime/regime.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m, sqrt(l_c/g) = 1 s. Gates drawn
 # (thresholds: the gate_<name> variables from studies/regime/gates.toml, the paper's pair from its
-# [reference] table): the band of Fc_vs_model_R0.03_*, bath_Fc_change_W0.6.
+# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_change_W0.6.
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
 params = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs.dat')."'")
 paper_float = ref_paper_F_float   # the paper's floating and sinking runs (W = 0.36)
 paper_sink = ref_paper_F_sink
-# The model band of the R = 0.03 boundary: one band for the four weights (checked).
-GATE_BAND = gate_Fc_vs_model_R0_03_W0_36
-if (gate_Fc_vs_model_R0_03_W0_2 != GATE_BAND || gate_Fc_vs_model_R0_03_W0_6 != GATE_BAND || gate_Fc_vs_model_R0_03_W1 != GATE_BAND) {
-  print 'regime figures: the Fc_vs_model gates differ between weights; the pages draw the W = 0.36 band'
+# The one-sided bound of the R = 0.03 boundary, F_c >= GATE_LOWER x the model: one factor for the
+# four weights (checked).
+GATE_LOWER = gate_Fc_above_model_R0_03_W0_36
+if (gate_Fc_above_model_R0_03_W0_2 != GATE_LOWER || gate_Fc_above_model_R0_03_W0_6 != GATE_LOWER || gate_Fc_above_model_R0_03_W1 != GATE_LOWER) {
+  print 'regime figures: the Fc_above_model gates differ between weights; the pages draw the W = 0.36 bound'
 }
 
 # ---------------------------------------------------------------- 1. regime diagram at R = 0.2 (Fig. 16)
@@ -42,8 +43,8 @@ do for [ext in FIG_FORMATS] {
 }
 
 # ---------------------------------------------------------------- 2. regime diagram at R = 0.03 (the gated boundary)
-# The paper's pair at R = 0.03 and the bisections at four weights, gated within the
-# Fc_vs_model_R0.03_* band of the model at this R (shaded).
+# The paper's pair at R = 0.03 and the bisections at four weights, gated above GATE_LOWER x the
+# model at this R (Fc_above_model_R0.03_*); shaded up to the full-pull bound (docs/method.md 10.3).
 if (file_ok(dat('runs_R0.03.dat'))) {
   params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
   fig = 'R0.03'
@@ -60,8 +61,9 @@ if (file_ok(dat('runs_R0.03.dat'))) {
     # The paper's pair again at 2r/dx = 16 (pair_resolution.dat), drawn at W - 0.03.
     res16 = file_ok(dat('pair_resolution.dat')) ? dat('pair_resolution.dat') : '/dev/null'
     # The paper's points first, so that FVPM's markers at the same W are drawn over them.
-    plot dat('model.dat') using 1:((1 - GATE_BAND) * $7):((1 + GATE_BAND) * $7) with filledcurves lc rgb '#0072B2' \
-           title sprintf('gate: within %g%% of the model', 100 * GATE_BAND), \
+    plot dat('model.dat') using 1:(GATE_LOWER * $7):6 with filledcurves lc rgb '#0072B2' \
+           title sprintf('gate: F_c ≥ %g × the model; shaded up to the full-pull bound', GATE_LOWER), \
+         dat('model.dat') using 1:6 with lines lt 2 lw 1.5 dt 2 title 'full-pull bound (docs/method.md 10.3)', \
          dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
          dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
          '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
@@ -174,9 +176,9 @@ if (file_ok(dat('small_R.dat'))) {
     set yrange [0.8:2.8]
     set xtics (0.02, 0.03, 0.05, 0.1, 0.2, 0.3)
     set key top left font ',9'
-    set label 1 sprintf('gate: within %g%% of the model (dotted)', 100 * GATE_BAND) at graph 0.03, first 1.08 font ',9' tc rgb '#555555'
+    set label 1 sprintf('gate at R = 0.03: F_c ≥ %g × the model (dotted)', GATE_LOWER) at graph 0.03, first 0.93 font ',9' tc rgb '#555555'
     plot 1 with lines ls REF title 'quasi-static model (docs/method.md 10.4)', \
-         1 + GATE_BAND with lines ls GATE notitle, 1 - GATE_BAND with lines ls GATE notitle, \
+         GATE_LOWER with lines ls GATE notitle, \
          dat('small_R.dat') using 1:($5 / $6):($3 / $6):($4 / $6) with yerrorbars pt 7 ps psz(1.4) lw 2 \
            lc rgb '#009E73' title 'FVPM: bisected bracket / model', \
          dat('small_R.dat') using 1:($4 / $6):(sprintf('%.2f-%.2f x', $3 / $6, $4 / $6)) with labels offset 0,1.2 font ',9' notitle

@@ -37,8 +37,10 @@ constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F
 constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
 constexpr double weights_R02[] = {small_R_W, bath_check_W};  // the bisections at R = 0.2
-// The gate whose band (|F_c / F_c(model) - 1| <= threshold) the 2r/dx = 16 edge run tests.
-constexpr const char* model_band_gate = "Fc_vs_model_R0.03_W0.36";
+// The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
+// below the 2r/dx = 8 bracket [3.2827, 3.3123]): with the sinking run (3.342) it brackets F_c at
+// 2r/dx = 16 in one run where a bisection would take four (4.2-4.4 h each).
+constexpr double res16_probe_over_model = 1.15;
 
 // The study's runs besides the bisections. The diagram's runs (vella_impact.hpp: the margins, the
 // model pairs, the paper's pair at R = 0.2 and 0.03) are the vella_impact full tier's scenes and
@@ -168,17 +170,28 @@ const ImpactRun* study_run(const StudyRuns& t, const Impact& base, double R, int
   return nullptr;
 }
 
-// F_c at 2r/dx = 16 lies in the model band when a run at or above the band's lower edge floats (the
-// paper's floating run) and the run at its upper edge sinks; 1 then, else 0.
-void gate_band_at_res16(CaseContext& ctx, const Impact& base, const StudyRuns& t) {
-  const double Fm = model_Fc_small_R(base);
-  const double band = ctx.gate_threshold(model_band_gate);
-  const double below = t.fine_float.in.F >= (1.0 - band) * Fm ? outcome_is(t.fine_float, "floats") : 0.0;
-  const double above = outcome_is(t.fine_band, "sinks");
-  std::printf("  regime: 2r/dx = 16, W = %g: F = %.4f %s, F = %.4f (%.3g x the model's %.4f) %s, F = %.4f %s\n", base.W,
-              t.fine_float.in.F, t.fine_float.outcome.c_str(), t.fine_band.in.F, t.fine_band.in.F / Fm, Fm,
-              t.fine_band.outcome.c_str(), t.fine_sink.in.F, t.fine_sink.outcome.c_str());
-  ctx.gate(fmt::format("Fc_in_band_R{}_W{}_res{}", paper_small_R, base.W, t.fine_band.in.two_r_over_dx), below * above);
+// How far F_c can have moved from 2r/dx = 8 to 16 at W = 0.36: the 2r/dx = 16 bracket is the
+// largest floating and the smallest sinking F of its three runs; the value is the largest
+// |F_16 / F_8 - 1| over both brackets' ends. NaN when either bracket is not a clean one.
+double resolution_change(const StudyRuns& t, const Bisection& at_8) {
+  double lo = -INFINITY, hi = INFINITY;
+  for (const ImpactRun* r : {&t.fine_float, &t.fine_band, &t.fine_sink}) {
+    if (r->outcome == "floats") lo = std::max(lo, r->in.F);
+    if (r->outcome == "sinks") hi = std::min(hi, r->in.F);
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi) || !std::isfinite(at_8.lo) || !std::isfinite(at_8.hi))
+    return NAN;
+  return std::max(hi / at_8.lo - 1.0, 1.0 - lo / at_8.hi);
+}
+
+void gate_resolution_at_res16(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {
+  const Bisection* at_8 = nullptr;
+  for (const Bisection& b : bounds.at_R003)
+    if (b.W == base.W) at_8 = &b;
+  std::printf("  regime: 2r/dx = 16, W = %g: F = %.4f %s, F = %.4f %s, F = %.4f %s\n", base.W, t.fine_float.in.F,
+              t.fine_float.outcome.c_str(), t.fine_band.in.F, t.fine_band.outcome.c_str(), t.fine_sink.in.F,
+              t.fine_sink.outcome.c_str());
+  ctx.gate(fmt::format("Fc_resolution_change_R{}_W{}", paper_small_R, base.W), at_8 ? resolution_change(t, *at_8) : NAN);
 }
 
 // The diagram's runs (vella_impact.hpp), then the R = 0.03 pair at the paper's resolution,
@@ -202,7 +215,7 @@ void plan_study(StudyRuns& t, const CaseContext& ctx, const Impact& base) {
   // one run where a bisection would take four (4.2-4.4 h each; studies/regime/README.md "The band
   // at 2r/dx = 16").
   const double Fm = model_Fc_small_R(base);
-  t.fine_band = make_run(t.fine_float.in, (1.0 + ctx.gate_threshold(model_band_gate)) * Fm,
+  t.fine_band = make_run(t.fine_float.in, res16_probe_over_model * Fm,
                          fmt::format("band_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx));
   for (const StudyPoint& p : radius_study) {
     Impact in = base;
@@ -426,12 +439,13 @@ void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const
   ctx.gate("Fc_vs_reference", largest_change_from_reference(ctx, bounds));
   ctx.gate(fmt::format("paper_floats_R{}_res{}", paper_small_R, t.fine_float.in.two_r_over_dx), outcome_is(t.fine_float, "floats"));
   ctx.gate(fmt::format("paper_sinks_R{}_res{}", paper_small_R, t.fine_sink.in.two_r_over_dx), outcome_is(t.fine_sink, "sinks"));
-  gate_band_at_res16(ctx, base, t);
+  gate_resolution_at_res16(ctx, base, t, bounds);
   int decreasing_violations = 0;
   for (std::size_t k = 0; k < bounds.at_R003.size(); ++k) {
     const Bisection& b = bounds.at_R003[k];
-    ctx.gate(fmt::format("Fc_vs_model_R{}_W{}", paper_small_R, b.W),
-             std::abs(b.Fc() / critical_froude_fixed_angle(b.W, paper_small_R, theta) - 1.0));
+    // One-sided: the quasi-static model leaves out every resistance but the static meniscus.
+    ctx.gate(fmt::format("Fc_above_model_R{}_W{}", paper_small_R, b.W),
+             b.lo / critical_froude_fixed_angle(b.W, paper_small_R, theta));
     if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
   }
   ctx.gate("boundary_decreasing_in_W", decreasing_violations);

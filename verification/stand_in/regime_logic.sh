@@ -191,19 +191,19 @@ check study_listed_tier_only -- grep -q '^regime .*\[regime tier only\]' <("$ver
 check study_refused_outside_tier -- test $? -eq 2
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
-for g in Fc_vs_model_R0.03_W0.2 Fc_vs_model_R0.03_W0.36 Fc_vs_model_R0.03_W0.6 Fc_vs_model_R0.03_W1 \
+for g in Fc_above_model_R0.03_W0.2 Fc_above_model_R0.03_W0.36 Fc_above_model_R0.03_W0.6 Fc_above_model_R0.03_W1 \
          boundary_decreasing_in_W bath_Fc_change_W0.6 model_excess_falls_with_R paper_floats_R0.03_res16 \
-         paper_sinks_R0.03_res16 Fc_in_band_R0.03_W0.36_res16 sink_run_depth_resolution_R0.2 \
+         paper_sinks_R0.03_res16 sink_run_depth_resolution_R0.2 \
          sink_run_depth_grows_as_R_falls Fc_vs_reference; do
   check "gate_$g" -- grep -qw -- "$g" <<< "$gates"
 done
-# The 2r/dx = 16 band gate is 1 exactly when the run at the band's upper edge sinks, i.e. when
-# F_syn lies below that edge (the floating paper run, 3.075, is below F_syn at R = 0.03).
+# The resolution gate has a value only when the three 2r/dx = 16 runs bracket F_c; on the stand-in's
+# boundary they all float (no bracket), so it is there without one, and fails.
+all_gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } @$j)' < "$out/results.json")
+check gate_Fc_resolution_change_R0.03_W0.36 -- grep -qw Fc_resolution_change_R0.03_W0.36 <<< "$all_gates"
+# The 2r/dx = 16 probe sits at 1.15 x the model's F_c, between the paper's pair.
 band_run=$(cd "$d/runs" && ls -d band_R0.03_res16_F* 2>/dev/null | head -1)
-band_F=${band_run##*_F}
-band_expected=$(awk -v F="${band_F:-nan}" -v Fs="$("$stand_in" synthetic-Fc 0.36 0.03 4)" 'BEGIN { print (Fs < F) ? 1 : 0 }')
-check band_gate_value -- test -n "$band_run" -a "$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>);
-  for (@$j) { print $_->{value} if $_->{gate} eq "Fc_in_band_R0.03_W0.36_res16" }' < "$out/results.json")" = "$band_expected"
+check res16_probe_run -- test "${band_run##*_F}" = 3.2823
 
 # run-status: every run of the tier finished (the run list ends at the first blank line); and the
 # brackets it shows from the finished bisection runs are the ones the case wrote.
@@ -253,7 +253,7 @@ gate_of() {  # gate_of NAME: "value pass" of a gate in $bad/results.json (value 
     for (@$j) { print((defined $_->{value} ? $_->{value} : "null"), " ", ($_->{pass} ? 1 : 0), "\n") if $_->{gate} eq $ARGV[0] }' "$1" \
     < "$bad/results.json"
 }
-check failing_run_gate_fails -- test "$(gate_of Fc_vs_model_R0.03_W1)" = "null 0"
+check failing_run_gate_fails -- test "$(gate_of Fc_above_model_R0.03_W1)" = "null 0"
 check failing_run_counted -- test "$(gate_of boundary_decreasing_in_W)" = "1 0"
 awk '!/^#/ && NF && $3 != "nan"' "$bad/regime/boundary_R0.03.dat" > "$tmp/found.dat"
 check failing_run_others_stand -- test "$(wc -l < "$tmp/found.dat")" -eq 3

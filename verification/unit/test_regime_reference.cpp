@@ -1,14 +1,20 @@
 // The regime tier's stored references (reference/vella_impact_regime.csv and _runs.csv): each
 // bracket is what its runs say (the largest F that floats, the smallest that sinks, both ends
 // present), narrower than the bisection's width, and the runs are monotone in F: the numbers the
-// regime gates compare a new tier with are consistent with the runs they come from.
+// regime gates compare a new tier with are consistent with the runs they come from, and pass the
+// regime gates that need no new run.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 
+#include <toml++/toml.h>
+
 #include "harness/table.hpp"
+#include "harness/vella_model.hpp"
 
 using namespace fvpm::verify;
 
@@ -50,4 +56,43 @@ TEST_CASE("regime references: each stored bracket is what its stored runs say", 
     CHECK((hi - lo) <= width * 0.5 * (lo + hi) * (1 + 1e-9));
     CHECK(lo < hi);  // monotone: no float above a sink
   }
+}
+
+namespace {
+// A regime gate's threshold, from studies/regime/gates.toml.
+double regime_threshold(const std::string& gate) {
+  const toml::table t = toml::parse_file(FVPM_SOURCE_DIR "/studies/regime/gates.toml");
+  const auto v = t["gate"][gate]["threshold"].value<double>();
+  REQUIRE(v);
+  return *v;
+}
+}  // namespace
+
+TEST_CASE("regime references: the stored brackets pass the one-sided regime gates", "[reference]") {
+  const double theta = 100.0 * std::numbers::pi / 180.0;
+  const auto brackets = read_csv_records(reference_dir / "vella_impact_regime.csv");
+  double previous = INFINITY, lo_8 = NAN, hi_8 = NAN;
+  for (const Record& b : brackets) {
+    if (b.at("bisection").rfind("bisect_R0.03_W", 0) != 0) continue;
+    const std::string W = b.at("W");
+    INFO("W = " << W);
+    const double lo = std::stod(b.at("lo")), hi = std::stod(b.at("hi"));
+    // Fc_above_model_R0.03_W*: the bracket's lower end over the quasi-static model.
+    CHECK(lo / critical_froude_fixed_angle(std::stod(W), 0.03, theta) >= regime_threshold("Fc_above_model_R0.03_W" + W));
+    // boundary_decreasing_in_W (the file lists the weights in increasing order).
+    CHECK(0.5 * (lo + hi) < previous);
+    previous = 0.5 * (lo + hi);
+    if (W == "0.36") lo_8 = lo, hi_8 = hi;
+  }
+  // Fc_resolution_change_R0.03_W0.36: the 2r/dx = 16 runs bracket F_c, within 2% of the 2r/dx = 8 bracket.
+  double lo_16 = -INFINITY, hi_16 = INFINITY;
+  for (const Record& r : read_csv_records(reference_dir / "vella_impact_regime_runs.csv")) {
+    if (r.at("two_r_over_dx") != "16" || r.at("R") != "0.03") continue;
+    const double F = std::stod(r.at("F"));
+    if (r.at("outcome") == "floats") lo_16 = std::max(lo_16, F);
+    if (r.at("outcome") == "sinks") hi_16 = std::min(hi_16, F);
+  }
+  REQUIRE(std::isfinite(lo_16));
+  REQUIRE(std::isfinite(hi_16));
+  CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
 }
