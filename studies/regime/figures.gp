@@ -47,6 +47,7 @@ do for [ext in FIG_FORMATS] {
 # model at this R (Fc_above_model_R0.03_*); shaded up to the full-pull bound (docs/method.md 10.3).
 if (file_ok(dat('runs_R0.03.dat'))) {
   params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
+  dyn = file_ok(dat('model_dynamic.dat')) ? dat('model_dynamic.dat') : '/dev/null'
   fig = 'R0.03'
   do for [ext in FIG_FORMATS] {
     reset
@@ -66,6 +67,8 @@ if (file_ok(dat('runs_R0.03.dat'))) {
          dat('model.dat') using 1:6 with lines lt 2 lw 1.5 dt 2 title 'full-pull bound (docs/method.md 10.3)', \
          dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
          dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
+         dyn using 1:2 with linespoints lt 1 lw 1.5 dt 3 pt 1 ps psz(0.8) lc rgb '#CC79A7' \
+           title (dyn eq '/dev/null' ? '' : 'linear dynamic point load, informative (docs/method.md 10.8)'), \
          '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
          '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: sinks (F = %g)', paper_sink), \
          dat('runs_R0.03.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 7 ps psz(1.3) lc rgb '#56B4E9' title 'FVPM run: floats', \
@@ -77,6 +80,35 @@ if (file_ok(dat('runs_R0.03.dat'))) {
            title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: floats (drawn at W - 0.03)'), \
          res16 using (0.33):($1 == 16 && $4 > 0 ? $2 : 1/0) with points pt 8 ps psz(1.5) lw 2 lc rgb '#D55E00' \
            title (res16 eq '/dev/null' ? '' : 'FVPM 2r/dx = 16: sinks (drawn at W - 0.03)')
+    load 'end_fig.gp'
+  }
+}
+
+# ---------------------------------------------------------------- 2b. the boundary over each model (reported)
+# boundary_R0.03.dat: 1 W, 2 F_c, 3 lo, 4 hi, 5 fixed angle, 6 point load, 9 full-pull bound,
+# 10 linear dynamic point load. Expected: above the quasi-static models, below the bound.
+if (file_ok(dat('boundary_R0.03.dat'))) {
+  fig = 'R0.03_over_models'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title "The boundary at R = 0.03 over each model (reported, not gated; bars: the bracket)\n".\
+              "expected above 1 for the quasi-static models, below 1 for the full-pull bound" noenhanced font ',9'
+    set xlabel 'W = π r^2 ρ_s g / σ [-]'
+    set ylabel 'F_c / F_c of the model [-]'
+    set xrange [0:1.2]
+    set yrange [0:2.5]
+    set key top left font ',8' spacing 0.85 samplen 2.5
+    set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lt 0 lw 1.5
+    f = dat('boundary_R0.03.dat')
+    plot f using ($1 - 0.015):($2 / $5):($3 / $5):($4 / $5) with yerrorbars pt 7 ps psz(1.0) lw 2 lc rgb '#0072B2' \
+           title 'quasi-static fixed angle, R = 0.03 (docs/method.md 10.4): gated ≥ 0.98', \
+         f using ($1 - 0.005):($2 / $6):($3 / $6):($4 / $6) with yerrorbars pt 5 ps psz(1.0) lw 2 lc rgb '#000000' \
+           title 'point-load limit (docs/method.md 10.3)', \
+         f using ($1 + 0.005):($2 / $9):($3 / $9):($4 / $9) with yerrorbars pt 9 ps psz(1.0) lw 2 lc rgb '#D55E00' \
+           title 'full-pull bound (docs/method.md 10.3)', \
+         f using ($1 + 0.015):($2 / $10):($3 / $10):($4 / $10) with yerrorbars pt 13 ps psz(1.0) lw 2 lc rgb '#CC79A7' \
+           title 'linear dynamic point load, informative (docs/method.md 10.8)'
     load 'end_fig.gp'
   }
 }

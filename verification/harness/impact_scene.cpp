@@ -55,7 +55,7 @@ void set_variant(Scene& s, const Impact& c) {
     s.body.density = 0.0;  // prescribed motion
     s.body.velocity_y = -c.push_speed;
     s.body.sink_depth = 0.0;
-    s.fluid.mu = impact_push_mu;
+    if (!c.push_at_impact_mu) s.fluid.mu = impact_push_mu;
     s.fluid.c0 = 12.0;  // flow speeds stay below 1 sqrt(g l_c): Mach <= 1/12
   }
   if (c.static_release) {

@@ -28,6 +28,9 @@ struct Impact {
   // of falling (prescribed motion, no classifier, mu = impact_push_mu, c0 = 12): the quasi-static
   // force-depth curve whose maximum is the largest weight that can float (docs/method.md 10.5).
   double push_speed = 0;
+  // A push's viscosity: false, impact_push_mu; true, the impacts' (from Re), for pushes compared
+  // with an inviscid dynamic reference, which the push viscosity's drag would offset.
+  bool push_at_impact_mu = false;
   // true: the body is placed at rest on the surface (F ignored) in a viscous liquid (mu =
   // impact_release_mu, c0 = 12), the static-floating test: viscosity changes no static
   // equilibrium, it only damps the approach, so the body comes to rest at an equilibrium or, with

@@ -31,4 +31,18 @@ double saturated_line_force(double P);
 // The saturated force at contact depth Z of a push at speed U, with `steps` intervals up to Z.
 double line_load_push_force(double U, double Z, int steps = 800);
 
+// The line load coupled to a falling body (docs/method.md 10.8): a body of weight W (per unit
+// length, in sigma) that touches the surface at speed F [sqrt(g l_c)] and obeys W Z'' = W - F(P),
+// F the saturated force. It sinks when its contact depth reaches sink_depth, floats when it stops
+// above it. Informative only: the saturation and the sink depth are imposed, not derived.
+struct LineLoadImpact {
+  bool sinks = false;
+  double max_depth = 0, t_decided = 0;  // deepest contact depth and when the outcome was known
+};
+LineLoadImpact line_load_impact(double W, double F, double sink_depth, double dt = 2e-3, double t_max = 20.0);
+
+// The critical F of line_load_impact by bisection to a relative width `tol`. Throws
+// std::runtime_error if no bracket is found below F = 50.
+double line_load_critical_froude(double W, double sink_depth, double tol = 1e-3, double dt = 2e-3, double t_max = 20.0);
+
 }  // namespace fvpm::verify

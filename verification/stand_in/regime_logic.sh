@@ -237,7 +237,7 @@ echo 0 > "$held/exit_status"
 # The study's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
 check report_ok -- test $? -eq 0
-for page in regime_R0.2 regime_R0.03 regime_bath_size regime_small_R regime_radius_study regime_bisection_cost; do
+for page in regime_R0.2 regime_R0.03 regime_R0.03_over_models regime_bath_size regime_small_R regime_radius_study regime_bisection_cost; do
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
 

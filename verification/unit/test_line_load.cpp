@@ -60,3 +60,26 @@ TEST_CASE("line load: the push force converges with the time step", "[line_load]
     CHECK(fine == Approx(coarse).epsilon(1e-3));
   }
 }
+
+TEST_CASE("line load coupled to a body: a slow light body floats, a fast one sinks", "[line_load]") {
+  const double sink_depth = 2.0 * std::sin(0.5 * 100.0 * M_PI / 180.0);
+  const LineLoadImpact slow = line_load_impact(0.36, 0.5, sink_depth, 4e-3, 10.0);
+  CHECK_FALSE(slow.sinks);
+  CHECK(slow.max_depth < sink_depth);
+  const LineLoadImpact fast = line_load_impact(0.36, 10.0, sink_depth, 4e-3, 10.0);
+  CHECK(fast.sinks);
+  CHECK(fast.t_decided < sink_depth / 5.0);  // it still moves at more than half its speed
+}
+
+TEST_CASE("line load coupled to a body: heavier than the largest pull sinks from rest", "[line_load]") {
+  // The saturated force never exceeds 2 sigma, so W = 2.5 accelerates downward at any speed.
+  CHECK(line_load_impact(2.5, 1e-3, 1.0, 4e-3, 10.0).sinks);
+}
+
+TEST_CASE("line load coupled to a body: the critical F falls with W and converges in dt", "[line_load]") {
+  const double sink_depth = 2.0 * std::sin(0.5 * 100.0 * M_PI / 180.0);
+  const double light = line_load_critical_froude(0.36, sink_depth, 1e-3, 4e-3, 10.0);
+  const double heavy = line_load_critical_froude(1.0, sink_depth, 1e-3, 4e-3, 10.0);
+  CHECK(heavy < light);
+  CHECK(line_load_critical_froude(0.36, sink_depth, 1e-3, 2e-3, 10.0) == Approx(light).epsilon(3e-3));
+}

@@ -3,7 +3,7 @@
 # 2007). Data: verification/cases/vella_impact/vella_impact.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m,
 # sqrt(l_c/g) = 1 s. Gates drawn (thresholds: the gate_<name> variables from
 # verification/cases/vella_impact/gates.toml, the paper's pair from its [reference] table):
-# bath_at_rest (quick tier: quick_bath_at_rest), static_Fmax_vs_Wmax.
+# bath_at_rest (quick tier: quick_bath_at_rest), static_Fmax_vs_Wmax, static_push_vs_level_rise_R0.03.
 
 FS_RED = '#d00000'
 INNER_C = '#6a9fcf'
@@ -43,6 +43,7 @@ do for [ext in FIG_FORMATS] {
 # Full tier: the paper's pair at R = 0.03 against the model at this R.
 if (file_ok(dat('runs_R0.03.dat'))) {
   params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
+  dyn = file_ok(dat('model_dynamic.dat')) ? dat('model_dynamic.dat') : '/dev/null'
   fig = 'regime_R0.03'
   do for [ext in FIG_FORMATS] {
     reset
@@ -56,6 +57,8 @@ if (file_ok(dat('runs_R0.03.dat'))) {
     # The paper's points first, so that FVPM's markers at the same W are drawn over them.
     plot dat('model.dat') using 1:7 with lines lt 1 title 'quasi-static model, R = 0.03, θ = 100° (docs/method.md 10.4)', \
          dat('model.dat') using 1:3 with lines ls REF title 'point-load limit (docs/method.md 10.3)', \
+         dyn using 1:2 with linespoints lt 1 lw 1.5 dt 3 pt 1 ps psz(0.8) lc rgb '#CC79A7' \
+           title (dyn eq '/dev/null' ? '' : 'linear dynamic point load, informative (docs/method.md 10.8)'), \
          '+' using (0.36):(paper_float) every ::0::0 with points pt 4 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: floats (F = %g)', paper_float), \
          '+' using (0.36):(paper_sink) every ::0::0 with points pt 5 ps psz(2.4) lc rgb '#000000' title sprintf('paper FVPM: sinks (F = %g)', paper_sink), \
          dat('runs_R0.03.dat') using 1:($3 > 0 ? $2 : 1/0) with points pt 7 ps psz(1.3) lc rgb '#56B4E9' title 'FVPM run: floats', \
@@ -302,7 +305,7 @@ do for [ext in FIG_FORMATS] {
 # (full tier: the quick tier has no static push)
 if (file_ok(dat('static_push.dat'))) {
   push_note = system("awk '/^# push/ { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('static_push.dat')."'")
-  W_max = real(system("awk '/^# push/ { for (k = 1; k <= NF; ++k) if ($k == \"W_max\") print $(k + 1); exit }' '".dat('static_push.dat')."'"))
+  W_max = real(system("awk '/^# push/ { for (k = 1; k <= NF; ++k) if ($k == \"W_max\") { v = $(k + 1); sub(/;$/, \"\", v); print v }; exit }' '".dat('static_push.dat')."'"))
   fig = 'static_push'
   do for [ext in FIG_FORMATS] {
     reset
@@ -321,6 +324,51 @@ if (file_ok(dat('static_push.dat'))) {
          dat('static_model.dat') using 2:3 with lines ls REF title 'fixed-angle model, infinite bath (docs/method.md 10.5)', \
          dat('static_model.dat') using 4:3 with lines lt 3 lw 2 dt 2 title 'fixed-angle model, level rising by F / 4 l_c (docs/method.md 10.4)', \
          W_max with lines lt 2 lw 1.5 title sprintf('W_{max} = %.3f (model); shaded: gate ±%g%%', W_max, 100 * GATE_STATIC)
+    load 'end_fig.gp'
+  }
+}
+
+# ---------------------------------------------------------------- 5a. pushes at the small radius (full tier)
+# Left: the slow push at R = 0.03 against the level-rise model, gated from Z_c = 0.5 to the model's
+# force maximum. Right: the pushes at U = 0.3 and 1 against the line load, gated over Z_c 0.1-0.2.
+slow_small = dat('static_push_R0.03.dat')
+dyn_push = dat('dynamic_push_R0.03.dat')
+if (file_ok(slow_small) && file_ok(dyn_push)) {
+  mu_of(f) = system("awk '/^# / { for (k = 1; k <= NF; ++k) if ($k == \"mu\") { v = $(k + 2); sub(/,$/, \"\", v); print v; exit } }' '".f."'")
+  fig = 'pushes_R0.03'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot layout 1, 2 title "Prescribed-speed pushes of the R = 0.03 cylinder (θ = 100°, 2r/Δx = 4, graded bath 4 × 2.5 l_c, c_0 = 12)\nshaded: the gated centre depths" font ',10'
+    set xlabel 'centre depth below the initial surface / l_c [-]' font ',9'
+    set ylabel 'upward force / σ [-]' font ',9'
+    set key font ',7' spacing 0.8 samplen 2
+    # the slow push
+    set title sprintf("U = 0.1 (g l_c)^{1/2}, μ = %s: against the static force", mu_of(slow_small)) font ',9'
+    set key top left
+    set xrange [-0.1:1.2]
+    set yrange [-0.2:2.8]
+    GATE_SLOW = gate_static_push_vs_level_rise_R0_03
+    set object 1 rectangle from first 0.5, graph 0 to first 0.9, graph 1 fc rgb '#e8e8e8' fs solid 1.0 noborder behind
+    plot slow_small index 'pushed_run' using 2:4 with lines lt 8 lw 1 title 'FVPM, every history row', \
+         dat('static_push_mean_R0.03.dat') using 2:3 with lines lt 1 lw 2.5 title 'FVPM, mean over 1 (l_c/g)^{1/2}', \
+         dat('static_model_R0.03.dat') using 4:3 with lines lt 3 lw 2 dt 2 title 'fixed angle, level rising by F / 4 l_c (10.4)', \
+         dat('static_model_R0.03.dat') using 4:($3 * (1 + GATE_SLOW)) with lines lt 3 lw 1 dt 3 title sprintf('the same ±%g%% (gate)', 100 * GATE_SLOW), \
+         dat('static_model_R0.03.dat') using 4:($3 * (1 - GATE_SLOW)) with lines lt 3 lw 1 dt 3 notitle, \
+         dat('static_model_R0.03.dat') using 2:3 with lines ls REF title 'fixed angle, infinite bath'
+    unset object 1
+    # the dynamic pushes
+    set title sprintf("U = 0.3 and 1, μ = %s: against the line load", mu_of(dyn_push)) font ",9"
+    set key bottom right
+    set xrange [-0.05:0.25]
+    set yrange [-0.2:2.0]
+    set object 2 rectangle from first 0.1, graph 0 to first 0.2, graph 1 fc rgb '#e8e8e8' fs solid 1.0 noborder behind
+    plot dyn_push index 'U1' using 2:3 with lines lt 1 lw 1 lc rgb '#D55E00' title 'FVPM, U = 1', \
+         dyn_push index 'U1' using 2:4 with lines lw 2.5 dt 2 lc rgb '#D55E00' title 'line load, U = 1', \
+         dyn_push index 'U0.3' using 2:3 with lines lt 1 lw 1 lc rgb '#0072B2' title 'FVPM, U = 0.3', \
+         dyn_push index 'U0.3' using 2:4 with lines lw 2.5 dt 2 lc rgb '#0072B2' title 'line load, U = 0.3', \
+         dyn_push index 'U1' using 2:5 with lines ls REF title 'static fixed angle, infinite bath'
+    unset multiplot
     load 'end_fig.gp'
   }
 }

@@ -11,17 +11,20 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "cases/vella_impact/push.hpp"
 #include "cases/vella_impact/vella_impact.hpp"
 #include "harness/case.hpp"
 #include "harness/impact_energy.hpp"
 #include "harness/impact_run.hpp"
 #include "harness/impact_scene.hpp"
+#include "harness/line_load.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 
@@ -51,8 +54,10 @@ Impact small_R_impact(const Impact& base, double W) {
   return in;
 }
 
-// The classifier's sink depth of the centre: the top 2 sin(theta/2) l_c below the surface.
-double sink_centre_depth(const Impact& in) { return 2.0 * std::sin(0.5 * in.theta_deg * pi / 180.0) + in.R; }
+// The classifier's sink depth: the top 2 sin(theta/2) l_c below the surface (the deepest
+// fixed-angle meniscus), and the centre then.
+double sink_contact_depth(const Impact& in) { return 2.0 * std::sin(0.5 * in.theta_deg * pi / 180.0); }
+double sink_centre_depth(const Impact& in) { return sink_contact_depth(in) + in.R; }
 // The deepest centre depth as a fraction of it.
 double depth_fraction(const ImpactRun& r) { return r.error.empty() ? r.max_depth / sink_centre_depth(r.in) : NAN; }
 
@@ -85,11 +90,22 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
   for (const Bracket& b : boundary) {
     const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
     auto excess = [&](double F) { return 0.5 * b.W * (F * F - Fm * Fm); };
-    bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi)});
+    bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi),
+                     full_pull_froude_bound(b.W, theta), dynamic_line_load_froude(b.W, at)});
   }
-  if (bound.empty()) bound.push_back(std::vector<double>(8, NAN));
+  if (bound.empty()) bound.push_back(std::vector<double>(10, NAN));
   write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix),
-              {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi"}, bound, note);
+              {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi",
+               "Fc_full_pull_bound", "Fc_line_load"},
+              bound, note);
+}
+
+double dynamic_line_load_froude(double W, const Impact& at) {
+  try {
+    return line_load_critical_froude(W, sink_contact_depth(at));
+  } catch (const std::runtime_error&) {
+    return NAN;  // no sinking F below 50, or undecided: no point on the curve
+  }
 }
 
 void write_model_table(CaseContext& ctx, const Impact& base) {
@@ -104,63 +120,21 @@ void write_model_table(CaseContext& ctx, const Impact& base) {
               {"W", "Fc_fixed_angle", "Fc_point_load", "Fc_small_W", "Fc_fixed_angle_R0.01", "Fc_full_pull_bound",
                fmt::format("Fc_fixed_angle_R{}", paper_small_R)},
               model, {scene_note(base)});
+  if (ctx.quick()) return;  // the informative dynamic curve is drawn on the full tier's pages only
+  Rows dynamic;
+  for (double W = 0.1; W <= 1.2001; W += 0.1) dynamic.push_back({W, dynamic_line_load_froude(W, base)});
+  write_table(ctx.data_dir() / "model_dynamic.dat", {"W", "Fc_line_load"}, dynamic,
+              {fmt::format("line load coupled to the body, sinking at contact depth {:.4f} (docs/method.md 10.8): "
+                           "informative, not a gate", sink_contact_depth(base))});
 }
 
 namespace {
 
-// The static push (full tier): speed and duration.
-constexpr double push_speed = 0.1;   // [sqrt(g l_c)]
-constexpr double push_t_end = 15.0;  // 1.5 l_c down: past the force maximum and the closing of the menisci
-// The slow push is gated against the level-rise model from this centre depth [l_c] to the model's
-// force maximum: nearer first touch (-R) the force is under half its maximum and a relative
-// deviation measures the entry transient, not the statics.
-constexpr double push_gate_from = 0.2;
 // The static releases (full tier): weights as fractions of W_max (0.9 and 1.1, either side of the
 // static limit) and a time limit twice the measured decision times (4.5 and 4.9 sqrt(l_c/g) at
 // R = 0.2, theta = 100 deg).
 constexpr double release_fractions[] = {0.9, 1.1};
 constexpr double release_t_end = 10.0;
-
-// Static floating (docs/method.md 10.5) measured quasi-statically: the body is pushed down slowly and
-// the largest vertical force the liquid exerts on it is the largest weight it can carry. The
-// force is averaged over `window` [sqrt(l_c/g)] (centred, full windows only) to remove the
-// acoustic ringing of the weakly compressible liquid: rows {t, centre depth, mean force}.
-Rows window_mean_force(const Rows& trajectory, double window) {
-  std::vector<bool> full;
-  const std::vector<double> mean = centred_mean(trajectory, kForce, window, &full);
-  Rows out;
-  for (std::size_t k = 0; k < trajectory.size(); ++k)
-    if (full[k]) out.push_back({trajectory[k][0], trajectory[k][1], mean[k]});
-  return out;
-}
-
-// The fixed-angle model's vertical force against centre depth (infinite bath), for the report.
-Rows static_force_curve(double R, double theta, double bath_width = INFINITY) {
-  Rows rows;
-  for (int k = 0; k <= 200; ++k) {
-    const double beta = (pi - theta) + theta * k / 200.0;
-    rows.push_back({beta, fixed_angle_centre_depth(beta, R, theta), fixed_angle_force(beta, R, theta),
-                    fixed_angle_datum_depth(beta, R, theta, bath_width)});
-  }
-  return rows;
-}
-
-// The slow push against its quasi-static limit, the fixed-angle force with the bath's level rise
-// (docs/method.md 10.4) at the same centre depth below the initial level: the largest
-// |F_mean / F_model - 1| over push_gate_from <= Z_c <= the model's force maximum. NaN without data.
-double push_vs_level_rise(const Rows& mean, const Impact& base) {
-  const double theta = base.theta_deg * pi / 180.0;
-  double top_depth = NAN, top_force = -1;
-  for (const auto& c : static_force_curve(base.R, theta, base.width))
-    if (c[2] > top_force) top_force = c[2], top_depth = c[3];
-  double worst = NAN;
-  for (const auto& row : mean) {
-    if (!(row[1] >= push_gate_from && row[1] <= top_depth)) continue;
-    const double dev = std::abs(row[2] / fixed_angle_force_at_depth(row[1], base.R, theta, base.width) - 1.0);
-    worst = std::isnan(worst) ? dev : std::max(worst, dev);
-  }
-  return worst;
-}
 
 // A run's energy budget (harness/impact_energy.hpp) as a row of paper_pair_energy.dat: R, F, then
 // the ImpactEnergy fields in order; NaN after 1/2 W F^2 for a run that failed.
@@ -309,7 +283,8 @@ namespace {
 // run (the run list points into it).
 struct TierRuns : DiagramRuns {
   ImpactRun bath;                                 // every tier
-  ImpactRun paper_sink_graded, push;              // full tier
+  ImpactRun paper_sink_graded;                    // full tier
+  PushRuns pushes;                                // full tier
   std::vector<ImpactRun> releases;                // full tier
 };
 
@@ -333,17 +308,10 @@ void plan_graded(TierRuns& t) {
   t.paper_sink_graded.tag = "paper_sink_graded";
 }
 
-// Full tier: static floating. The limit from a body pushed down at 0.1 sqrt(g l_c) in the
-// same bath (the force maximum is insensitive to the bath size, the depth where it occurs is not:
-// verification/cases/vella_impact/README.md "Static floating"); and a body placed at rest on the
-// surface with 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the
-// statics).
+// Full tier: the prescribed-speed pushes (push.hpp), and a body placed at rest on the surface
+// with 0.9 and 1.1 W_max (impact_scene.hpp: a viscous liquid damps the approach, not the statics).
 void plan_full_statics(TierRuns& t, const Impact& base) {
   const double theta = base.theta_deg * pi / 180.0;
-  t.push.in = base;
-  t.push.in.push_speed = push_speed;
-  t.push.in.t_end = push_t_end;
-  t.push.tag = "static_push";
   for (double f : release_fractions) {
     ImpactRun r;
     r.in = base;
@@ -357,13 +325,12 @@ void plan_full_statics(TierRuns& t, const Impact& base) {
 }
 
 // The tier's runs, longest first, so the two solver processes finish together: the R = 0.03 pair,
-// the push, the releases, then the rest.
+// the pushes, the releases, then the rest.
 std::vector<ImpactRun*> run_order(TierRuns& t, const CaseContext& ctx) {
   std::vector<ImpactRun*> runs;
-  if (!ctx.quick()) {
-    runs.insert(runs.end(), {&t.small_float, &t.small_sink, &t.push});
-    for (auto r = t.releases.rbegin(); r != t.releases.rend(); ++r) runs.push_back(&*r);
-  }
+  if (!ctx.quick()) runs.insert(runs.end(), {&t.small_float, &t.small_sink});
+  for (ImpactRun* r : push_run_list(t.pushes)) runs.push_back(r);
+  for (auto r = t.releases.rbegin(); r != t.releases.rend(); ++r) runs.push_back(&*r);
   runs.insert(runs.end(), {&t.bath, &t.slow, &t.fast});
   for (auto& r : t.brackets) runs.push_back(&r);
   if (!ctx.quick()) runs.insert(runs.end(), {&t.paper_float, &t.paper_sink, &t.paper_sink_graded});
@@ -392,40 +359,6 @@ double write_bath(CaseContext& ctx, const Impact& base, const ImpactRun& bath) {
               {fmt::format("bath {} x {} l_c, dx = {} l_c, c0 = 20 sqrt(g l_c)", base.width, base.depth,
                            2.0 * base.R / bath.in.two_r_over_dx)});
   return bath_max;
-}
-
-// The push's force, raw and window-averaged, and the model's force curve; returns the largest mean
-// force and the centre depth where it occurs (NaN if the run failed).
-struct StaticPush {
-  double F_max = NAN, at_depth = NAN;  // largest mean force and the centre depth where it occurs
-  double vs_level_rise = NAN;          // push_vs_level_rise
-};
-
-StaticPush write_static_push(CaseContext& ctx, const Impact& base, const ImpactRun& push) {
-  const double theta = base.theta_deg * pi / 180.0;
-  double F_max = NAN, at_depth = NAN;
-  Rows mean = window_mean_force(push.trajectory, 1.0);
-  for (const auto& row : mean)
-    if (!(row[2] <= F_max)) F_max = row[2], at_depth = row[1];
-  const double vs_level_rise = push.error.empty() ? push_vs_level_rise(mean, base) : NAN;
-  if (mean.empty()) mean.push_back({NAN, NAN, NAN});
-  write_blocks(ctx.data_dir() / "static_push.dat", trajectory_columns, {trajectory_block(push)},
-               {fmt::format("push at {} sqrt(g l_c), mu = {}, bath {} x {} l_c, 2r/dx = {}; smoothed max {:.4f} at "
-                            "centre depth {:.4f}; model W_max {:.4f}",
-                            push_speed, impact_push_mu, push.in.width, push.in.depth, base.two_r_over_dx, F_max, at_depth,
-                            static_W_max(base.R, theta))},
-               {"pushed_run"});
-  write_table(ctx.data_dir() / "static_push_mean.dat", {"t", "depth", "force_y_mean"}, mean,
-              {"force averaged over 1 sqrt(l_c/g), centred"});
-  write_table(ctx.data_dir() / "static_model.dat", {"beta", "centre_depth", "force_y", "centre_depth_level_rise"},
-              static_force_curve(base.R, theta, base.width),
-              {fmt::format("fixed-angle model, R = {}, theta = {} deg: centre depth in an infinite bath, and below the "
-                           "initial level of the {} l_c bath whose level rises by F / {}", base.R, base.theta_deg,
-                           base.width, base.width)});
-  std::printf("  vella_impact: static push: largest mean force %.4f sigma at centre depth %.3f; model W_max %.4f; "
-              "largest deviation from the level-rise model %.4f\n", F_max, at_depth, static_W_max(base.R, theta),
-              vs_level_rise);
-  return {F_max, at_depth, vs_level_rise};
 }
 
 // The static releases' outcomes and trajectories, with the push's depth of the force maximum.
@@ -467,7 +400,7 @@ void report_inertia_held(const Impact& base, const std::vector<const ImpactRun*>
                 r->outcome.c_str(), r->max_depth, pi * r->in.R * r->in.F * r->in.F / 2.0);
 }
 
-void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, const StaticPush& push) {
+void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t) {
   const double theta = base.theta_deg * pi / 180.0;
   ctx.gate("paper_floats", outcome_is(t.paper_float, "floats"));
   // At R = 0.2 the paper's sinking F floats (reported below): what physics does guarantee is that
@@ -491,8 +424,6 @@ void gate_full(CaseContext& ctx, const Impact& base, const TierRuns& t, const St
     balance = std::max(balance, std::abs(e.residual) / e.impact_energy);
   }
   ctx.gate("body_energy_balance", balance);
-  ctx.gate("static_Fmax_vs_Wmax", std::abs(push.F_max / static_W_max(base.R, theta) - 1.0));
-  ctx.gate("static_push_vs_level_rise_R0.2", push.vs_level_rise);
   for (const ImpactRun& r : t.releases) {
     const bool light = r.in.W < static_W_max(base.R, theta);
     ctx.gate(fmt::format("static_release_{}_{}Wmax", light ? "floats" : "sinks", light ? "0.9" : "1.1"),
@@ -524,6 +455,7 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes vs
   TierRuns t;
   plan_margins(t, base);
   plan_bath(t, base);
+  plan_pushes(t.pushes, base, quick);
   if (!quick) {
     plan_full_impacts(t, ctx, base);
     plan_graded(t);
@@ -536,14 +468,12 @@ FVPM_CASE(vella_impact, "cylinder impact: quiescent bath, float/sink outcomes vs
                {scene_note(base)}, {"slow_float_run", "fast_sink_run"});
   if (!quick) write_paper_pairs(ctx, {&t.paper_float, &t.paper_sink, &t.small_float, &t.small_sink});
   const double bath_max = write_bath(ctx, base, t.bath);
-  StaticPush push;
-  if (!quick) {
-    push = write_static_push(ctx, base, t.push);
-    write_static_releases(ctx, base, t.releases, push.at_depth);
-  }
+  const PushResults pushes = write_pushes(ctx, t.pushes);
+  if (!quick) write_static_releases(ctx, base, t.releases, pushes.slow_R02.at_depth);
 
   ctx.gate(quick ? "quick_bath_at_rest" : "bath_at_rest", bath_max);
   ctx.gate(quick ? "quick_floats_F2" : "floats_F2", outcome_is(t.slow, "floats"));
   ctx.gate(quick ? "quick_sinks_F10" : "sinks_F10", outcome_is(t.fast, "sinks"));
-  if (!quick) gate_full(ctx, base, t, push);
+  gate_pushes(ctx, base, pushes);
+  if (!quick) gate_full(ctx, base, t);
 }

@@ -39,7 +39,9 @@ const SolverProgram& solver();
 void run_all(CaseContext& ctx, const std::vector<ImpactRun*>& runs);
 // The base scene at the paper's small radius, on its graded bath, at weight W.
 Impact small_R_impact(const Impact& base, double W);
-// The classifier's sink depth of the centre, and a run's deepest centre depth as a fraction of it.
+// The classifier's sink depth (of the body's top below the surface) and of the centre, and a run's
+// deepest centre depth as a fraction of the latter.
+double sink_contact_depth(const Impact& in);
 double sink_centre_depth(const Impact& in);
 double depth_fraction(const ImpactRun& r);
 // A run's trajectory, or one row of NaN for a run that has none (a table block is never empty).
@@ -57,7 +59,11 @@ void plan_full_impacts(DiagramRuns& t, const CaseContext& ctx, const Impact& bas
 // boundary<suffix>.dat (the brackets with the models' F_c at that R; one NaN row without any).
 void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impact& at,
                          const std::vector<const ImpactRun*>& runs, const std::vector<Bracket>& boundary);
-// The quasi-static models' F_c against W (model.dat).
+// F_c of the line load coupled to the body (docs/method.md 10.8), sinking at sink_contact_depth:
+// informative, not a gate. NaN where it finds none.
+double dynamic_line_load_froude(double W, const Impact& at);
+// The quasi-static models' F_c against W (model.dat), and in the full tier the informative
+// dynamic model's (model_dynamic.dat).
 void write_model_table(CaseContext& ctx, const Impact& base);
 
 }  // namespace fvpm::verify::vella
