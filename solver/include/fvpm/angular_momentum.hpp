@@ -24,7 +24,7 @@ struct Regions {
   std::vector<int> label;    // region of each particle, in [0, count), numbered by lowest index
   std::vector<char> closed;  // per region: 1 if its particles are all real (index < n_real)
   int count = 0;
-  std::vector<int> parent;   // union-find scratch
+  std::vector<int> stack;    // scratch of find_regions
 };
 
 // Regions of the n = nbr.size() particles at (x, y) with supports R; particles n_real..n-1 are
@@ -33,11 +33,12 @@ struct Regions {
 void find_regions(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
                   const NeighbourList& nbr, int n_real, Regions& regions);
 
-// Per-region mass moments: mass, centre of mass and polar moment of inertia about it.
+// Per-region sums: mass, centre of mass; polar moment of inertia about it, the torque removed
+// and the angular acceleration of the removal (remove_internal_torque).
 struct RegionMoments {
-  std::vector<double> M, xc, yc, I;
-  // Over the first label.size() particles (x, y, m may be longer: mirror ghosts follow).
-  void compute(const std::vector<int>& label, int count, const std::vector<double>& x, const std::vector<double>& y,
+  std::vector<double> M, xc, yc, I, T, alpha;
+  // M, xc, yc over the first label.size() particles (x, y, m may be longer: mirror ghosts follow).
+  void centres(const std::vector<int>& label, int count, const std::vector<double>& x, const std::vector<double>& y,
                const std::vector<double>& m);
 };
 
@@ -46,7 +47,8 @@ struct RegionMoments {
 // (fx, fy) plus tau_extra (a torque per particle, e.g. of the transport velocity). The field has
 // no net force (sum m_i (x_i - x_c) = 0), no strain, and torque exactly -T about any point. Of
 // all force fields with zero net force and torque -T it is the smallest in sum |f_i|^2 / m_i:
-// the least change of the accelerations. `mom` is scratch. Returns max |T| over the regions.
+// the least change of the accelerations. The region sums are left in `mom`. Returns max |T| over
+// the closed regions.
 double remove_internal_torque(const Regions& g, const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<double>& m, const std::vector<double>& fx,
                               const std::vector<double>& fy, const std::vector<double>* tau_extra,
@@ -60,9 +62,10 @@ double remove_internal_torque(const Regions& g, const std::vector<double>& x, co
 // increment of the momenta. Regions are those of the step's first stage.
 class StepTorque {
  public:
-  // At the start of the step: the regions of the first stage and the state.
-  void begin(const Regions& g, const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<double>& m, const std::vector<double>& px, const std::vector<double>& py);
+  // At the start of the step: the regions of the first stage, their sums from
+  // remove_internal_torque on the same state (the centres are the reference points), the state.
+  void begin(const Regions& g, const RegionMoments& stage, const std::vector<double>& x,
+             const std::vector<double>& y, const std::vector<double>& px, const std::vector<double>& py);
   // A stage with weight b of Y_n+1 = Y_n + dt sum_k b_k L(Y_k): its state and rates.
   void add_stage(double b, const std::vector<double>& x, const std::vector<double>& y,
                  const std::vector<double>& px, const std::vector<double>& py, const std::vector<double>& rx,
@@ -74,7 +77,8 @@ class StepTorque {
  private:
   std::vector<int> label_;    // the first stage's regions, real particles only
   std::vector<char> closed_;
-  RegionMoments ref_, end_;
+  std::vector<double> xref_, yref_;  // the regions' centres of mass at the start of the step
+  RegionMoments end_;
   std::vector<double> L0_, T_, L_;
 };
 
