@@ -2,14 +2,11 @@
 // its first-order convergence, and the kinetic-energy floor. Gates: verification/cases/laplace/gates.toml;
 // set-up, choices and results: verification/cases/laplace/README.md.
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
 #include "harness/drop_data.hpp"
@@ -45,26 +42,6 @@ std::string tag(int L_over_dx, double Oh, const Start& start = {}) {
   return start.jitter == 0 && start.R_alt == 0 ? t : t + "_" + start.name();
 }
 
-// The two-size cloud of `start` as an initial.from file (x, y, u, v, m, R), m = rho0 V_i from
-// the exact geometry so that it starts at p = 0 like a lattice drop.
-std::string write_two_size_cloud(CaseContext& ctx, Scene s, const Start& start) {
-  s.drop.jitter = start.jitter;
-  s.drop.seed = start.seed;
-  ParticleState p = make_drop_lattice(s);
-  const double dx = lattice_spacing(s), x0 = s.drop.centre_x - 0.5 * s.drop.L, y0 = s.drop.centre_y - 0.5 * s.drop.L;
-  for (int i = 0; i < p.size(); ++i) {
-    const long a = std::lround((p.x[i] - x0) / dx - 0.5), b = std::lround((p.y[i] - y0) / dx - 0.5);
-    if ((a + b) % 2 == 1) p.R[i] = start.R_alt * dx;
-  }
-  initialise_at_rest(p, Solids{}, s.fluid.rho0);
-  const std::filesystem::path f = ctx.data_dir() / fmt::format("cloud_{}.csv", start.name());
-  std::ofstream out(f);
-  out << "x,y,u,v,m,R\n";
-  for (int i = 0; i < p.size(); ++i) out << fmt::format("{:.17g},{:.17g},0,0,{:.17g},{:.17g}\n", p.x[i], p.y[i], p.m[i], p.R[i]);
-  if (!out) throw std::runtime_error("cannot write " + f.string());
-  return f.string();
-}
-
 DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
                  const std::vector<double>& capture_stars = {}, const Start& start = {}) {
   Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml");
@@ -72,12 +49,11 @@ DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
   s.run.t_end = t_end_star * tau_nominal(s);  // the lattice's tau for every start (same sum V_i to 1e-3)
   s.run.name = "laplace_" + tag(L_over_dx, Oh, start);
-  if (start.R_alt > 0) {
-    s.initial.from = write_two_size_cloud(ctx, s, start);
-  } else {
-    s.drop.jitter = start.jitter;
-    s.drop.seed = start.seed;
-  }
+  s.drop.jitter = start.jitter;
+  s.drop.seed = start.seed;
+  if (start.R_alt > 0)  // starts at p = 0 like a lattice drop: m = rho0 V_i
+    s.initial.from = write_two_size_cloud(ctx.data_dir() / fmt::format("cloud_{}.csv", start.name()), s,
+                                          s.kernel.R_over_dx, start.R_alt);
   validate_scene(s);
   RunOptions opt;
   opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh, start);
