@@ -491,7 +491,7 @@ if (file_ok(f_irr)) {
     set xrange [0:t_irr]
     set logscale y
     set format y '10^{%L}'
-    set bmargin at screen 0.25
+    set bmargin at screen 0.13
     set tmargin at screen 0.83
     set lmargin at screen 0.10
     set rmargin at screen 0.46
@@ -502,9 +502,14 @@ if (file_ok(f_irr)) {
     set ytics 100
     set mytics 10
     set label 1 'gate '.pow10_txt(GATE_L) at graph 0.97, first GATE_L * 3 right font ',10'
+    # The scheme without the correction of docs/method.md 2.6, measured (README.md, Irregular starts).
+    set label 3 'irregular starts without it: 4·10^{-5} … 9·10^{-5} (off scale)' at graph 0.03, graph 0.94 left font ',9'
+    set label 4 '(the scheme before docs/method.md 2.6)' at graph 0.03, graph 0.88 left font ',9'
     plot for [k = 0:n_irr - 1] f_irr index k using 1:($3 > 0 ? $3 : NaN) with lines lt irr_lt(k) lw 1.5, \
          GATE_L with lines ls GATE lw 2.5
     unset label 1
+    unset label 3
+    unset label 4
     set lmargin at screen 0.60
     set rmargin at screen 0.96
     set title 'kinetic energy' font ',11' offset 0, -0.5
@@ -512,7 +517,7 @@ if (file_ok(f_irr)) {
     set yrange [1e-22:1]
     set ytics 1e-20, 1e4
     set label 2 'lattice gate '.pow10_txt(GATE_KE_LAT).' (not applied to irregular starts)' at graph 0.97, first GATE_KE_LAT * 8 right font ',9'
-    set key at screen 0.53, screen 0.01 center bottom horizontal maxcols 3 Left reverse width 1 font ',10' samplen 2.5 nobox
+    set key at graph 0.98, graph 0.98 right top vertical Left reverse font ',9' samplen 2 spacing 1.1 opaque box lc rgb '#ffffff'
     plot for [k = 0:n_irr - 1] f_irr index k using 1:($2 > 0 ? $2 : NaN) with lines lt irr_lt(k) lw 1.5 \
              title irr_title(word(irr_names, k + 1)), \
          GATE_KE_LAT with lines ls GUIDE lw 2.5 dt 4 notitle
