@@ -18,7 +18,6 @@ class Integrator {
   int stages_;
   ParticleState y0_, y1_;
   Rates r0_, r_;
-  StepTorque torque_;  // the step's angular momentum balance (angular_momentum.hpp)
 };
 
 }  // namespace fvpm
