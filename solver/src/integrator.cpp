@@ -37,6 +37,10 @@ void copy_state(ParticleState& out, const ParticleState& y) {
   out.body = y.body;
 }
 
+void add_stage_torque(StepTorque& torque, double b, const ParticleState& y, const Rates& r) {
+  torque.add_stage(b, y.x, y.y, y.px, y.py, r.x, r.y, r.px, r.py);
+}
+
 }  // namespace
 
 Integrator::Integrator(int stages) : stages_(stages) {
@@ -48,8 +52,13 @@ void Integrator::begin_step(const ParticleState& s, const Physics& ph, StageWork
   ph.rates(s, w, r0_, t);
 }
 
+// With each stage's rates the step also sums the stages' torques (StepTorque): their weights b_k
+// in Y_n+1 = Y_n + dt sum_k b_k L(Y_k) are (1/2, 1/2) for RK2 and (1/6, 1/6, 2/3) for RK3.
 void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, StageWork& w, PhaseTimers& t) {
+  const double b01 = stages_ == 2 ? 0.5 : 1.0 / 6.0;
   double t0 = now();
+  torque_.begin(w.regions, w.region_moments, s.x, s.y, s.px, s.py);
+  add_stage_torque(torque_, b01, s, r0_);
   copy_state(y0_, s);  // into existing capacity: no allocation once warm
   copy_state(y1_, s);
   combine(y1_, 0.0, y0_, 1.0, y0_, dt, r0_);  // Y1 = Yn + dt L(Yn)
@@ -57,6 +66,7 @@ void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, Sta
   ph.prepare(y1_, w, t);
   ph.rates(y1_, w, r_, t);
   t0 = now();
+  add_stage_torque(torque_, b01, y1_, r_);
   if (stages_ == 2) {
     combine(s, 0.5, y0_, 0.5, y1_, dt, r_);  // Yn+1 = Yn/2 + (Y1 + dt L(Y1))/2
   } else {
@@ -66,9 +76,11 @@ void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, Sta
     ph.prepare(y2, w, t);
     ph.rates(y2, w, r_, t);
     t0 = now();
+    add_stage_torque(torque_, 2.0 / 3.0, y2, r_);
     copy_state(y1_, y2);
     combine(s, 1.0 / 3.0, y0_, 2.0 / 3.0, y1_, dt, r_);  // Yn+1 = 1/3 Yn + 2/3 (Y2 + dt L(Y2))
   }
+  torque_.finish(dt, s.x, s.y, s.m, s.px, s.py);
   t.integration += now() - t0;
 }
 

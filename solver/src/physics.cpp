@@ -218,19 +218,56 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
     r.py[i] = 0.0;
   }
   if (cfg_.gravity()) add_gravity(s, w, r);
+  w.f_int_x = r.px;  // what the interparticle terms add to these is internal
+  w.f_int_y = r.py;
   add_inviscid(s, w, *tx, *ty, r);
   if (cfg_.viscous()) add_viscous(s, w, r);
+  for (int i = 0; i < n; ++i) {
+    w.f_int_x[i] = r.px[i] - w.f_int_x[i];
+    w.f_int_y[i] = r.py[i] - w.f_int_y[i];
+  }
   if (!w.solids.empty()) add_walls(s, w, *tx, *ty, r);
   double t1 = now();
   if (cfg_.cohesion()) add_surface_tension(s, w, r);
   if (!s.body.empty()) body_rates(w, r);
+  double t2 = now();
+  remove_internal_torque(s, w, *tx, *ty, r);
   for (int i : w.folded) {  // back to the frame of the particle that crossed the line (with_ghosts)
     r.x[i] = -r.x[i];
     r.px[i] = -r.px[i];
   }
-  double t2 = now();
-  t.fluxes += t1 - t0;
+  t.fluxes += (t1 - t0) + (now() - t2);
   t.surface_tension += t2 - t1;
+}
+
+// The internal terms' net torque per connected region, removed by a rigid rotation field
+// (angular_momentum.hpp, docs/method.md 2.6). Internal: the interparticle fluxes, the remainder
+// and the viscous tractions (f_int, from rates()), cohesion less the share that adhesion replaces
+// at contact points, and the torque sum (x_dot_i - u_i) x p_i of a transport velocity other than
+// u, which is the interparticle exchange's kinematic part. Walls, discs, gravity and adhesion keep
+// their torques.
+void Physics::remove_internal_torque(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
+                                     const std::vector<double>& ty, Rates& r) const {
+  const int n = s.size();
+  find_regions(s.x, s.y, s.R, w.nbr, w.n_real, w.regions);
+  if (cfg_.cohesion()) {
+    for (int i = 0; i < n; ++i) {
+      w.f_int_x[i] += w.fst_x[i];
+      w.f_int_y[i] += w.fst_y[i];
+    }
+    for (const ContactPoint& c : w.st.contacts) {
+      w.f_int_x[c.i] -= c.F.x() - c.F_c.x();
+      w.f_int_y[c.i] -= c.F.y() - c.F_c.y();
+    }
+  }
+  const std::vector<double>* tau = nullptr;
+  if (&tx != &w.prim.u) {
+    w.tau_transport.resize(n);
+    for (int i = 0; i < n; ++i)
+      w.tau_transport[i] = (tx[i] - w.prim.u[i]) * s.py[i] - (ty[i] - w.prim.v[i]) * s.px[i];
+    tau = &w.tau_transport;
+  }
+  fvpm::remove_internal_torque(w.regions, s.x, s.y, s.m, w.f_int_x, w.f_int_y, tau, r.px, r.py, w.region_moments);
 }
 
 // AUSM+-up flux of every pair once (the slot of i for j > i), in the frame of the mean transport

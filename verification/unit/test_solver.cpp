@@ -72,7 +72,7 @@ TEST_CASE("the Verlet skin changes the cost, not the numbers", "[solver][determi
   require_identical(no_skin.s, skin.s);
 }
 
-TEST_CASE("mass and momentum of a free drop are conserved to round-off", "[solver][conservation]") {
+TEST_CASE("mass, momentum and angular momentum of a free drop are conserved to round-off", "[solver][conservation]") {
   for (int stages : {2, 3}) {
     const SmallRun r0 = advance(2, 0.2, 0, stages), r = advance(2, 0.2, 200, stages);
     double m0 = 0, m = 0, px = 0, py = 0, lz = 0, speed = 0;
@@ -88,10 +88,10 @@ TEST_CASE("mass and momentum of a free drop are conserved to round-off", "[solve
     INFO("mass change " << std::abs(m - m0) / m0 << ", momentum " << std::hypot(px, py) / m0);
     CHECK(std::abs(m - m0) / m0 < 1e-13);
     CHECK(std::hypot(px, py) / m0 < 1e-15);
-    // Angular momentum is not a discrete invariant: beta_ij of an irregular cloud is not along
-    // x_j - x_i, so the pressure flux is not central. Only the lattice drop, symmetric, keeps it at
-    // round-off (gated in the laplace case, verification/cases/laplace/README.md).
-    (void)lz;
+    // Angular momentum too, although beta_ij of this irregular cloud is not along x_j - x_i: the
+    // internal torque is removed per region and the step balance closes (angular_momentum.hpp).
+    INFO("angular momentum " << std::abs(lz) / m0);
+    CHECK(std::abs(lz) / m0 < 1e-14);
   }
 }
 

@@ -18,6 +18,7 @@ class Integrator {
   int stages_;
   ParticleState y0_, y1_;
   Rates r0_, r_;
+  StepTorque torque_;  // the step's angular momentum balance (angular_momentum.hpp)
 };
 
 }  // namespace fvpm

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fvpm/errors.hpp"
+#include "fvpm/angular_momentum.hpp"
 #include "fvpm/flux.hpp"
 #include "fvpm/geometry.hpp"
 #include "fvpm/hydrostatic.hpp"
@@ -86,6 +87,11 @@ struct StageWork {
   std::vector<Vec2> face_force;      // force on the particle through each solid face [N/m]
   std::vector<Vec2> body_force;      // fluid force on each disc [N/m] (dynamic discs only)
   SurfaceTensionWork st;             // vertex list scratch; contact points of the last stage
+  // The internal torque's removal (angular_momentum.hpp): the stage's connected regions, the
+  // momentum rates of the internal terms, the transport velocity's torque per particle.
+  Regions regions;
+  RegionMoments region_moments;
+  std::vector<double> f_int_x, f_int_y, tau_transport;
 };
 
 // Time derivatives of the conserved state.
@@ -123,6 +129,8 @@ class Physics {
                  const std::vector<double>& ty, Rates& r) const;
   void add_gravity(const ParticleState& s, StageWork& w, Rates& r) const;
   void body_rates(StageWork& w, Rates& r) const;
+  void remove_internal_torque(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
+                              const std::vector<double>& ty, Rates& r) const;
   void stage_solids(const ParticleState& s, StageWork& w) const;
   void check_centres(const ParticleState& s, const Solids& solids) const;
   void update_neighbours(const ParticleState& s, StageWork& w) const;

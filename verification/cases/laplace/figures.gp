@@ -464,3 +464,64 @@ if (file_ok(dat('cost.dat'))) {
     load 'end_fig.gp'
   }
 }
+
+# ---------------------------------------------------------------- 8. irregular starts: angular momentum and KE
+# irregular_history.dat: the lattice start and the irregular starts (jittered lattice, seeds; the
+# two-size cloud in the full tier) at the main resolution, Oh = 0.0166. Left: |L_z| / (M U L) with
+# the irregular_angular_momentum gate; right: KE* with the lattice's KE_star_Oh0_0166 level, which
+# the irregular starts are not gated on (README.md, "Irregular starts").
+reset
+f_irr = dat('irregular_history.dat')
+if (file_ok(f_irr)) {
+  irr_names = block_names(f_irr)
+  stats f_irr using 1 nooutput
+  n_irr = STATS_blocks
+  t_irr = STATS_max
+  GATE_L = quick ? gate_quick_irregular_angular_momentum : gate_irregular_angular_momentum
+  GATE_KE_LAT = quick ? gate_quick_KE_star_Oh0_0166 : gate_KE_star_Oh0_0166
+  irr_title(s) = name_value(s) eq 'lattice' ? 'lattice' : \
+      strstrt(s, 'two-size') > 0 ? 'two-size, jitter 0.2 Δx' : sprintf('jitter 0.2 Δx, seed %s', s[strstrt(s, 'seed') + 4:])
+  irr_lt(k) = k == 0 ? 8 : k
+  fig = 'irregular'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set multiplot title sprintf("Lattice and irregular starts, L/Δx = %d, Oh = 0.0166\n{/=10 the irregular starts' residual KE^* is not a rotation (README.md, Irregular starts); U = √(σ/ρL)}", ldx_main) font ',13'
+    set xlabel 't^* = t/τ [-]' offset 0, 0.4
+    set xrange [0:t_irr]
+    set logscale y
+    set format y '10^{%L}'
+    set bmargin at screen 0.13
+    set tmargin at screen 0.83
+    set lmargin at screen 0.10
+    set rmargin at screen 0.46
+    unset key
+    set title 'angular momentum' font ',11' offset 0, -0.5
+    set ylabel '|L_z| / (M U L) [-]'
+    set yrange [1e-20:1e-10]
+    set ytics 100
+    set mytics 10
+    set label 1 'gate '.pow10_txt(GATE_L) at graph 0.97, first GATE_L * 3 right font ',10'
+    # The scheme without the correction of docs/method.md 2.6, measured (README.md, Irregular starts).
+    set label 3 'irregular starts without it: 4·10^{-5} … 9·10^{-5} (off scale)' at graph 0.03, graph 0.94 left font ',9'
+    set label 4 '(the scheme before docs/method.md 2.6)' at graph 0.03, graph 0.88 left font ',9'
+    plot for [k = 0:n_irr - 1] f_irr index k using 1:($3 > 0 ? $3 : NaN) with lines lt irr_lt(k) lw 1.5, \
+         GATE_L with lines ls GATE lw 2.5
+    unset label 1
+    unset label 3
+    unset label 4
+    set lmargin at screen 0.60
+    set rmargin at screen 0.96
+    set title 'kinetic energy' font ',11' offset 0, -0.5
+    set ylabel 'KE^* = KE / (4 L σ) [-]'
+    set yrange [1e-22:1]
+    set ytics 1e-20, 1e4
+    set label 2 'lattice gate '.pow10_txt(GATE_KE_LAT).' (not applied to irregular starts)' at graph 0.97, first GATE_KE_LAT * 8 right font ',9'
+    set key at graph 0.98, graph 0.98 right top vertical Left reverse font ',9' samplen 2 spacing 1.1 opaque box lc rgb '#ffffff'
+    plot for [k = 0:n_irr - 1] f_irr index k using 1:($2 > 0 ? $2 : NaN) with lines lt irr_lt(k) lw 1.5 \
+             title irr_title(word(irr_names, k + 1)), \
+         GATE_KE_LAT with lines ls GUIDE lw 2.5 dt 4 notitle
+    unset multiplot
+    load 'end_fig.gp'
+  }
+}

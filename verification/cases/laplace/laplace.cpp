@@ -24,23 +24,44 @@ struct DropRun {
   RunResult r;
 };
 
-std::string tag(int L_over_dx, double Oh) { return fmt::format("Ldx{}_Oh{}", L_over_dx, Oh); }
+// The start of a drop: the square lattice, or an irregular cloud: the lattice jittered by
+// `jitter` dx (seed), with the support radius dx * R_alt on every other lattice site
+// (checkerboard) if R_alt > 0 (a two-size cloud).
+struct Start {
+  double jitter = 0;
+  unsigned seed = 1;
+  double R_alt = 0;
+  std::string name() const {
+    if (jitter == 0 && R_alt == 0) return "lattice";
+    return R_alt > 0 ? fmt::format("two-size_seed{}", seed) : fmt::format("jitter_seed{}", seed);
+  }
+};
+
+std::string tag(int L_over_dx, double Oh, const Start& start = {}) {
+  const std::string t = fmt::format("Ldx{}_Oh{}", L_over_dx, Oh);
+  return start.jitter == 0 && start.R_alt == 0 ? t : t + "_" + start.name();
+}
 
 DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
-                 const std::vector<double>& capture_stars = {}) {
+                 const std::vector<double>& capture_stars = {}, const Start& start = {}) {
   Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml");
   s.drop.L_over_dx = L_over_dx;
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
-  s.run.t_end = t_end_star * tau_nominal(s);
-  s.run.name = "laplace_" + tag(L_over_dx, Oh);
+  s.run.t_end = t_end_star * tau_nominal(s);  // the lattice's tau for every start (same sum V_i to 1e-3)
+  s.run.name = "laplace_" + tag(L_over_dx, Oh, start);
+  s.drop.jitter = start.jitter;
+  s.drop.seed = start.seed;
+  if (start.R_alt > 0)  // starts at p = 0 like a lattice drop: m = rho0 V_i
+    s.initial.from = write_two_size_cloud(ctx.data_dir() / fmt::format("cloud_{}.csv", start.name()), s,
+                                          s.kernel.R_over_dx, start.R_alt);
   validate_scene(s);
   RunOptions opt;
-  opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh);
+  opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh, start);
   opt.quiet = true;
   for (double c : capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
   DropRun d{L_over_dx, Oh, run_simulation(s, opt)};
-  std::printf("  laplace: L/dx = %d, Oh = %g: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
-              d.r.final.eps_p, d.r.KE_star, d.r.steps, d.r.wall_seconds);
+  std::printf("  laplace: L/dx = %d, Oh = %g, %s: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
+              start.name().c_str(), d.r.final.eps_p, d.r.KE_star, d.r.steps, d.r.wall_seconds);
   return d;
 }
 
@@ -76,6 +97,41 @@ void add_conservation(Conservation& c, const RunResult& r) {
     c.momentum = std::max(c.momentum, h.d.momentum.norm() / (M0 * U));
     c.angular = std::max(c.angular, std::abs(h.d.angular_momentum) / (M0 * U * L));
   }
+}
+
+// Irregular starts against the lattice start at the same resolution and Oh: the history of
+// KE* and |L_z| / (M U L) of each (the report's side-by-side page), and one row per start with
+// the largest |L_z|, KE* and eps_p at the end.
+struct IrregularRun {
+  Start start;
+  DropRun d;
+};
+void write_irregular_data(CaseContext& ctx, const DropRun& lattice, const std::vector<IrregularRun>& runs) {
+  std::vector<Rows> blocks;
+  std::vector<std::string> names;
+  Rows table;
+  auto add = [&](const Start& start, const DropRun& d) {
+    Conservation c;
+    add_conservation(c, d.r);
+    Rows rows;
+    const double M0 = d.r.history.front().d.mass;  // U = L = 1 (laplace.toml)
+    for (const HistoryRow& h : d.r.history)
+      rows.push_back({h.t / d.r.tau, h.KE_star, std::abs(h.d.angular_momentum) / M0});
+    blocks.push_back(rows);
+    names.push_back("start=" + start.name());
+    table.push_back({double(start.seed), start.jitter, start.R_alt, c.angular, d.r.KE_star, d.r.final.eps_p,
+                     d.r.final.eps_p - lattice.r.final.eps_p, double(d.r.steps)});
+  };
+  add(Start{}, lattice);
+  for (const IrregularRun& ir : runs) add(ir.start, ir.d);
+  // No comment lines in the blocks file: figures.gp reads its block names from the '# ' lines.
+  write_blocks(ctx.data_dir() / "irregular_history.dat", {"t_star", "KE_star", "L_star"}, blocks, {}, names);
+  write_table(ctx.data_dir() / "irregular.dat",
+              {"seed", "jitter", "R_alt_over_dx", "max_L_star", "KE_star_end", "eps_p", "eps_p_minus_lattice", "steps"},
+              table,
+              {fmt::format("L/dx = {}, Oh = {}; row 1: the lattice start; max_L_star = max over every history row of "
+                           "|L_z| / (M U L), U = sqrt(sigma / (rho L)) (also the L_star column of irregular_history.dat)",
+                           lattice.L_over_dx, lattice.Oh)});
 }
 
 void write_common_data(CaseContext& ctx, const std::vector<DropRun>& sweep, const LineFit& fit) {
@@ -156,6 +212,20 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
     sweep.push_back(run_drop(ctx, n, 0.0166, t_sweep));
   }
 
+  // Irregular starts at the main resolution, Oh = 0.0166, to the KE-floor end time: the jittered
+  // lattice (three seeds; one in the quick tier) and a jittered two-size cloud (full tier).
+  const DropRun& lattice = quick ? oh_runs[0] : oh_runs[2];
+  std::vector<IrregularRun> irregular;
+  for (unsigned seed : quick ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2, 3}) {
+    const Start st{0.2, seed, 0.0};
+    irregular.push_back({st, run_drop(ctx, res_main, 0.0166, t_floor(0.0166), {}, st)});
+  }
+  if (!quick) {
+    const Start st{0.2, 1, 1.25};
+    irregular.push_back({st, run_drop(ctx, res_main, 0.0166, t_floor(0.0166), {}, st)});
+  }
+  write_irregular_data(ctx, lattice, irregular);
+
   std::vector<double> h, e;
   for (const DropRun& d : sweep) { h.push_back(1.0 / d.L_over_dx); e.push_back(d.r.final.eps_p); }
   const LineFit fit = fit_order(h, e);
@@ -171,6 +241,15 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   }
   ctx.gate(quick ? "quick_order" : "order", fit.slope);
   if (quick) ctx.gate("quick_eps_p_finest", std::abs(sweep.back().r.final.eps_p));
+  // Irregular starts: angular momentum at round-off, and the Laplace pressure of the lattice start.
+  Conservation ci;
+  double shift = 0;
+  for (const IrregularRun& ir : irregular) {
+    add_conservation(ci, ir.d.r);
+    shift = std::max(shift, std::abs(ir.d.r.final.eps_p - lattice.r.final.eps_p));
+  }
+  ctx.gate(quick ? "quick_irregular_angular_momentum" : "irregular_angular_momentum", ci.angular);
+  ctx.gate(quick ? "quick_irregular_eps_p_shift" : "irregular_eps_p_shift", shift);
   Conservation c;
   for (const auto* runs : {&oh_runs, &coarse_runs, &sweep})
     for (const DropRun& d : *runs) add_conservation(c, d.r);

@@ -418,9 +418,14 @@ DampingRatios write_damping(CaseContext& ctx, const Plan& p, const std::vector<E
 }
 
 // Conservation: every run; angular momentum separately for the relaxation stages (symmetric
-// lattices) and the released drops (round-off-seeded asymmetry, see the gates). Returns the largest
-// mass and momentum defects over all runs, and the relaxations' angular-momentum defect.
-Conservation write_conservation(CaseContext& ctx, const std::map<int, Relaxed>& relaxed, const std::vector<EllipseRun>& runs) {
+// lattices) and the released drops (deformed, irregular clouds). Returns the largest mass and
+// momentum defects over all runs; the angular-momentum defects of the two kinds of run in
+// angular_relax and angular_released.
+struct ConservationSplit {
+  Conservation all;
+  double angular_relax = 0, angular_released = 0;
+};
+ConservationSplit write_conservation(CaseContext& ctx, const std::map<int, Relaxed>& relaxed, const std::vector<EllipseRun>& runs) {
   Conservation cons, cons_relax, cons_released;
   Rows cons_rows;
   for (const auto& [n, rx] : relaxed) {
@@ -437,13 +442,12 @@ Conservation write_conservation(CaseContext& ctx, const std::map<int, Relaxed>& 
   }
   cons.mass = std::max(cons_relax.mass, cons_released.mass);
   cons.momentum = std::max(cons_relax.momentum, cons_released.momentum);
-  cons.angular = cons_relax.angular;
   write_table(ctx.data_dir() / "conservation.dat", {"run", "L_over_dx", "mass", "momentum", "angular_momentum"}, cons_rows,
               {"max over the history of |M - M0| / M0, |P| / (M U), |L_z| / (M U L); run -1: relaxation stage, "
                "else the row of fits.dat"});
-  std::printf("  rayleigh conservation: mass %.2e, momentum %.2e, angular momentum: relaxation %.2e, released drops %.2e "
-              "(not gated: see verification/cases/rayleigh/README.md)\n", cons.mass, cons.momentum, cons_relax.angular, cons_released.angular);
-  return cons;
+  std::printf("  rayleigh conservation: mass %.2e, momentum %.2e, angular momentum: relaxation %.2e, released drops %.2e\n",
+              cons.mass, cons.momentum, cons_relax.angular, cons_released.angular);
+  return {cons, cons_relax.angular, cons_released.angular};
 }
 
 }  // namespace
@@ -463,7 +467,7 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
   // Final state of the decayed viscous drop (paper Fig. 13).
   const EllipseRun& decayed = find_run(runs, fmt::format("viscB_Ldx{}", p.n_main));
   write_eps_r(ctx, decayed, "final_eps_r.dat");
-  const Conservation cons = write_conservation(ctx, relaxed, runs);
+  const ConservationSplit cons = write_conservation(ctx, relaxed, runs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   write_table(ctx.data_dir() / "timing.dat", {"wall_seconds", "runs"}, {{wall, double(runs.size() + p.res.size())}});
   std::printf("  rayleigh: %zu runs in %.1f s wall\n", runs.size() + p.res.size(), wall);
@@ -488,11 +492,11 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
     ctx.gate("eps_p_decayed", std::abs(decayed.r.final.eps_p));
     ctx.gate("p_spread_decayed", decayed.r.final.p_spread);
   }
-  ctx.gate("mass", cons.mass);
-  ctx.gate("momentum", cons.momentum);
-  // Angular momentum: gated where the scheme conserves it (mirror-symmetric lattices: the relaxation
-  // stages). The released drops start mirror-symmetric too, but the 1e-15 round-off asymmetry of the
-  // relaxed state grows and the pair forces of an irregular cloud are not central (README.md of this
-  // case, "Angular momentum"), so |L_z| reaches ~1e-10 M U L there: reported in conservation.dat, not gated.
-  ctx.gate("angular_momentum_relaxation", cons.angular);
+  ctx.gate("mass", cons.all.mass);
+  ctx.gate("momentum", cons.all.momentum);
+  // Angular momentum of the relaxation stages (symmetric lattices) and of the released drops,
+  // deformed clouds whose pair forces are not central: the internal torque's removal keeps both
+  // at round-off (docs/method.md 2.6).
+  ctx.gate("angular_momentum_relaxation", cons.angular_relax);
+  ctx.gate("angular_momentum_released", cons.angular_released);
 }

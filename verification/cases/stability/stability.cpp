@@ -136,23 +136,6 @@ EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star,
 }
 
 // ---------------------------------------------------------------- non-uniform particles
-// A lattice drop with radii alternating R_small, R_large in a checkerboard (the lattice is laid
-// column by column, index = a n + b), at rest at rho0 (m = rho0 V_i of the exact geometry),
-// written as an [initial] cloud file (x, y, u, v, m, R).
-std::string two_size_cloud(CaseContext& ctx, const Scene& s, double R_small_dx, double R_large_dx) {
-  ParticleState p = make_drop_lattice(s);
-  const int n = s.drop.L_over_dx;
-  const double dx = lattice_spacing(s);
-  for (int i = 0; i < p.size(); ++i) p.R[i] = ((i / n + i % n) % 2 ? R_large_dx : R_small_dx) * dx;
-  initialise_at_rest(p, Solids{}, s.fluid.rho0);
-  CsvTable t({"x", "y", "u", "v", "m", "R"});
-  t.comment(fmt::format("two-size square drop: L/dx = {}, R/dx = {} and {} in a checkerboard", n, R_small_dx, R_large_dx));
-  for (int i = 0; i < p.size(); ++i) t.row({p.x[i], p.y[i], 0.0, 0.0, p.m[i], p.R[i]});
-  const auto path = ctx.data_dir() / "two_size_cloud.csv";
-  write_file_atomic(path, t.str());
-  return path.string();
-}
-
 // KE* at the end over its largest value: how far the drop has come to rest (NaN if stopped).
 double rest_ratio(const Run& run) {
   if (!run.ok()) return NaN;
@@ -192,7 +175,7 @@ std::vector<Run> nonuniform_study(CaseContext& ctx, int L_over_dx, double t_end_
   jittered.drop.jitter = jitter;
   jittered.drop.seed = 1;
   Scene two_size = lattice;
-  two_size.initial.from = two_size_cloud(ctx, lattice, 1.0, 1.4);  // mean R/dx 1.2
+  two_size.initial.from = write_two_size_cloud(ctx.data_dir() / "two_size_cloud.csv", lattice, 1.0, 1.4);  // mean R/dx 1.2
   for (Scene* s : {&lattice, &jittered, &two_size}) validate_scene(*s);
   std::vector<Run> runs{run(ctx, lattice, "lattice"), run(ctx, jittered, "jittered"), run(ctx, two_size, "two_size")};
   write_nonuniform(ctx, runs, tau_nominal(lattice),

@@ -1,0 +1,150 @@
+// Angular momentum: the stage projection and the step balance (angular_momentum.hpp,
+// docs/method.md 2.6).
+#include "fvpm/angular_momentum.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fvpm {
+namespace {
+
+// z . (a x b) in 2-D.
+double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+}  // namespace
+
+// Depth-first over the pair graph from each particle not yet reached, in index order: each
+// neighbour slot is looked at once (a union-find costs more here, in its root chains).
+void find_regions(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
+                  const NeighbourList& nbr, int n_real, Regions& g) {
+  const int n = nbr.size();
+  g.label.assign(n, -1);
+  g.closed.clear();
+  g.count = 0;
+  std::vector<int>& stack = g.stack;
+  for (int seed = 0; seed < n; ++seed) {
+    if (g.label[seed] >= 0) continue;
+    const int c = g.count++;
+    g.closed.push_back(1);
+    g.label[seed] = c;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      if (i >= n_real) g.closed[c] = 0;
+      for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
+        const int j = nbr.index[q];
+        if (g.label[j] >= 0 || !supports_overlap(x[j] - x[i], y[j] - y[i], R[i], R[j])) continue;
+        g.label[j] = c;
+        stack.push_back(j);
+      }
+    }
+  }
+}
+
+// Mass and centre of mass of each region, over the first label.size() particles.
+void RegionMoments::centres(const std::vector<int>& label, int count, const std::vector<double>& x,
+                            const std::vector<double>& y, const std::vector<double>& m) {
+  M.assign(count, 0.0);
+  xc.assign(count, 0.0);
+  yc.assign(count, 0.0);
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const int c = label[i];
+    M[c] += m[i];
+    xc[c] += m[i] * x[i];
+    yc[c] += m[i] * y[i];
+  }
+  for (int c = 0; c < count; ++c) {
+    xc[c] /= M[c];
+    yc[c] /= M[c];
+  }
+}
+
+// The polar moments are taken about the centres themselves, not as I_0 - M |x_c|^2, which
+// cancels digits far from the origin.
+double remove_internal_torque(const Regions& g, const std::vector<double>& x, const std::vector<double>& y,
+                              const std::vector<double>& m, const std::vector<double>& fx,
+                              const std::vector<double>& fy, const std::vector<double>* tau_extra,
+                              std::vector<double>& px_rate, std::vector<double>& py_rate, RegionMoments& mom) {
+  mom.centres(g.label, g.count, x, y, m);
+  const std::size_t n = g.label.size();
+  mom.I.assign(g.count, 0.0);
+  mom.T.assign(g.count, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = g.label[i];
+    const double rx = x[i] - mom.xc[c], ry = y[i] - mom.yc[c];
+    mom.I[c] += m[i] * (rx * rx + ry * ry);
+    mom.T[c] += cross(rx, ry, fx[i], fy[i]);
+    if (tau_extra) mom.T[c] += (*tau_extra)[i];
+  }
+  double largest = 0;
+  std::vector<double>& a = mom.alpha;
+  a.assign(g.count, 0.0);
+  for (int c = 0; c < g.count; ++c) {
+    // A lone particle (I = 0) has no lever arm about its own centre; an open region keeps its torque.
+    if (!g.closed[c] || !(mom.I[c] > 0)) continue;
+    largest = std::max(largest, std::abs(mom.T[c]));
+    a[c] = -mom.T[c] / mom.I[c];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = g.label[i];
+    if (a[c] == 0) continue;
+    px_rate[i] -= m[i] * a[c] * (y[i] - mom.yc[c]);  // m alpha z x r = m alpha (-r_y, r_x)
+    py_rate[i] += m[i] * a[c] * (x[i] - mom.xc[c]);
+  }
+  return largest;
+}
+
+void StepTorque::begin(const Regions& g, const RegionMoments& stage, const std::vector<double>& x,
+                       const std::vector<double>& y, const std::vector<double>& px, const std::vector<double>& py) {
+  const int n = static_cast<int>(x.size());
+  label_.assign(g.label.begin(), g.label.begin() + n);
+  closed_ = g.closed;
+  xref_ = stage.xc;
+  yref_ = stage.yc;
+  L0_.assign(g.count, 0.0);
+  T_.assign(g.count, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int c = label_[i];
+    L0_[c] += cross(x[i] - xref_[c], y[i] - yref_[c], px[i], py[i]);
+  }
+}
+
+// dL/dt of a region about its fixed reference point: sum (x_i - x_ref) x F_i + x_dot_i x p_i.
+void StepTorque::add_stage(double b, const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<double>& px, const std::vector<double>& py,
+                           const std::vector<double>& rx, const std::vector<double>& ry,
+                           const std::vector<double>& rpx, const std::vector<double>& rpy) {
+  L_.assign(T_.size(), 0.0);
+  for (std::size_t i = 0; i < label_.size(); ++i) {
+    const int c = label_[i];
+    L_[c] += cross(x[i] - xref_[c], y[i] - yref_[c], rpx[i], rpy[i]) + cross(rx[i], ry[i], px[i], py[i]);
+  }
+  for (std::size_t c = 0; c < T_.size(); ++c) T_[c] += b * L_[c];
+}
+
+void StepTorque::finish(double dt, const std::vector<double>& x, const std::vector<double>& y,
+                        const std::vector<double>& m, std::vector<double>& px, std::vector<double>& py) {
+  const int count = static_cast<int>(T_.size());
+  const std::size_t n = label_.size();
+  end_.centres(label_, count, x, y, m);
+  L_.assign(count, 0.0);
+  end_.I.assign(count, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = label_[i];
+    const double rx = x[i] - end_.xc[c], ry = y[i] - end_.yc[c];
+    L_[c] += cross(x[i] - xref_[c], y[i] - yref_[c], px[i], py[i]);
+    end_.I[c] += m[i] * (rx * rx + ry * ry);
+  }
+  // The rotation increment -dw z x (x_i - x_c,end) changes L about x_ref by -dw I_end.
+  for (int c = 0; c < count; ++c)
+    L_[c] = closed_[c] && end_.I[c] > 0 ? (L_[c] - L0_[c] - dt * T_[c]) / end_.I[c] : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = label_[i];
+    if (L_[c] == 0) continue;
+    px[i] += m[i] * L_[c] * (y[i] - end_.yc[c]);
+    py[i] -= m[i] * L_[c] * (x[i] - end_.xc[c]);
+  }
+}
+
+}  // namespace fvpm
