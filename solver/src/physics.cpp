@@ -241,25 +241,24 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
 }
 
 // The internal terms' net torque per connected region, removed by a rigid rotation field
-// (angular_momentum.hpp, docs/method.md 2.6). Internal: the interparticle fluxes, the remainder
-// and the viscous tractions (f_int, from rates()), cohesion less the share that adhesion replaces
-// at contact points, and the torque sum (x_dot_i - u_i) x p_i of a transport velocity other than
-// u, which is the interparticle exchange's kinematic part. Walls, discs, gravity and adhesion keep
-// their torques.
+// (angular_momentum.hpp, docs/method.md 2.6). Internal: the interparticle fluxes, the remainder,
+// the viscous tractions (f_int, from rates()), cohesion, and the torque sum (x_dot_i - u_i) x p_i
+// of a transport velocity other than u, which is the interparticle exchange's kinematic part.
+// Gravity is external. A region with a particle on a wall or disc is left as it is: a rigid
+// rotation is not a motion the solid allows, whose reaction would take up the field's normal
+// part and leave a net tangential force (a 15 deg film on a wall drifts 0.16 L sideways).
 void Physics::remove_internal_torque(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
                                      const std::vector<double>& ty, Rates& r) const {
   const int n = s.size();
   find_regions(s.x, s.y, s.R, w.nbr, w.n_real, w.regions);
-  if (cfg_.cohesion()) {
+  const std::vector<std::int32_t>& faces = w.geo.solid_face_offset;
+  for (int i = 0; i < w.n_real; ++i)
+    if (faces[i + 1] > faces[i]) w.regions.closed[w.regions.label[i]] = 0;
+  if (cfg_.cohesion())
     for (int i = 0; i < n; ++i) {
       w.f_int_x[i] += w.fst_x[i];
       w.f_int_y[i] += w.fst_y[i];
     }
-    for (const ContactPoint& c : w.st.contacts) {
-      w.f_int_x[c.i] -= c.F.x() - c.F_c.x();
-      w.f_int_y[c.i] -= c.F.y() - c.F_c.y();
-    }
-  }
   const std::vector<double>* tau = nullptr;
   if (&tx != &w.prim.u) {
     w.tau_transport.resize(n);

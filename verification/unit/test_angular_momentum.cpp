@@ -169,7 +169,11 @@ TEST_CASE("angular momentum: a rigidly turning drop keeps its angular momentum t
   CHECK(std::abs(angular_momentum(s) - L0) <= 1e-13 * std::abs(L0));
 }
 
-TEST_CASE("angular momentum: a drop on a wall keeps the torque of the wall and adhesion", "[angular_momentum][walls]") {
+TEST_CASE("angular momentum: a drop on a wall is left alone, a free drop beside it is not", "[angular_momentum][walls]") {
+  // A jittered drop on a no-slip wall, sliding and turning so that the wall's shear has a torque,
+  // and a jittered free drop above it, out of reach. The wall's region must keep every torque of
+  // its terms (a rigid rotation is not a motion the wall allows); the free region must lose its
+  // internal one.
   Scene sc;
   sc.drop.L_over_dx = 8;
   sc.drop.on_wall = 0;
@@ -178,15 +182,21 @@ TEST_CASE("angular momentum: a drop on a wall keeps the torque of the wall and a
   sc.walls[0].theta_e = 70.0;
   Solids solids;
   solids.walls.push_back(Wall{Vec2(0, 0), Vec2(0, 1), 70.0, Vec2(0, 0), WallKind::no_slip});
-  ParticleState s = make_drop_lattice(sc);
+  ParticleState on_wall = make_drop_lattice(sc);
+  const int n_wall = on_wall.size();
+  ParticleState free_drop = jittered_drop(6, 0.6, 0.0, 7);
+  for (double& y : free_drop.y) y += 3.0;
+  ParticleState s = joined(on_wall, free_drop, 0, free_drop.size());
   initialise_at_rest(s, solids, 1.0);
-  // Sliding and turning, so that the no-slip shear has a torque, and moving toward the wall, so
-  // that the approach correction makes x_dot differ from u.
   std::mt19937_64 gen(5);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (int i = 0; i < s.size(); ++i) {
+  for (int i = 0; i < n_wall; ++i) {
     s.px[i] = (0.3 - 0.5 * s.y[i] + 0.05 * U(gen)) * s.m[i];
     s.py[i] = (-0.2 + 0.5 * s.x[i] + 0.05 * U(gen)) * s.m[i];
+  }
+  for (int i = n_wall; i < s.size(); ++i) {  // a random flow, so that the viscous traction has a torque
+    s.px[i] = 0.05 * U(gen) * s.m[i];
+    s.py[i] = 0.05 * U(gen) * s.m[i];
   }
   const Physics ph(capillary_fluid(), solids);
   StageWork w;
@@ -194,33 +204,28 @@ TEST_CASE("angular momentum: a drop on a wall keeps the torque of the wall and a
   Rates r;
   ph.prepare(s, w, t);
   ph.rates(s, w, r, t);
-  REQUIRE(w.regions.count == 1);
-  REQUIRE(!w.st.contacts.empty());
+  REQUIRE(w.regions.count == 2);
+  const int c_wall = w.regions.label[0], c_free = w.regions.label[n_wall];
+  REQUIRE(c_wall != c_free);
+  CHECK(!w.regions.closed[c_wall]);
+  CHECK(w.region_moments.alpha[c_wall] == 0.0);
+  REQUIRE(w.regions.closed[c_free]);
+  REQUIRE(w.region_moments.alpha[c_free] != 0.0);  // the jittered free drop had an internal torque
+  // dL/dt of the free region's rates about its centre: zero to round-off (no external term).
   double M = 0, mx = 0, my = 0;
-  for (int i = 0; i < s.size(); ++i) {
+  for (int i = n_wall; i < s.size(); ++i) {
     M += s.m[i];
     mx += s.m[i] * s.x[i];
     my += s.m[i] * s.y[i];
   }
   const double xc = mx / M, yc = my / M;
-  // dL/dt of the rates (forces and transport) against the torques of the external terms alone.
-  double T = 0, T_ext = 0, scale = 0, T_transport = 0;
-  for (int i = 0; i < s.size(); ++i) {
+  double T = 0, scale = 0;
+  for (int i = n_wall; i < s.size(); ++i) {
     T += cross(s.x[i] - xc, s.y[i] - yc, r.px[i], r.py[i]) + cross(r.x[i], r.y[i], s.px[i], s.py[i]);
-    T_transport += cross(r.x[i] - s.px[i] / s.m[i], r.y[i] - s.py[i] / s.m[i], s.px[i], s.py[i]);
     scale += std::hypot(s.x[i] - xc, s.y[i] - yc) * std::hypot(r.px[i], r.py[i]);
   }
-  for (std::size_t q = 0; q < w.geo.solid_faces.size(); ++q) {
-    const int i = w.geo.solid_faces[q].i;
-    T_ext += cross(s.x[i] - xc, s.y[i] - yc, w.face_force[q].x(), w.face_force[q].y());
-  }
-  for (const ContactPoint& c : w.st.contacts) {
-    const Vec2 f = c.F - c.F_c;
-    T_ext += cross(s.x[c.i] - xc, s.y[c.i] - yc, f.x(), f.y());
-  }
-  REQUIRE(std::abs(T_transport) > 1e-6 * scale);  // the approach correction is active
-  REQUIRE(std::abs(T_ext) > 1e-3 * scale);        // and the wall exerts a real torque
-  CHECK(std::abs(T - T_ext) <= 1e-14 * scale);
+  CHECK(std::abs(T) <= 1e-14 * scale);
+  CHECK(std::abs(w.region_moments.T[c_free]) > 1e-10 * scale);  // what was removed was not round-off
 }
 
 TEST_CASE("angular momentum: a half scene on a symmetry line gives the whole scene's motion", "[angular_momentum][mirror]") {

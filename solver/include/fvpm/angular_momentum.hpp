@@ -8,10 +8,12 @@
 //    the net torque of the region's internal terms (remove_internal_torque);
 //  * per step, the Runge-Kutta update's own defect of the quadratic invariant sum x_i x p_i is
 //    removed (StepTorque).
-// Walls, discs, gravity and adhesion are external: their torques stay. A region that holds a
-// mirror ghost is the modelled half of a region that straddles the symmetry line; the whole of
-// it has no net internal torque by symmetry, and the ghosts' forces on the real half are
-// external to it, so such a region is left as it is.
+// Gravity is external: its torque stays. Two kinds of region are left as they are (open):
+//  * one that holds a mirror ghost, the modelled half of a region that straddles the symmetry
+//    line: the whole of it has no net internal torque by symmetry, and the ghosts' forces on the
+//    real half are external to it;
+//  * one in contact with a wall or disc: a rigid rotation is not a motion the solid allows, and
+//    the solid's reaction to the field would leave a net force (docs/method.md 2.6).
 // Every sum runs serially in particle order: the same bits on any number of threads.
 #include <vector>
 
