@@ -15,11 +15,14 @@ using namespace fvpm::verify;
 
 namespace {
 
-// Counts the jobs running at once; each job holds its worker for a moment so others overlap it.
+// Counts the jobs running at once. Each job holds its worker until `overlap` jobs have been seen
+// running together (or 2 s have passed), so the count does not hang on how the threads happen to
+// be scheduled on a loaded machine, and a serial executor fails the check instead of hanging.
 struct Occupancy {
   std::atomic<int> running{0}, most{0};
   std::mutex m;
   std::vector<int> started;
+  int overlap = 1;
   void run(int id) {
     const int now = ++running;
     int seen = most.load();
@@ -29,7 +32,9 @@ struct Occupancy {
       std::lock_guard<std::mutex> lock(m);
       started.push_back(id);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (most.load() < overlap && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     --running;
   }
 };
@@ -43,6 +48,7 @@ TEST_CASE("run_on_workers: a fixed number of workers, every job once, in the ord
   for (int& id : ids) jobs.push_back(&id);
   run_on_workers(jobs, 1, [&](int& id) { occ.run(id); });
   CHECK(occ.started == ids);
+  occ.overlap = 2;
   run_on_workers(jobs, 2, [&](int& id) { occ.run(id); });
   CHECK(occ.most.load() == 2);
   CHECK(occ.started.size() == 12);
