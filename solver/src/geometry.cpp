@@ -28,15 +28,12 @@ std::string where(int i, double x, double y) {
 
 void check_centres_in_fluid(const std::vector<double>& x, const std::vector<double>& y,
                             const Solids& solids) {
-  // The first solid with a centre inside, and on it the lowest index (as a serial scan).
-  const int n = static_cast<int>(x.size());
-  for (int b = 0; b < solids.count(); ++b) {
-    int first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i)
-      if (!(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0)) first = std::min(first, i);
-    if (first < n) throw GeometryError(where(first, x[first], y[first]) + " is inside solid " + std::to_string(b));
-  }
+  const CentreInSolid c = first_centre_in_solid(solids, x, y);
+  if (c.solid >= 0)
+    throw GeometryError(where(c.particle, x[c.particle], y[c.particle]) + " is inside solid " + std::to_string(c.solid));
+}
+
+void check_solids_apart(const Solids& solids) {
   for (size_t i = 0; i < solids.discs.size(); ++i)
     for (const Wall& w : solids.walls) {
       const Disc& d = solids.discs[i];
@@ -62,19 +59,18 @@ void set_half_circle(Interval& I, const Vec2& e) {
 
 // Solid intervals that exclude part of circle (c, Rc) from the fluid domain.
 void add_solid_intervals(const Solids& solids, const Vec2& c, double Rc, CircleSweep& sw) {
-  const int nw = static_cast<int>(solids.walls.size());
   for (int b = 0; b < solids.count(); ++b) {
     Interval I;
     I.excluded = true;
-    if (b < nw) {
-      const Wall& w = solids.walls[b];
+    if (const Wall* wall = solids.wall_at(b)) {
+      const Wall& w = *wall;
       const double s = (c - w.point).dot(w.normal);
       if (s >= Rc) continue;
       const double cd = s / Rc;
       const Vec2 e = -w.normal;  // centre of the excluded arc
       if (!detail::set_cut_interval(I, e, cd, detail::angle_of(e), std::acos(cd))) continue;
     } else {
-      const Disc& D = solids.discs[b - nw];
+      const Disc& D = *solids.disc_at(b);
       const double d = (D.centre - c).norm();
       if (d >= Rc + D.radius || d + D.radius <= Rc) continue;  // apart, or body wholly inside S
       if (!detail::set_cover_interval(I, c, Rc, D.centre, D.radius, d)) continue;
@@ -150,8 +146,7 @@ void sweep_wall(const std::vector<double>& x, const std::vector<double>& y, cons
 // Body circle sweep: arcs of the disc surface inside the supports, split where they overlap.
 void sweep_disc(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
                 const Solids& solids, int b, SolidContribution& out) {
-  const int nw = static_cast<int>(solids.walls.size());
-  const Disc& D = solids.discs[b - nw];
+  const Disc& D = *solids.disc_at(b);
   CircleSweep sw;
   std::vector<int> owner;
   for (int i = 0; i < static_cast<int>(x.size()); ++i) {
@@ -367,9 +362,10 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   SolidContribution sc;
   sc.V.assign(n, 0.0);
   if (!solids.empty()) {
-    check_centres_in_fluid(x, y, solids);
+    if (opt.check_centres) check_centres_in_fluid(x, y, solids);
+    check_solids_apart(solids);
     for (int b = 0; b < solids.count(); ++b) {
-      if (b < static_cast<int>(solids.walls.size())) sweep_wall(x, y, R, solids, b, sc);
+      if (solids.wall_at(b)) sweep_wall(x, y, R, solids, b, sc);
       else sweep_disc(x, y, R, solids, b, sc);
     }
     std::stable_sort(sc.faces.begin(), sc.faces.end(), [](const SolidFace& a, const SolidFace& b) {

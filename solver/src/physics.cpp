@@ -77,19 +77,11 @@ void Physics::stage_solids(const ParticleState& s, StageWork& w) const {
   }
 }
 
-// Reports the same (solid, particle) as a serial scan: the first solid with a crossing, and on it
-// the lowest particle index (an integer min over the threads).
 void Physics::check_centres(const ParticleState& s, const Solids& solids) const {
-  const int n = s.size();
-  for (int b = 0; b < solids.count(); ++b) {
-    int first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i)
-      if (!(fluid_distance(solids, b, Vec2(s.x[i], s.y[i])) > 0.0)) first = std::min(first, i);
-    if (first == n) continue;
-    const Vec2 xi(s.x[first], s.y[first]);
-    throw SolidCrossingError(first, b, xi, fluid_distance(solids, b, xi));
-  }
+  const CentreInSolid c = first_centre_in_solid(solids, s.x, s.y);
+  if (c.solid < 0) return;
+  const Vec2 xi(s.x[c.particle], s.y[c.particle]);
+  throw SolidCrossingError(c.particle, c.solid, xi, fluid_distance(solids, c.solid, xi));
 }
 
 namespace {
@@ -186,7 +178,9 @@ void Physics::prepare(const ParticleState& real, StageWork& w, PhaseTimers& t) c
   double t1 = now();
   stage_solids(s, w);
   if (!w.solids.empty()) check_centres(s, w.solids);
-  compute_geometry(s.x, s.y, s.R, w.solids, w.nbr, w.geo);
+  GeometryOptions opt;
+  opt.check_centres = false;  // just done, with the diagnosis of a run that went unstable
+  compute_geometry(s.x, s.y, s.R, w.solids, w.nbr, w.geo, opt);
   if (cfg_.mirror.enabled) copy_to_ghosts(w.geo.V, w.n_real, w.ghost_src);
   w.prim.compute(s, w.geo, cfg_.eos);
   double t2 = now();
@@ -409,22 +403,24 @@ void Physics::add_gravity(const ParticleState& s, StageWork& w, Rates& r) const 
 // plus, with gravity, the hydrostatic pressure the split took out of the faces (p_h at the foot
 // point). Serial sums in face order: the same result on any number of threads.
 void Physics::body_rates(StageWork& w, Rates& r) const {
-  const int nw = static_cast<int>(w.solids.walls.size());
-  const int nd = static_cast<int>(w.solids.discs.size());
-  w.body_force.assign(nd, Vec2(0, 0));
+  const Solids& solids = w.solids;
+  w.body_force.assign(solids.discs.size(), Vec2(0, 0));
   // Real particles only: with a symmetry line this is the force on the modelled half of the body.
   for (std::size_t q = 0; q < w.geo.solid_faces.size(); ++q) {
     const SolidFace& face = w.geo.solid_faces[q];
-    if (face.solid < nw || face.i >= w.n_real) continue;
+    const int k = solids.disc_index(face.solid);
+    if (k < 0 || face.i >= w.n_real) continue;
     Vec2 F = -w.face_force[q];
     if (cfg_.gravity()) F += cfg_.hydro.pressure(face.foot) * face.beta;
-    w.body_force[face.solid - nw] += F;
+    w.body_force[k] += F;
   }
   if (cfg_.cohesion())
-    for (const ContactPoint& c : w.st.contacts)
-      if (c.solid >= nw && c.i < w.n_real) w.body_force[c.solid - nw] += c.F_c - c.F;
-  for (int k = 0; k < nd; ++k) {
-    const Disc& d = w.solids.discs[k];
+    for (const ContactPoint& c : w.st.contacts) {
+      const int k = solids.disc_index(c.solid);
+      if (k >= 0 && c.i < w.n_real) w.body_force[k] += c.F_c - c.F;
+    }
+  for (std::size_t k = 0; k < solids.discs.size(); ++k) {
+    const Disc& d = solids.discs[k];
     r.body[4 * k] = d.velocity.x();
     r.body[4 * k + 1] = d.velocity.y();
     if (!d.dynamic()) continue;

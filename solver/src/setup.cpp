@@ -192,7 +192,7 @@ void apply_ellipse_map(ParticleState& s, double e, double cx, double cy) {
 namespace {
 
 std::string solid_name(const Solids& solids, int b) {
-  return b < static_cast<int>(solids.walls.size()) ? fmt::format("wall.{}", b) : std::string("the body");
+  return solids.wall_at(b) ? fmt::format("wall.{}", b) : std::string("the body");
 }
 
 // A start the geometry cannot represent is an input error, named by the scene file and the key
@@ -272,6 +272,47 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
   compute_geometry_with_ghosts(s, solids, symmetry_line(scene), geo);
   s.V_evolved.assign(geo.V.begin(), geo.V.begin() + s.size());
   return s;
+}
+
+Solids scene_solids(const Scene& scene) {
+  Solids s;
+  for (const auto& w : scene.walls) {
+    Wall wall;
+    wall.point = Vec2(w.point_x, w.point_y);
+    wall.normal = Vec2(w.normal_x, w.normal_y).normalized();
+    wall.theta_e = w.theta_e;
+    wall.kind = w.kind == "free_slip" ? WallKind::free_slip : WallKind::no_slip;
+    s.walls.push_back(wall);
+  }
+  if (scene.body.radius > 0) {
+    Disc d;
+    d.centre = Vec2(scene.body.centre_x, scene.body.centre_y);
+    d.radius = scene.body.radius;
+    d.theta_e = scene.body.theta_e;
+    d.velocity = Vec2(scene.body.velocity_x, scene.body.velocity_y);
+    // On a symmetry line only the half on the modelled side is modelled, and it feels only the
+    // real particles' forces (Physics::body_rates): its mass is the half's.
+    d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius * (scene.symmetry.enabled ? 0.5 : 1.0);
+    d.vertical_only = scene.body.motion == "vertical";
+    s.discs.push_back(d);
+  }
+  return s;
+}
+
+PhysicsConfig physics_config(const Scene& scene) {
+  PhysicsConfig c;
+  c.eos = TaitEOS{scene.fluid.rho0, scene.fluid.c0, scene.fluid.gamma};
+  c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
+  c.mu = scene.fluid.mu;
+  c.sigma = scene.fluid.sigma;
+  c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
+  c.cfl = scene.run.cfl;
+  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // docs/method.md 4.1
+  c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
+  c.shift_speed = scene.transport.shift_speed;
+  c.mirror = symmetry_line(scene);
+  if (c.shifting()) c.wall_floor = 0.25 * lattice_spacing(scene);  // walls.hpp wall_approach_correction
+  return c;
 }
 
 }  // namespace fvpm

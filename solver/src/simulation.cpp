@@ -29,31 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-Solids scene_solids(const Scene& scene) {
-  Solids s;
-  for (const auto& w : scene.walls) {
-    Wall wall;
-    wall.point = Vec2(w.point_x, w.point_y);
-    wall.normal = Vec2(w.normal_x, w.normal_y).normalized();
-    wall.theta_e = w.theta_e;
-    wall.kind = w.kind == "free_slip" ? WallKind::free_slip : WallKind::no_slip;
-    s.walls.push_back(wall);
-  }
-  if (scene.body.radius > 0) {
-    Disc d;
-    d.centre = Vec2(scene.body.centre_x, scene.body.centre_y);
-    d.radius = scene.body.radius;
-    d.theta_e = scene.body.theta_e;
-    d.velocity = Vec2(scene.body.velocity_x, scene.body.velocity_y);
-    // On a symmetry line only the half on the modelled side is modelled, and it feels only the
-    // real particles' forces (Physics::body_rates): its mass is the half's.
-    d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius * (scene.symmetry.enabled ? 0.5 : 1.0);
-    d.vertical_only = scene.body.motion == "vertical";
-    s.discs.push_back(d);
-  }
-  return s;
-}
-
 // Energy scale of KE*: sigma times the initial free perimeter (paper: 4 L sigma for the square,
 // 3 L sigma for the square resting on a wall, Fig. 15).
 double surface_energy_scale(const Scene& scene) {
@@ -262,7 +237,7 @@ Run::Run(const Scene& scene, const RunOptions& opt)
       preflight_dt_(opt.restart.empty() ? preflight(scene, physics_, rs_) : 0.0), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
       integrator_(scene.run.rk_stages), info_(session_info()), provenance_(provenance_lines(info_, scene)),
       contact_(scene.drop.on_wall >= 0), has_body_(!solids_.discs.empty()),
-      body_solid_(static_cast<int>(solids_.walls.size())),
+      body_solid_(solids_.disc_solid(0)),
       watch_body_(has_body_ && solids_.discs[0].dynamic() && cfg_.gravity() && scene.body.sink_depth > 0),
       watch_(watch_body_ ? cfg_.g : Vec2(0, -1), cfg_.hydro.datum(), scene.body.radius, scene.body.sink_depth,
              rs_.body_max_depth),
@@ -554,22 +529,6 @@ RunResult Run::finish() {
 }
 
 }  // namespace
-
-PhysicsConfig physics_config(const Scene& scene) {
-  PhysicsConfig c;
-  c.eos = TaitEOS{scene.fluid.rho0, scene.fluid.c0, scene.fluid.gamma};
-  c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
-  c.mu = scene.fluid.mu;
-  c.sigma = scene.fluid.sigma;
-  c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
-  c.cfl = scene.run.cfl;
-  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // docs/method.md 4.1
-  c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
-  c.shift_speed = scene.transport.shift_speed;
-  c.mirror = symmetry_line(scene);
-  if (c.shifting()) c.wall_floor = 0.25 * lattice_spacing(scene);  // walls.hpp wall_approach_correction
-  return c;
-}
 
 RunResult run_simulation(const Scene& scene, const RunOptions& opt) {
   if (scene.run.threads > 0) omp_set_num_threads(scene.run.threads);

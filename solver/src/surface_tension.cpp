@@ -64,9 +64,10 @@ void add_surface_tension(const std::vector<double>& x, const std::vector<double>
       c.j = is_lo ? hi : lo;
       c.solid = s.solid;
       c.P_f = s.P_f;
-      c.n_t = contact_tangent(s.P_f, solid_normal_at(solids, s.solid, s.P_f), solid_foot(solids, s.solid, xo));
       c.F_c = is_lo ? F : Vec2(-F);
-      c.F = adhesion_force(c.F_c, c.n_t, sigma, solid_theta_e(solids, s.solid));
+      const Adhesion a = adhesion_at(solids, s.solid, s.P_f, xo, c.F_c, sigma);
+      c.n_t = a.n_t;
+      c.F = a.F;
       const double Fn = c.F_c.norm();
       c.cos_theta_d = Fn > 0 ? c.F_c.dot(c.n_t) / Fn : 0.0;
       (is_lo ? F_lo : F_hi) = c.F;

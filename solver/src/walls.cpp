@@ -29,36 +29,6 @@ Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, d
   return ((scale - 1.0) * q) * N;  // > 0 along N: the normal speed to add
 }
 
-Vec2 solid_normal_at(const Solids& solids, int b, const Vec2& P) {
-  const int nw = static_cast<int>(solids.walls.size());
-  if (b < nw) return solids.walls[b].normal;
-  return (P - solids.discs[b - nw].centre).normalized();
-}
-
-Vec2 solid_foot(const Solids& solids, int b, const Vec2& x) {
-  const int nw = static_cast<int>(solids.walls.size());
-  if (b < nw) {
-    const Wall& w = solids.walls[b];
-    return x - (x - w.point).dot(w.normal) * w.normal;
-  }
-  const Disc& d = solids.discs[b - nw];
-  return d.centre + d.radius * (x - d.centre).normalized();
-}
-
-Vec2 solid_velocity(const Solids& solids, int b) {
-  const int nw = static_cast<int>(solids.walls.size());
-  return b < nw ? solids.walls[b].velocity : solids.discs[b - nw].velocity;
-}
-
-bool solid_slips(const Solids& solids, int b) {
-  return b < static_cast<int>(solids.walls.size()) && solids.walls[b].slip();
-}
-
-double solid_theta_e(const Solids& solids, int b) {
-  const int nw = static_cast<int>(solids.walls.size());
-  return b < nw ? solids.walls[b].theta_e : solids.discs[b - nw].theta_e;
-}
-
 Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot) {
   const Vec2 t(-normal_at_Pf.y(), normal_at_Pf.x());
   return (foot - P_f).dot(t) >= 0.0 ? t : Vec2(-t);
@@ -67,6 +37,11 @@ Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot
 Vec2 adhesion_force(const Vec2& F_c, const Vec2& n_t, double sigma, double theta_e_deg) {
   const double cos_e = std::cos(theta_e_deg * (std::numbers::pi / 180.0));
   return (F_c.dot(n_t) - sigma * cos_e) * n_t;
+}
+
+Adhesion adhesion_at(const Solids& solids, int b, const Vec2& P_f, const Vec2& x_i, const Vec2& F_c, double sigma) {
+  const Vec2 n_t = contact_tangent(P_f, solid_normal_at(solids, b, P_f), solid_foot(solids, b, x_i));
+  return Adhesion{n_t, adhesion_force(F_c, n_t, sigma, solid_theta_e(solids, b))};
 }
 
 }  // namespace fvpm

@@ -91,7 +91,7 @@ struct World {
       if (!((px - w.point.x()) * w.normal.x() + (py - w.point.y()) * w.normal.y() > 0.0)) return false;
     }
     for (int b = 0; b < static_cast<int>(s.discs.size()); ++b) {
-      if (nw + b == skip_solid) continue;
+      if (s.disc_solid(b) == skip_solid) continue;
       const Disc& d = s.discs[b];
       const double ex = px - d.centre.x(), ey = py - d.centre.y();
       if (!(ex * ex + ey * ey > d.radius * d.radius)) return false;
@@ -237,7 +237,7 @@ void add_wall_line_green(const World& w, int b, const Vec2& o, double merge_tol,
 // the left), as Green terms relative to o, added to `area` term by term.
 void add_body_circle_green(const World& w, int bd, const Vec2& o, double merge_tol, double& area, double& length) {
   const auto& [x, y, R, solids] = w;
-  const int n = static_cast<int>(x.size()), nw = static_cast<int>(solids.walls.size());
+  const int n = static_cast<int>(x.size());
   const Disc& D = solids.discs[bd];
   std::vector<double> ang;
   bool touched = false;
@@ -256,7 +256,7 @@ void add_body_circle_green(const World& w, int bd, const Vec2& o, double merge_t
   for_each_gap(ang, [&](double a, double b) {
     const double m = 0.5 * (a + b);
     const double px = D.centre.x() + D.radius * std::cos(m), py = D.centre.y() + D.radius * std::sin(m);
-    if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, nw + bd)) return;
+    if (!w.covering_any(px, py, all, -1) || !w.in_fluid(px, py, solids.disc_solid(bd))) return;
     area -= arc_green(D.centre - o, D.radius, a, b);
     length += D.radius * (b - a);
   });

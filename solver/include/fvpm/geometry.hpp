@@ -72,6 +72,9 @@ struct Geometry {
 struct GeometryOptions {
   // Exposed arcs shorter than this angle [rad] are round-off slivers, not free surface.
   double min_arc_angle = 1e-12;
+  // Reject a centre that is not strictly in the fluid (GeometryError). A caller that has made
+  // the same check itself, with its own diagnosis, turns it off: one scan per stage.
+  bool check_centres = true;
 };
 
 // Computes everything above. x, y, R: particle centres and support radii.

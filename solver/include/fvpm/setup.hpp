@@ -6,6 +6,7 @@
 #include "fvpm/hydrostatic.hpp"
 #include "fvpm/mirror.hpp"
 #include "fvpm/particles.hpp"
+#include "fvpm/physics.hpp"
 #include "fvpm/scene.hpp"
 
 namespace fvpm {
@@ -37,6 +38,12 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids);
 
 // The scene's [symmetry] line (mirror.hpp).
 SymmetryLine symmetry_line(const Scene& scene);
+
+// The scene's walls and body as the solver's solids (a body on a symmetry line is its half).
+Solids scene_solids(const Scene& scene);
+
+// Physics settings of a scene.
+PhysicsConfig physics_config(const Scene& scene);
 
 // Paper eq. (21): x' = sqrt(2/sin phi) sin(phi/2) x, y' = sqrt(2/sin phi) cos(phi/2) y, phi = e pi,
 // about (cx, cy). Area preserving (Jacobian 1); aspect ratio tan(phi/2).

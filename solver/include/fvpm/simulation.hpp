@@ -27,9 +27,6 @@ struct RunOptions {
   const volatile std::sig_atomic_t* stop_signal = nullptr;
 };
 
-// Physics settings of a scene.
-PhysicsConfig physics_config(const Scene& scene);
-
 // Runs the scene. Throws InstabilityError (after writing a last snapshot when out_dir is set),
 // CheckpointError for a restart file that is refused (before anything is written).
 RunResult run_simulation(const Scene& scene, const RunOptions& options = {});

@@ -36,16 +36,48 @@ struct Disc {
   bool dynamic() const { return mass > 0.0; }
 };
 
-// Solids are numbered walls first, then discs: solid id b in [0, walls.size() + discs.size()).
+// The solid view: every query about solid b goes through it, so that only this file knows how
+// the ids are laid out (walls first, then discs: b in [0, walls.size() + discs.size())).
 struct Solids {
   std::vector<Wall> walls;
   std::vector<Disc> discs;
   int count() const { return static_cast<int>(walls.size() + discs.size()); }
   bool empty() const { return walls.empty() && discs.empty(); }
+  // Solid b as a wall or as a disc; nullptr when it is the other kind.
+  const Wall* wall_at(int b) const { return b < nwalls() ? &walls[b] : nullptr; }
+  const Disc* disc_at(int b) const { return b < nwalls() ? nullptr : &discs[b - nwalls()]; }
+  // Index of solid b among the discs (-1 for a wall), and the solid id of disc k.
+  int disc_index(int b) const { return b < nwalls() ? -1 : b - nwalls(); }
+  int disc_solid(int k) const { return nwalls() + k; }
+
+ private:
+  int nwalls() const { return static_cast<int>(walls.size()); }
 };
 
 // Signed distance of x from the solid surface, positive in the fluid.
 double fluid_distance(const Solids& s, int b, const Vec2& x);
+
+// Unit normal of solid b's surface at a surface point P, pointing INTO the fluid.
+Vec2 solid_normal_at(const Solids& solids, int b, const Vec2& P);
+
+// Nearest point of solid b's surface to x (the foot point).
+Vec2 solid_foot(const Solids& solids, int b, const Vec2& x);
+
+// Velocity of solid b's surface (translation only: walls and non-rotating discs) [m/s].
+Vec2 solid_velocity(const Solids& solids, int b);
+
+// True for a free-slip or symmetry wall: no shear stress (discs are no-slip).
+bool solid_slips(const Solids& solids, int b);
+
+// Equilibrium contact angle of solid b [deg].
+double solid_theta_e(const Solids& solids, int b);
+
+// The first centre that is not strictly in the fluid: the first solid with one, and on it the
+// lowest particle index (as a serial scan, on any number of threads). solid = -1: none.
+struct CentreInSolid {
+  int solid = -1, particle = -1;
+};
+CentreInSolid first_centre_in_solid(const Solids& solids, const std::vector<double>& x, const std::vector<double>& y);
 
 
 }  // namespace fvpm

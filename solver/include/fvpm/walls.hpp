@@ -59,21 +59,6 @@ Vec2 wall_pressure_force(const FaceState& s, const Vec2& beta_ib, const Vec2& u_
 Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer,
                               double floor = 0.0);
 
-// Unit normal of solid b's surface at a surface point P, pointing INTO the fluid.
-Vec2 solid_normal_at(const Solids& solids, int b, const Vec2& P);
-
-// Nearest point of solid b's surface to x (the foot point).
-Vec2 solid_foot(const Solids& solids, int b, const Vec2& x);
-
-// Velocity of solid b's surface (translation only: walls and non-rotating discs) [m/s].
-Vec2 solid_velocity(const Solids& solids, int b);
-
-// True for a free-slip or symmetry wall: no shear stress (discs are no-slip).
-bool solid_slips(const Solids& solids, int b);
-
-// Equilibrium contact angle of solid b [deg].
-double solid_theta_e(const Solids& solids, int b);
-
 // n_t of eq. (17): the unit tangent of the solid surface at the contact point P_f that points
 // INTO THE LIQUID, i.e. from P_f toward the foot point of the contact particle's centre on the
 // solid (docs/method.md 9.2). normal_at_Pf: unit solid normal at P_f (into the fluid).
@@ -91,5 +76,13 @@ Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot
 // line back into the liquid, theta_d > theta_e pushes it out, zero at theta_d = theta_e.
 // The solid receives F_c - F_i (a dynamic disc feels it: Physics::body_rates). theta_e in degrees.
 Vec2 adhesion_force(const Vec2& F_c, const Vec2& n_t, double sigma, double theta_e_deg);
+
+// Adhesion at a contact point P_f on solid b, of the contact particle centred at x_i whose cohesion
+// share there is F_c: n_t (contact_tangent, from the solid's normal at P_f and x_i's foot point) and
+// the force of eq. (17) with the solid's theta_e. The one call the cohesion sweep makes per contact.
+struct Adhesion {
+  Vec2 n_t, F;
+};
+Adhesion adhesion_at(const Solids& solids, int b, const Vec2& P_f, const Vec2& x_i, const Vec2& F_c, double sigma);
 
 }  // namespace fvpm
