@@ -14,6 +14,7 @@
 #include "failure.hpp"
 #include "fvpm/errors.hpp"
 #include "fvpm/geometry.hpp"
+#include "fvpm/probe.hpp"
 #include "fvpm/scene.hpp"
 #include "fvpm/simulation.hpp"
 
@@ -70,9 +71,11 @@ int cmd_run(const RunArgs& args) {
     install_stop_handlers();
     const fvpm::RunResult r = fvpm::run_simulation(scene, opt);
     if (r.stop == fvpm::StopKind::signal || r.stop == fvpm::StopKind::walltime) return stopped_early(r);
-    if (!args.quiet)
-      std::cerr << "done: " << r.steps << " steps, " << r.state.size() << " particles, KE* = " << r.KE_star
-                << ", eps_p = " << r.final.eps_p << ", " << r.particle_steps_per_second << " particle-steps/s\n";
+    if (!args.quiet) {
+      std::cerr << "done: " << r.steps << " steps, " << r.state.size() << " particles, ";
+      for (const auto& [label, value] : fvpm::final_progress(r)) std::cerr << label << " = " << value << ", ";
+      std::cerr << r.particle_steps_per_second << " particle-steps/s\n";
+    }
     return fvpm::exit_ok;
   } catch (...) {
     return report_failure("run", args.scene);

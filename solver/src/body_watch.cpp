@@ -44,14 +44,4 @@ void BodyWatch::decide(const BodySample& s, Outcome o, const std::string& why) {
                           why, s.t, d, max_depth_, d - radius_, g_hat_.dot(s.velocity), s.contacts);
 }
 
-int solid_contacts(const Geometry& geo, int b, int n_real) {
-  int n = 0;
-  for (const ExposedArc& a : geo.arcs) {
-    if (a.i >= n_real) continue;
-    n += a.start.is_solid() && a.start.solid() == b;
-    n += a.end.is_solid() && a.end.solid() == b;
-  }
-  return n;
-}
-
 }  // namespace fvpm

@@ -124,32 +124,27 @@ using Out = Contents<const RunState, const std::uint64_t>;
 using In = Contents<RunState, std::uint64_t>;
 
 // Field lists: io is a Writer or a Reader, the record const or not. Every member of the record:
-// a member added to HistoryRow, Diagnostics or ContactAngle must be added here too.
-constexpr auto contact_fields = [](auto& io, auto& c) {
-  io(c.ok), io(c.theta), io(c.theta_hb), io(c.theta_area), io(c.theta_d), io(c.R_c), io(c.y_c), io(c.t_c);
-  io(c.fit_rms), io(c.fit_points), io(c.height), io(c.base), io(c.base_lo), io(c.base_hi), io(c.base_mid);
-  io(c.contact_points);
-};
+// a member added to HistoryRow or Diagnostics must be added here too.
 constexpr auto diagnostics_fields = [](auto& io, auto& d) {
-  io(d.mass), io(d.KE), io(d.max_speed), io(d.Mach_max), io(d.area), io(d.R_drop), io(d.p_mean), io(d.p_AN);
-  io(d.eps_p), io(d.p_spread), io(d.n_free_surface), io(d.centroid), io(d.momentum), io(d.angular_momentum);
-  io(d.K_star), io(d.D_moment), io(d.V_drift), contact_fields(io, d.contact), io(d.min_wall_distance);
+  io(d.mass), io(d.KE), io(d.max_speed), io(d.Mach_max), io(d.area), io(d.R_drop), io(d.p_mean);
+  io(d.n_free_surface), io(d.centroid), io(d.momentum), io(d.angular_momentum);
+  io(d.K_star), io(d.D_moment), io(d.V_drift), io(d.min_wall_distance);
 };
 constexpr auto history_row_fields = [](auto& io, auto& h) {
-  io(h.t), io(h.t_star), io(h.dt), io(h.KE_star), io(h.u_star), io(h.wall), io(h.limiter);
+  io(h.t), io(h.dt), io(h.wall), io(h.limiter);
   diagnostics_fields(io, h.d);
-  io(h.body_centre), io(h.body_velocity), io(h.body_force), io(h.body_contacts);
+  io(h.body_centre), io(h.body_velocity), io(h.body_force), io(h.body_contacts), io(h.probe);
 };
 
 constexpr auto run_block = [](auto& io, auto& c) {
-  io(c.scene_hash), io(c.run.step), io(c.run.t), io(c.run.dt_first), io(c.run.tau), io(c.run.wall_seconds);
+  io(c.scene_hash), io(c.run.step), io(c.run.t), io(c.run.dt_first), io(c.run.wall_seconds);
   io(c.run.next_snapshot);
 };
 constexpr auto particle_block = [](auto& io, auto& c) {
   auto& s = c.run.s;
   io(s.x), io(s.y), io(s.m), io(s.px), io(s.py), io(s.R), io(s.V_evolved);
 };
-constexpr auto body_block = [](auto& io, auto& c) { io(c.run.s.body), io(c.run.body_max_depth); };
+constexpr auto body_block = [](auto& io, auto& c) { io(c.run.s.body); };
 constexpr auto neighbour_block = [](auto& io, auto& c) {
   io(c.run.x_built), io(c.run.y_built);
   io.sequence(c.run.ghost_src, [](auto& io2, auto& k) { io2(k); });
@@ -157,6 +152,9 @@ constexpr auto neighbour_block = [](auto& io, auto& c) {
 constexpr auto history_block = [](auto& io, auto& c) { io.sequence(c.run.history, history_row_fields); };
 constexpr auto snapshot_block = [](auto& io, auto& c) {
   io.sequence(c.run.snapshots, [](auto& io2, auto& snap) { io2(snap.first), io2(snap.second); });
+};
+constexpr auto probe_block = [](auto& io, auto& c) {
+  io.sequence(c.run.probes, [](auto& io2, auto& p) { io2(p.name), io2(p.values); });
 };
 
 struct Block {
@@ -180,6 +178,7 @@ constexpr Block blocks[] = {
     block("SNAP", snapshot_block),
     block("BODY", body_block),
     block("NBRS", neighbour_block),
+    block("PROB", probe_block),
 };
 
 template <class T>
@@ -253,10 +252,12 @@ void check_finite_state(const RunState& rs, const Reader& file) {
   };
   finite(rs.t, "t");
   finite(rs.wall_seconds, "wall_seconds");
-  finite(rs.body_max_depth, "body_max_depth");
   if (!(rs.t >= 0)) file.fail(fmt::format("t = {}: must be >= 0", rs.t));
   finite(rs.dt_first, "dt_first");
-  if (std::isnan(rs.tau)) file.fail("tau = nan: must be a number");  // +inf without surface tension
+  // A probe's state may be infinite (the Rayleigh period without surface tension), never NaN.
+  for (const ProbeState& p : rs.probes)
+    for (std::size_t i = 0; i < p.values.size(); ++i)
+      if (std::isnan(p.values[i])) file.fail(fmt::format("probe '{}' state[{}] = nan: must be a number", p.name, i));
   const ParticleState& s = rs.s;
   const std::pair<const std::vector<double>*, const char*> fields[] = {
       {&s.x, "x"}, {&s.y, "y"}, {&s.m, "m"}, {&s.px, "px"}, {&s.py, "py"}, {&s.R, "R"}, {&s.V_evolved, "V_evolved"},

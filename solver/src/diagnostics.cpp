@@ -8,7 +8,7 @@ namespace fvpm {
 
 // Serial sums in particle order: the same numbers for any thread count.
 Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsConfig& cfg,
-                     const DiagnoseOptions& opt) {
+                     const Solids* solids) {
   Diagnostics d;
   const int n = s.size();
   const auto& P = w.prim;
@@ -29,30 +29,34 @@ Diagnostics diagnose(const ParticleState& s, const StageWork& w, const PhysicsCo
   d.centroid = Vec2(mx / d.mass, my / d.mass);
   d.R_drop = std::sqrt(d.area / std::numbers::pi);
   d.p_mean = psum / n;
-  d.p_AN = cfg.sigma / d.R_drop;  // paper eq. (19)
-  d.eps_p = d.p_AN > 0 ? (d.p_mean - d.p_AN) / d.p_AN : 0.0;
   double Ixx = 0, Iyy = 0, ksum = 0;
   for (int i = 0; i < n; ++i) {
     const double rx = s.x[i] - d.centroid.x(), ry = s.y[i] - d.centroid.y();
     d.angular_momentum += rx * s.py[i] - ry * s.px[i];
     Ixx += s.m[i] * rx * rx;
     Iyy += s.m[i] * ry * ry;
-    if (d.p_AN > 0) d.p_spread = std::max(d.p_spread, std::abs(P.p[i] - d.p_mean) / d.p_AN);
     if (w.geo.free_surface[i]) ksum += std::hypot(rx, ry);
     d.V_drift = std::max(d.V_drift, std::abs(s.V_evolved[i] - w.geo.V[i]) / w.geo.V[i]);
   }
   d.K_star = d.n_free_surface > 0 ? ksum / (d.n_free_surface * d.R_drop) : 0.0;
   d.D_moment = (Ixx + Iyy) > 0 ? (Ixx - Iyy) / (Ixx + Iyy) : 0.0;
-  if (opt.solids && !opt.solids->empty()) {
+  if (solids && !solids->empty()) {
     d.min_wall_distance = std::numeric_limits<double>::infinity();
-    for (int b = 0; b < opt.solids->count(); ++b)
+    for (int b = 0; b < solids->count(); ++b)
       for (int i = 0; i < n; ++i)
-        d.min_wall_distance = std::min(d.min_wall_distance, fluid_distance(*opt.solids, b, Vec2(s.x[i], s.y[i])));
-    if (opt.contact_wall >= 0)
-      d.contact = measure_contact_angle(s.x, s.y, s.R, w.geo.V, w.geo, *opt.solids, opt.contact_wall, w.st.contacts,
-                                        opt.exclusion);
+        d.min_wall_distance = std::min(d.min_wall_distance, fluid_distance(*solids, b, Vec2(s.x[i], s.y[i])));
   }
   return d;
+}
+
+int solid_contacts(const Geometry& geo, int b, int n_real) {
+  int n = 0;
+  for (const ExposedArc& a : geo.arcs) {
+    if (a.i >= n_real) continue;
+    n += a.start.is_solid() && a.start.solid() == b;
+    n += a.end.is_solid() && a.end.solid() == b;
+  }
+  return n;
 }
 
 }  // namespace fvpm

@@ -192,53 +192,58 @@ std::string mach_warning(double mach, double t, long step, double c0) {
 
 namespace {
 
-// Contact-angle columns, written when the drop rests on a wall (drop.on_wall >= 0).
-constexpr const char* contact_columns[] = {"theta", "theta_hb", "theta_area", "theta_d", "base_width",
-                                           "base_mid", "cap_height", "R_c", "fit_rms", "min_wall_distance"};
+// The generic columns, in their order; the probes' stand among them (ProbeColumn::after).
+constexpr const char* generic_columns[] = {"t", "dt", "dt_limiter", "KE", "max_speed", "Mach_max", "R",
+                                           "n_free_surface", "centroid_x", "centroid_y", "momentum_x", "momentum_y",
+                                           "angular_momentum", "mass", "K_star", "D_moment", "V_drift", "wall_time"};
 
 // Body columns, written when the scene has a [body].
 constexpr const char* body_columns[] = {"body_x", "body_y", "body_u", "body_v", "body_Fx", "body_Fy", "body_contacts"};
 
+// The table's columns in order, each with where its value comes from: >= 0 the generic value
+// of that index (history_values), < 0 the probe value -1 - k.
+struct HistoryLayout {
+  std::vector<std::string> names;
+  std::vector<int> from;
+};
+
+HistoryLayout history_layout(const std::vector<ProbeColumn>& probe, bool body) {
+  HistoryLayout l;
+  for (const char* c : generic_columns) l.names.push_back(c);
+  if (body) l.names.insert(l.names.end(), std::begin(body_columns), std::end(body_columns));
+  for (std::size_t k = 0; k < l.names.size(); ++k) l.from.push_back(static_cast<int>(k));
+  for (std::size_t k = 0; k < probe.size(); ++k) {
+    const auto at = std::find(l.names.begin(), l.names.end(), probe[k].after);
+    if (at == l.names.end())
+      throw std::logic_error(fmt::format("probe column '{}' after no column '{}'", probe[k].name, probe[k].after));
+    const auto pos = at - l.names.begin() + 1;
+    l.names.insert(l.names.begin() + pos, probe[k].name);
+    l.from.insert(l.from.begin() + pos, -1 - static_cast<int>(k));
+  }
+  return l;
+}
+
 // The history table's columns and '#' lines, without rows.
-CsvTable history_head(const std::vector<std::string>& provenance, bool contact, bool body) {
-  CsvTable t({"t", "t_star", "dt"});
-  t.column("dt_limiter", CsvTable::Kind::integer);
-  for (const char* c : {"KE", "KE_star", "max_speed", "Mach_max", "u_star", "R", "eps_p", "p_spread"}) t.column(c);
-  t.column("n_free_surface", CsvTable::Kind::integer);
-  for (const char* c : {"centroid_x", "centroid_y", "momentum_x", "momentum_y", "angular_momentum", "mass",
-                        "K_star", "D_moment", "V_drift", "wall_time"})
-    t.column(c);
-  if (contact)
-    for (const char* c : contact_columns) t.column(c);
-  if (body)
-    for (const char* c : body_columns) t.column(c);
+CsvTable history_head(const HistoryLayout& l, const std::vector<std::string>& provenance,
+                      const std::vector<std::string>& notes, bool body) {
+  CsvTable t;
+  for (const std::string& c : l.names)
+    t.column(c, c == "dt_limiter" || c == "n_free_surface" ? CsvTable::Kind::integer : CsvTable::Kind::real);
   for (const auto& p : provenance) t.comment(p);
   if (body)
     t.comment("body_x, body_y [m], body_u, body_v [m/s]: centre and velocity of the disc; body_Fx, body_Fy: fluid "
               "force on it [N/m] (pressure incl. hydrostatic, shear, capillary); body_contacts: contact points");
   t.comment("dt_limiter: 0 acoustic, 1 viscous, 2 capillary, 3 gravity, 4 end_time, 5 body");
-  if (contact)
-    t.comment("contact angle through the liquid [deg] (docs/method.md 9.3): theta circle fit, theta_hb = 2 atan(2h/b), "
-              "theta_area from sum V_i = R_c^2 (theta - sin theta cos theta), theta_d paper Fig. 3 at the contact "
-              "points; base_width, base_mid (along the wall tangent), cap_height, R_c, fit_rms, min_wall_distance [m]");
+  for (const auto& n : notes) t.comment(n);
   return t;
 }
 
-// One history row's values, in the column order of history_head.
-std::vector<double> history_values(const HistoryRow& h, bool contact, bool body) {
+// One history row's generic values, in the order of generic_columns and body_columns.
+std::vector<double> history_values(const HistoryRow& h, bool body) {
   const Diagnostics& d = h.d;
-  std::vector<double> v{h.t, h.t_star, h.dt, double(static_cast<int>(h.limiter)), d.KE, h.KE_star, d.max_speed,
-                        d.Mach_max, h.u_star, d.R_drop, d.eps_p, d.p_spread, double(d.n_free_surface),
-                        d.centroid.x(), d.centroid.y(), d.momentum.x(), d.momentum.y(), d.angular_momentum, d.mass,
-                        d.K_star, d.D_moment, d.V_drift, h.wall};
-  if (contact) {
-    const ContactAngle& c = d.contact;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (double x : {c.ok ? c.theta : nan, c.ok ? c.theta_hb : nan, c.ok ? c.theta_area : nan,
-                     c.ok ? c.theta_d : nan, c.ok ? c.base : nan, c.ok ? c.base_mid : nan, c.ok ? c.height : nan,
-                     c.ok ? c.R_c : nan, c.ok ? c.fit_rms : nan, d.min_wall_distance})
-      v.push_back(x);
-  }
+  std::vector<double> v{h.t, h.dt, double(static_cast<int>(h.limiter)), d.KE, d.max_speed, d.Mach_max, d.R_drop,
+                        double(d.n_free_surface), d.centroid.x(), d.centroid.y(), d.momentum.x(), d.momentum.y(),
+                        d.angular_momentum, d.mass, d.K_star, d.D_moment, d.V_drift, h.wall};
   if (body)
     for (double x : {h.body_centre.x(), h.body_centre.y(), h.body_velocity.x(), h.body_velocity.y(),
                      h.body_force.x(), h.body_force.y(), double(h.body_contacts)})
@@ -249,9 +254,16 @@ std::vector<double> history_values(const HistoryRow& h, bool contact, bool body)
 }  // namespace
 
 CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance,
-                       bool contact, bool body) {
-  CsvTable t = history_head(provenance, contact, body);
-  for (const HistoryRow& h : rows) t.row(history_values(h, contact, body));
+                       const std::vector<ProbeColumn>& probe_columns, const std::vector<std::string>& probe_notes,
+                       bool body) {
+  const HistoryLayout l = history_layout(probe_columns, body);
+  CsvTable t = history_head(l, provenance, probe_notes, body);
+  std::vector<double> row(l.names.size());
+  for (const HistoryRow& h : rows) {
+    const std::vector<double> generic = history_values(h, body);
+    for (std::size_t k = 0; k < row.size(); ++k) row[k] = l.from[k] >= 0 ? generic[l.from[k]] : h.probe.at(-1 - l.from[k]);
+    t.row(row);
+  }
   return t;
 }
 
@@ -277,40 +289,25 @@ CsvTable csv_snapshot(const ParticleState& s, const StageWork& w, const Solids& 
 
 namespace {
 
-// summary.json's "final": the last diagnostics, with the contact angle and the wall distance
-// when the scene has them.
-nlohmann::json final_json(const Scene& scene, const RunResult& res, bool solids) {
+// summary.json's "final": the last diagnostics, with the wall distance when the scene has solids.
+nlohmann::json final_json(const RunResult& res, bool solids) {
   const Diagnostics& d = res.final;
-  const double t = res.t_final;
-  nlohmann::json f = {{"t", t}, {"t_star", t / res.tau}, {"KE_star", res.KE_star}, {"u_star", res.u_star},
-                      {"eps_p", d.eps_p}, {"p_spread", d.p_spread}, {"R_drop", d.R_drop}, {"p_AN", d.p_AN},
-                      {"Mach_max", d.Mach_max}, {"mass", d.mass}, {"momentum", {d.momentum.x(), d.momentum.y()}},
-                      {"angular_momentum", d.angular_momentum}, {"n_free_surface", d.n_free_surface},
-                      {"V_drift", d.V_drift}};
-  if (scene.drop.on_wall >= 0 && d.contact.ok) {
-    const ContactAngle& c = d.contact;
-    f["contact_angle"] = {{"wall", scene.drop.on_wall}, {"theta_e", scene.walls[scene.drop.on_wall].theta_e},
-                          {"theta", c.theta}, {"theta_hb", c.theta_hb}, {"theta_area", c.theta_area},
-                          {"theta_d", c.theta_d}, {"R_c", c.R_c}, {"y_c", c.y_c}, {"fit_rms", c.fit_rms},
-                          {"fit_points", c.fit_points}, {"base_width", c.base}, {"base_mid", c.base_mid},
-                          {"cap_height", c.height}, {"contact_points", c.contact_points}};
-  }
+  nlohmann::json f = {{"t", res.t_final}, {"R_drop", d.R_drop}, {"Mach_max", d.Mach_max}, {"mass", d.mass},
+                      {"momentum", {d.momentum.x(), d.momentum.y()}}, {"angular_momentum", d.angular_momentum},
+                      {"n_free_surface", d.n_free_surface}, {"V_drift", d.V_drift}};
   if (solids) f["min_wall_distance"] = d.min_wall_distance;
   return f;
 }
 
-// The body, gravity and float/sink entries, for the scenes that have them.
-void add_body_entries(const SummarySource& src, const RunResult& res, nlohmann::json& j) {
+// The body and gravity entries, for the scenes that have them.
+void add_body_entries(const SummarySource& src, nlohmann::json& j) {
   if (src.body) {
-    const HistoryRow& hb = *src.body;
+    const HistoryRow& hb = src.last;
     j["body"] = {{"centre", {hb.body_centre.x(), hb.body_centre.y()}},
                  {"velocity", {hb.body_velocity.x(), hb.body_velocity.y()}},
                  {"force", {hb.body_force.x(), hb.body_force.y()}}, {"contacts", hb.body_contacts}};
   }
   if (src.cfg.gravity()) j["hydrostatic_datum"] = src.cfg.hydro.datum();
-  if (res.impact.watched)
-    j["impact"] = {{"outcome", res.impact.outcome}, {"t_decided", res.impact.t_decided},
-                   {"max_depth", res.impact.max_depth}, {"evidence", res.impact.evidence}};
 }
 
 }  // namespace
@@ -328,26 +325,29 @@ nlohmann::json summary_json(const SummarySource& src, const RunResult& res) {
   j["wall_seconds"] = res.wall_seconds;  // this process, like the timers and the rate
   j["wall_seconds_total"] = res.wall_seconds_before + res.wall_seconds;  // the whole run, restarts included
   j["particle_steps_per_second"] = res.particle_steps_per_second;
-  j["final"] = final_json(src.scene, res, src.solids);
+  j["final"] = final_json(res, src.solids);
   const PhaseTimers& tm = res.timers;
   j["timers"] = {{"neighbours", tm.neighbours}, {"geometry", tm.geometry}, {"fluxes", tm.fluxes},
                  {"surface_tension", tm.surface_tension}, {"integration", tm.integration}, {"output", tm.output}};
-  add_body_entries(src, res, j);
+  add_body_entries(src, j);
+  add_probe_summaries(res.probes, src.last, j);
   return j;
 }
 
 Progress::Progress(bool quiet, double t_end) : quiet_(quiet), tty_(isatty(fileno(stderr))), t_end_(t_end) {}
 
-void Progress::update(long step, double t, double dt, DtLimiter lim, double KE_star, double umax, double wall,
-                      long psteps) {
+void Progress::update(long step, double t, double dt, DtLimiter lim, const std::vector<std::pair<std::string, double>>& probes,
+                      double umax, double wall, long psteps) {
   if (quiet_) return;
   const double frac = t / t_end_;
   if (!tty_ && frac < next_) return;
   next_ = std::floor(frac * 10.0 + 1.0) / 10.0;
   const double eta = frac > 0 ? wall * (1.0 - frac) / frac : 0.0;
-  std::fprintf(stderr, "%sstep %ld  t/t_end %.3f  dt %.3g (%s)  KE* %.3e  |u|max %.3e  ETA %.0fs  %.3g p-steps/s%s",
-               tty_ ? "\r" : "", step, frac, dt, to_string(lim), KE_star, umax, eta, wall > 0 ? psteps / wall : 0.0,
-               tty_ ? "   " : "\n");
+  std::string values;
+  for (const auto& [label, v] : probes) values += fmt::format("  {} {:.3e}", label, v);
+  std::fprintf(stderr, "%sstep %ld  t/t_end %.3f  dt %.3g (%s)%s  |u|max %.3e  ETA %.0fs  %.3g p-steps/s%s",
+               tty_ ? "\r" : "", step, frac, dt, to_string(lim), values.c_str(), umax, eta,
+               wall > 0 ? psteps / wall : 0.0, tty_ ? "   " : "\n");
   open_ = tty_;
 }
 

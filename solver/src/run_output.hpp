@@ -9,6 +9,7 @@
 
 #include "fvpm/output.hpp"
 #include "fvpm/physics.hpp"
+#include "fvpm/probe.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/run_state.hpp"
 #include "fvpm/scene.hpp"
@@ -39,9 +40,12 @@ constexpr double mach_bound = 0.1;
 // passed mach_bound: the key to raise and the value that would bring it back within.
 std::string mach_warning(double mach, double t, long step, double c0);
 
-// history.csv: one row per HistoryRow; the contact-angle and body columns only when asked for.
+// history.csv: one row per HistoryRow; the body columns only when asked for, the probes' columns
+// (HistoryRow::probe, described by probe_columns) each after its ProbeColumn::after, then their
+// notes as '#' lines.
 CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<std::string>& provenance,
-                       bool contact, bool body);
+                       const std::vector<ProbeColumn>& probe_columns, const std::vector<std::string>& probe_notes,
+                       bool body);
 
 // final.csv (and the CSV snapshots): one row per particle.
 CsvTable final_table(const ParticleState& s, const StageWork& w, const std::vector<std::string>& provenance);
@@ -50,14 +54,15 @@ CsvTable final_table(const ParticleState& s, const StageWork& w, const std::vect
 CsvTable csv_snapshot(const ParticleState& s, const StageWork& w, const Solids& solids,
                       const std::vector<std::string>& provenance, double time);
 
-// What summary.json reports besides the RunResult.
+// What summary.json reports besides the RunResult (whose probes add their entries).
 struct SummarySource {
   const Scene& scene;
   const RunInfo& info;
   const PhysicsConfig& cfg;  // for the hydrostatic datum, with gravity
   int particles;
   bool solids;                           // walls or a body: report the smallest wall distance
-  const HistoryRow* body;                // the last history row when the scene has a [body]; else null
+  const HistoryRow& last;                // the last history row
+  bool body;                             // the scene has a [body]
   const std::filesystem::path& restart;  // the checkpoint the run continued from; empty: none
 };
 
@@ -67,7 +72,9 @@ nlohmann::json summary_json(const SummarySource& src, const RunResult& res);
 class Progress {
  public:
   Progress(bool quiet, double t_end);
-  void update(long step, double t, double dt, DtLimiter lim, double KE_star, double umax, double wall, long psteps);
+  // probes: the (label, value) pairs of the probes' progress columns.
+  void update(long step, double t, double dt, DtLimiter lim, const std::vector<std::pair<std::string, double>>& probes,
+              double umax, double wall, long psteps);
   void done();
   // Before another line on stderr: ends a status line being rewritten in place.
   void break_line();

@@ -86,8 +86,24 @@ void read_section(const toml::node& node, const std::string& sec, const std::str
   }
 }
 
+// [probe.NAME] tables: a section's presence enables its probe, then its keys are read (an
+// `enabled = false` among them turns it off again).
+void read_probes(const toml::node& node, const std::string& where, Scene& s, const std::string& source) {
+  if (!node.is_table()) fail(where, probe_section, from_toml(node).shown, "must be sections [probe.NAME]", "");
+  for (auto&& [k, sub] : *node.as_table()) {
+    const std::string name(k.str());
+    const std::string sec = std::string(probe_section) + "." + name;
+    const auto* on = find(scene_bindings(), sec + ".enabled");
+    if (!on)
+      throw SceneError(fmt::format("{}: unknown probe '[{}]' {}", at_line(source, sub), sec,
+                                   known_list(probe_names(), name)));
+    if (sub.is_table()) *std::get<bool*>(on->ref(s)) = true;
+    read_section(sub, sec, at_line(source, sub), s, source);
+  }
+}
+
 void read_scene(const toml::table& root, Scene& s, const std::string& source) {
-  const auto secs = sections();
+  const auto secs = top_level_sections();
   for (auto&& [k, node] : root) {
     const std::string sec(k.str());
     const std::string where = at_line(source, node);
@@ -95,6 +111,7 @@ void read_scene(const toml::table& root, Scene& s, const std::string& source) {
       throw SceneError(fmt::format("{}: unknown {} '{}' {}", where, node.is_table() ? "section" : "top-level key",
                                    sec, known_list(secs, sec)));
     if (sec == wall_section) read_walls(node, where, s, source);
+    else if (sec == probe_section) read_probes(node, where, s, source);
     else read_section(node, sec, where, s, source);
   }
 }
@@ -118,8 +135,8 @@ std::string Scene::to_toml() const {
   std::string out = "# fvpm scene, resolved: every key, defaults included\n";
   std::string current;
   for (const auto& b : scene_bindings()) {
-    const char* dot = std::strchr(b.key, '.');
-    const std::string sec(b.key, dot);
+    const char* dot = std::strrchr(b.key, '.');
+    const std::string sec = section_of(b.key);
     if (sec != current) {
       out += fmt::format("{}[{}]\n", current.empty() ? "" : "\n", sec);
       current = sec;
@@ -147,7 +164,7 @@ std::uint64_t Scene::scene_hash() const {
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && transport == o.transport && ausm == o.ausm &&
-         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && symmetry == o.symmetry && walls == o.walls && output == o.output;
+         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && symmetry == o.symmetry && walls == o.walls && output == o.output && probe == o.probe;
 }
 
 namespace {
@@ -182,7 +199,7 @@ void apply_wall_override(Scene& s, const std::string& key, const std::string& te
 [[noreturn]] void unknown_override_key(const std::string& key) {
   const std::string source = override_source;
   const auto secs = sections();
-  const auto dot = key.find('.');
+  const auto dot = key.rfind('.');
   const std::string sec = key.substr(0, dot);
   if (dot == std::string::npos || std::find(secs.begin(), secs.end(), sec) == secs.end())
     throw SceneError(fmt::format("{}: unknown section in key '{}' {}", source, key, known_list(secs, sec)));

@@ -65,7 +65,6 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"body.density", FVPM_FIELD(Scene, body.density), ge(0), "kg/m^3", "body density rho_s; 0 = prescribed motion"},
       {"body.motion", FVPM_FIELD(Scene, body.motion), one_of({"vertical", "free"}), "", "dynamic body: vertical | free translation"},
       {"body.theta_e", FVPM_FIELD(Scene, body.theta_e), open(0, 180), "deg", "equilibrium contact angle on the body"},
-      {"body.sink_depth", FVPM_FIELD(Scene, body.sink_depth), ge(0), "m", "float/sink classifier: depth of the body top below the datum that counts as sunk; 0 = off"},
       {"symmetry.enabled", FVPM_FIELD(Scene, symmetry.enabled), any(), "", "model only the side x > symmetry.x of a mirror-symmetric scene (ghost particles mirror it)"},
       {"symmetry.x", FVPM_FIELD(Scene, symmetry.x), any(), "m", "the mirror line x = symmetry.x"},
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
@@ -74,6 +73,13 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"output.snapshots", FVPM_FIELD(Scene, output.snapshots), closed(0, 1000000), "", "number of snapshots, evenly spaced in time"},
       {"output.snapshot_format", FVPM_FIELD(Scene, output.snapshot_format), one_of({"vtp", "csv"}), "", "snapshot files: vtp (ParaView, listed in run.pvd) | csv (x, y, u, v, p, free_surface; body in a # line)"},
       {"output.progress", FVPM_FIELD(Scene, output.progress), any(), "", "print progress to stderr"},
+      {"probe.rayleigh.enabled", FVPM_FIELD(Scene, probe.rayleigh.enabled), any(), "", "history column t_star = t / tau, tau = 2 pi sqrt(rho0 R^3 / (6 sigma)) the Rayleigh period of the drop's n = 2 mode, R at step 0; a [probe.rayleigh] section sets it"},
+      {"probe.capillary_scale.enabled", FVPM_FIELD(Scene, probe.capillary_scale.enabled), any(), "", "history columns KE_star = KE / (sigma P), P the initial free perimeter, and u_star = max speed / (sigma / mu); a [probe.capillary_scale] section sets it"},
+      {"probe.laplace_pressure.enabled", FVPM_FIELD(Scene, probe.laplace_pressure.enabled), any(), "", "history columns eps_p = (p_mean - p_AN) / p_AN and p_spread = max |p_i - p_mean| / p_AN, p_AN = sigma / R; a [probe.laplace_pressure] section sets it"},
+      {"probe.contact_angle.enabled", FVPM_FIELD(Scene, probe.contact_angle.enabled), any(), "", "history columns theta ... fit_rms: contact angle of the drop on wall drop.on_wall by circle fit, with cross-checks; a [probe.contact_angle] section sets it"},
+      {"probe.contact_angle.exclusion", FVPM_FIELD(Scene, probe.contact_angle.exclusion), ge(0), "dx", "free-surface points nearer the wall than this many lattice spacings are left out of the circle fit"},
+      {"probe.body_watch.enabled", FVPM_FIELD(Scene, probe.body_watch.enabled), any(), "", "float/sink classifier of a dynamic [body] under gravity: stops the run once the outcome is decided (summary.json impact); a [probe.body_watch] section sets it"},
+      {"probe.body_watch.sink_depth", FVPM_FIELD(Scene, probe.body_watch.sink_depth), ge(0), "m", "the body sinks when its top passes this depth below the undisturbed surface; > 0 with the probe on"},
   };
   return table;
 }
@@ -92,13 +98,32 @@ const std::vector<Binding<Scene::WallSpec>>& wall_bindings() {
 }
 #undef FVPM_FIELD
 
+std::string section_of(const char* key) { return std::string(key, std::strrchr(key, '.')); }
+
 std::vector<std::string> sections() {
   std::vector<std::string> out;
   for (const auto& b : scene_bindings()) {
-    std::string sec(b.key, std::strchr(b.key, '.'));
+    const std::string sec = section_of(b.key);
     if (std::find(out.begin(), out.end(), sec) == out.end()) out.push_back(sec);
   }
   out.push_back(wall_section);
+  return out;
+}
+
+std::vector<std::string> top_level_sections() {
+  std::vector<std::string> out;
+  for (const std::string& sec : sections()) {
+    const std::string top = sec.substr(0, sec.find('.'));
+    if (std::find(out.begin(), out.end(), top) == out.end()) out.push_back(top);
+  }
+  return out;
+}
+
+std::vector<std::string> probe_names() {
+  std::vector<std::string> out;
+  const std::string prefix = std::string(probe_section) + ".";
+  for (const std::string& sec : sections())
+    if (sec.rfind(prefix, 0) == 0) out.push_back(sec.substr(prefix.size()));
   return out;
 }
 

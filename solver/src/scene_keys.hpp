@@ -40,8 +40,17 @@ const std::vector<Binding<Scene>>& scene_bindings();
 const std::vector<Binding<Scene::WallSpec>>& wall_bindings();
 inline constexpr const char* wall_section = "wall";
 
+// [probe.NAME] sections: a table of tables under "probe".
+inline constexpr const char* probe_section = "probe";
+
+// A key's section: all before its last '.' ("probe.rayleigh" of "probe.rayleigh.enabled").
+std::string section_of(const char* key);
 // The scene's sections in table order, then "wall".
 std::vector<std::string> sections();
+// The names a scene file has at its top level: the sections, with "probe" for all [probe.NAME].
+std::vector<std::string> top_level_sections();
+// The NAMEs of the [probe.NAME] sections.
+std::vector<std::string> probe_names();
 // The key names (without "section.") of one section.
 std::vector<std::string> keys_of(const std::string& section);
 

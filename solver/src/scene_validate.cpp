@@ -127,6 +127,22 @@ void check_drop(const Scene& s, const std::string& source) {
          "");
 }
 
+// A probe measures what the scene has: the contact angle a drop on a wall; the float/sink watch a
+// dynamic body, gravity (the undisturbed surface is its datum) and a sink depth.
+void check_probes(const Scene& s, const std::string& source) {
+  const auto& p = s.probe;
+  if (p.contact_angle.enabled && s.drop.on_wall < 0)
+    fail(source, "probe.contact_angle.enabled", "true", "needs a drop on a wall (drop.on_wall >= 0)", "");
+  if (!p.body_watch.enabled) return;
+  if (!(s.body.radius > 0 && s.body.density > 0))
+    fail(source, "probe.body_watch.enabled", "true", "needs a dynamic [body] (body.radius > 0, body.density > 0)", "");
+  if (s.gravity.g_x == 0.0 && s.gravity.g_y == 0.0)
+    fail(source, "probe.body_watch.enabled", "true", "needs gravity: the undisturbed surface is its datum", "");
+  if (!(p.body_watch.sink_depth > 0))
+    fail(source, "probe.body_watch.sink_depth", shortest(p.body_watch.sink_depth), "must be > 0 with [probe.body_watch]",
+         "m");
+}
+
 // run.name goes into CSV comment lines, JSON and the progress line: no line break, quote, comma
 // or control character can reach them.
 void check_name(const Scene& s, const std::string& source) {
@@ -150,6 +166,7 @@ void validate_scene(const Scene& scene) {
   check_body_clear_of_walls(s, source);
   check_symmetry(s, source);
   check_drop(s, source);
+  check_probes(s, source);
 }
 
 }  // namespace fvpm

@@ -6,18 +6,17 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <optional>
 
 #include <fmt/format.h>
 #include <omp.h>
 
-#include "fvpm/body_watch.hpp"
 #include "fvpm/checkpoint.hpp"
 #include "fvpm/file_lock.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/output.hpp"
 #include "fvpm/parallel.hpp"
+#include "fvpm/probe.hpp"
 #include "fvpm/run_info.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/vtk.hpp"
@@ -28,15 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Energy scale of KE*: sigma times the initial free perimeter (paper: 4 L sigma for the square,
-// 3 L sigma for the square resting on a wall, Fig. 15).
-double surface_energy_scale(const Scene& scene) {
-  const bool on_wall = scene.drop.on_wall >= 0;
-  const double perimeter = scene.drop.shape == "circle" ? std::numbers::pi * scene.drop.L
-                                                        : (on_wall ? 3.0 : 4.0) * scene.drop.L;
-  return scene.fluid.sigma * perimeter;
-}
 
 // Stops at the first non-physical value with the particle and quantity that showed it.
 // The scan runs in parallel and reports the lowest such index (an integer min: thread-free).
@@ -82,6 +72,20 @@ RunState start_state(const Scene& scene, const Solids& solids, const RunOptions&
   }
   if (!opt.restart.empty()) return read_checkpoint(opt.restart, scene.scene_hash());
   return rs;
+}
+
+// The scene's probes; those of a restart continue from its checkpoint, whose history rows must
+// hold their columns.
+ProbeSet start_probes(const Scene& scene, const PhysicsConfig& cfg, const RunState& rs, const RunOptions& opt) {
+  ProbeSet probes(scene, cfg);
+  if (opt.restart.empty()) return probes;
+  probes.restore(rs.probes, opt.restart.string());
+  const std::size_t columns = probes.columns().size();
+  for (const HistoryRow& h : rs.history)
+    if (h.probe.size() != columns)
+      throw CheckpointError(fmt::format("{}: a history row holds {} probe values, the scene's probes {}",
+                                        opt.restart.string(), h.probe.size(), columns));
+  return probes;
 }
 
 // The scene key whose value sets a time-step limit, with that value, for a refusal.
@@ -142,7 +146,7 @@ std::string stop_text(StopKind k, int signal) {
     case StopKind::max_steps: return "max_steps";
     case StopKind::walltime: return "walltime";
     case StopKind::at_step: return "stop_at_step";
-    case StopKind::body_decided: return "body outcome";
+    case StopKind::probe: return "probe";
     case StopKind::signal: break;
   }
   const char* name = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : nullptr;
@@ -178,7 +182,7 @@ RunInfo session_info() {
 class Run {
  public:
   Run(const Scene& scene, const RunOptions& opt);
-  Run(const Run&) = delete;  // dopt_ points into w_
+  Run(const Run&) = delete;
   Run& operator=(const Run&) = delete;
   void step_loop();
   RunResult finish();
@@ -187,14 +191,15 @@ class Run {
   bool step();
   double begin_step(DtLimiter& lim);
   void record(double dt, DtLimiter lim, bool last);
-  HistoryRow history_row(double dt, DtLimiter lim) const;
+  HistoryRow history_row(double dt, DtLimiter lim);  // the probes observe it
   void check_mach();
   void capture_due();
   void snapshot_due();
   void conclude(std::optional<StopKind> stop, bool decided);
   void advance(double dt);
   InstabilityError crossed(const SolidCrossingError& e) const;
-  BodySample body_sample(double t_now) const;
+  ProbeView probe_view() const { return {rs_.s, w_, rs_.t}; }
+  Diagnostics diagnostics() const { return diagnose(rs_.s, w_, cfg_, &w_.solids); }  // this stage's solids
   void write_csv_snapshot(const std::string& name, double time);
   void write_snapshot(const std::string& name, double time);
   void write_history();
@@ -209,6 +214,7 @@ class Run {
   PhysicsConfig cfg_;
   const Solids solids_;
   RunState rs_;  // start_state also sets cfg_.hydro
+  ProbeSet probes_;
   const Physics physics_;
   const double preflight_dt_;                 // 0 for a restart
   const std::unique_ptr<FileLock> out_lock_;  // held for the run's lifetime
@@ -218,11 +224,8 @@ class Run {
   RunResult res_;
   const RunInfo info_;
   const std::vector<std::string> provenance_;
-  const bool contact_, has_body_;
+  const bool has_body_;
   const int body_solid_;  // solid id of the first disc
-  const bool watch_body_;
-  BodyWatch watch_;
-  const DiagnoseOptions dopt_;
   std::size_t next_capture_ = 0;
   detail::Progress progress_;
   const double wall_before_;   // wall time of a restarted run before this process (checkpoint)
@@ -233,16 +236,10 @@ class Run {
 
 Run::Run(const Scene& scene, const RunOptions& opt)
     : scene_(scene), opt_(opt), t_start_(Clock::now()), cfg_(physics_config(scene)), solids_(scene_solids(scene)),
-      rs_(start_state(scene, solids_, opt, cfg_)), physics_(cfg_, solids_),
+      rs_(start_state(scene, solids_, opt, cfg_)), probes_(start_probes(scene, cfg_, rs_, opt)), physics_(cfg_, solids_),
       preflight_dt_(opt.restart.empty() ? preflight(scene, physics_, rs_) : 0.0), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
       integrator_(scene.run.rk_stages), info_(session_info()), provenance_(provenance_lines(info_, scene)),
-      contact_(scene.drop.on_wall >= 0), has_body_(!solids_.discs.empty()),
-      body_solid_(solids_.disc_solid(0)),
-      watch_body_(has_body_ && solids_.discs[0].dynamic() && cfg_.gravity() && scene.body.sink_depth > 0),
-      watch_(watch_body_ ? cfg_.g : Vec2(0, -1), cfg_.hydro.datum(), scene.body.radius, scene.body.sink_depth,
-             rs_.body_max_depth),
-      // This stage's solids (a dynamic body moves); docs/method.md 9.3: leave out ~2 dx next to the wall.
-      dopt_{&w_.solids, scene.drop.on_wall, 2.0 * lattice_spacing(scene)},
+      has_body_(!solids_.discs.empty()), body_solid_(solids_.disc_solid(0)),
       progress_(opt.quiet || !scene.output.progress, scene.run.t_end), wall_before_(rs_.wall_seconds) {
   if (!rs_.x_built.empty()) {  // a restart: the neighbour build the run had (checkpoint.hpp, NBRS)
     w_.x_built = rs_.x_built;
@@ -251,7 +248,6 @@ Run::Run(const Scene& scene, const RunOptions& opt)
     w_.n_real = rs_.s.size();
   }
   res_.threads = info_.threads;
-  res_.E_surface = surface_energy_scale(scene);
   res_.first_step = rs_.step;
   res_.wall_seconds_before = wall_before_;
   // Captures are in memory only: a restarted run keeps those from its restart time on.
@@ -285,7 +281,8 @@ bool Run::step() {
   if (write_ && !finished && (stop || checkpoint_due(opt_, rs_.step, res_.first_step))) checkpoint();
   DtLimiter lim;
   double dt = begin_step(lim);
-  const bool decided = watch_body_ && watch_.observe(body_sample(rs_.t)) != Outcome::open;
+  if (rs_.step == 0) probes_.start(probe_view(), diagnostics());
+  const bool decided = probes_.decided(probe_view());
   const bool last = finished || stop || decided;
   if (!last && rs_.t + dt > t_end) { dt = t_end - rs_.t; lim = DtLimiter::end_time; }
   record(dt, lim, last);
@@ -310,11 +307,7 @@ double Run::begin_step(DtLimiter& lim) {
   check_state(rs_.s, w_, rs_.step, rs_.t);
   check_mach();
   double dt = physics_.stable_dt(rs_.s, w_, lim);
-  if (rs_.step == 0) {
-    rs_.dt_first = dt;
-    const Diagnostics d0 = diagnose(rs_.s, w_, cfg_, dopt_);
-    rs_.tau = 2.0 * std::numbers::pi * std::sqrt(cfg_.eos.rho0 * std::pow(d0.R_drop, 3) / (6.0 * cfg_.sigma));
-  }
+  if (rs_.step == 0) rs_.dt_first = dt;
   if (!(dt > 1e-6 * rs_.dt_first))
     throw InstabilityError(fmt::format("unstable at step {}, t = {:.6g} s: time step collapsed to {:.3g} s ({} limit)",
                                        rs_.step, rs_.t, dt, to_string(lim)));
@@ -327,7 +320,7 @@ void Run::record(double dt, DtLimiter lim, bool last) {
   if (rs_.step % scene_.output.history_every == 0 || last) {
     rs_.history.push_back(history_row(dt, lim));
     const HistoryRow& h = rs_.history.back();
-    progress_.update(rs_.step, rs_.t, dt, lim, h.KE_star, h.d.max_speed, h.wall,
+    progress_.update(rs_.step, rs_.t, dt, lim, probes_.progress(h.probe), h.d.max_speed, h.wall,
                      (rs_.step - res_.first_step) * rs_.s.size());
   }
   capture_due();
@@ -359,17 +352,15 @@ void Run::check_mach() {
   std::fprintf(stderr, "%s\n", detail::mach_warning(mach, rs_.t, rs_.step, cfg_.eos.c0).c_str());
 }
 
-HistoryRow Run::history_row(double dt, DtLimiter lim) const {
+HistoryRow Run::history_row(double dt, DtLimiter lim) {
   const ParticleState& s = rs_.s;
   const double t = rs_.t;
   HistoryRow h;
   h.t = t;
-  h.t_star = rs_.tau > 0 ? t / rs_.tau : 0.0;
   h.dt = dt;
   h.limiter = lim;
-  h.d = diagnose(s, w_, cfg_, dopt_);
-  h.KE_star = h.d.KE / res_.E_surface;
-  h.u_star = cfg_.mu > 0 ? h.d.max_speed / (cfg_.sigma / cfg_.mu) : 0.0;
+  h.d = diagnostics();
+  h.probe = probes_.observe(probe_view(), h.d);
   h.wall = wall_before_ + seconds_since(t_start_);
   if (has_body_) {
     h.body_centre = Vec2(s.body[0], s.body[1]);
@@ -403,10 +394,10 @@ void Run::snapshot_due() {
 
 // How the run ended, at its last step.
 void Run::conclude(std::optional<StopKind> stop, bool decided) {
-  // Only the time limit may decide "held at the end of the run": a run stopped early (signal,
-  // wall time, step, max_steps) leaves the outcome open for its restart to decide.
-  if (watch_body_ && !decided && !stop && rs_.t >= scene_.run.t_end * (1.0 - 1e-12)) watch_.finish(body_sample(rs_.t));
-  res_.stop = stop ? *stop : decided ? StopKind::body_decided
+  // Only the time limit ends the probes' watch: a run stopped early (signal, wall time, step,
+  // max_steps) leaves what they decide at the end to its restart.
+  if (!decided && !stop && rs_.t >= scene_.run.t_end * (1.0 - 1e-12)) probes_.at_end(probe_view());
+  res_.stop = stop ? *stop : decided ? StopKind::probe
             : rs_.step >= scene_.run.max_steps ? StopKind::max_steps : StopKind::t_end;
 }
 
@@ -429,12 +420,6 @@ InstabilityError Run::crossed(const SolidCrossingError& e) const {
       "unstable at step {}, t = {:.6g} s: particle {} at ({:.6g}, {:.6g}): centre reached solid {} "
       "(signed distance {:.3g} m), particles may not cross walls",
       rs_.step, rs_.t, e.particle, e.x.x(), e.x.y(), e.solid, e.distance));
-}
-
-BodySample Run::body_sample(double t_now) const {
-  const ParticleState& s = rs_.s;
-  return BodySample{t_now, Vec2(s.body[0], s.body[1]), Vec2(s.body[2], s.body[3]),
-                    solid_contacts(w_.geo, body_solid_, s.size())};
 }
 
 // CSV snapshots are for plotting; they are not listed in run.pvd (ParaView reads the .vtp).
@@ -462,7 +447,7 @@ void Run::write_snapshot(const std::string& name, double time) {
 
 void Run::write_history() {
   write_file_atomic(opt_.out_dir / "history.csv",
-                    detail::history_table(rs_.history, provenance_, contact_, has_body_).str());
+                    detail::history_table(rs_.history, provenance_, probes_.columns(), probes_.notes(), has_body_).str());
 }
 
 void Run::write_outputs() {
@@ -475,15 +460,15 @@ void Run::write_outputs() {
 }
 
 void Run::write_summary() {
-  const HistoryRow* body = has_body_ ? &rs_.history.back() : nullptr;
-  const detail::SummarySource src{scene_, info_, cfg_, rs_.s.size(), !physics_.solids().empty(), body, opt_.restart};
+  const detail::SummarySource src{scene_, info_, cfg_, rs_.s.size(), !physics_.solids().empty(), rs_.history.back(),
+                                  has_body_, opt_.restart};
   write_file_atomic(opt_.out_dir / "summary.json", detail::summary_json(src, res_).dump(2) + "\n");
 }
 
 void Run::checkpoint() {
   const auto t0 = Clock::now();
   rs_.wall_seconds = wall_before_ + seconds_since(t_start_);
-  rs_.body_max_depth = watch_.max_depth();
+  rs_.probes = probes_.saved();
   rs_.x_built = w_.x_built;
   rs_.y_built = w_.y_built;
   rs_.ghost_src = w_.ghost_src;
@@ -496,20 +481,16 @@ void Run::checkpoint() {
 void Run::fill_result() {
   if (res_.stop == StopKind::signal) res_.stop_signal = static_cast<int>(*opt_.stop_signal);
   res_.stop_reason = stop_text(res_.stop, res_.stop_signal);
-  if (res_.stop == StopKind::body_decided) res_.stop_reason = std::string("body ") + to_string(watch_.outcome());
+  if (res_.stop == StopKind::probe) res_.stop_reason = probes_.decision();
   res_.steps = rs_.step;
   res_.t_final = rs_.t;
-  res_.tau = rs_.tau;
   res_.final = rs_.history.back().d;
-  res_.KE_star = rs_.history.back().KE_star;
-  res_.u_star = rs_.history.back().u_star;
+  res_.probe_columns = probes_.column_names();
+  res_.probes = probes_.results();
   res_.neighbour_builds = w_.neighbour_builds;
   res_.wall_seconds = seconds_since(t_start_);
   res_.particle_steps_per_second =
       res_.wall_seconds > 0 ? double(rs_.step - res_.first_step) * rs_.s.size() / res_.wall_seconds : 0.0;
-  if (watch_body_)
-    res_.impact = ImpactResult{true, to_string(watch_.outcome()), watch_.t_decided(), watch_.max_depth(),
-                               cfg_.hydro.datum(), watch_.evidence()};
 }
 
 // The final outputs and the timer table; the run's last state moves into the result.

@@ -184,7 +184,7 @@ expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" --set run.max_steps=
 # A prescribed body faster than the fluid's signal speed sets the time step itself (dt_limiter 5):
 # it crosses at most cfl x h per step instead of passing through the fluid between two stages.
 expect fast_body 0 "" -- "$fvpm" run "$src/examples/cylinder_impact.toml" --set body.density=0 --set body.velocity_y=-3000 \
-  --set run.max_steps=5 --out "$tmp/fast_body" --quiet
+  --set probe.body_watch.enabled=false --set run.max_steps=5 --out "$tmp/fast_body" --quiet
 check fast_body_limits_dt -- test "$(awk -F, '!/^#/ && n++ == 1 {print $4}' "$tmp/fast_body/history.csv")" = 5
 
 # A run that stays past the weakly compressible bound is warned, once, even with --quiet; one

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "fvpm/physics.hpp"
+#include "fvpm/probe_body_watch.hpp"
 #include "fvpm/simulation.hpp"
 
 namespace fvpm::verify {
@@ -37,7 +38,7 @@ CflProbe cfl_probe(const std::string& name, const Scene& base, double cfl) {
     const RunResult r = run_simulation(s, opt);
     p.steps = r.steps;
     p.t_final = r.t_final;
-    p.outcome = r.impact.outcome;
+    p.outcome = body_outcome(r);
     p.stable = true;
   } catch (const InstabilityError& e) {
     p.diagnosis = e.what();

@@ -6,15 +6,17 @@
 #include <fmt/format.h>
 
 #include "fvpm/output.hpp"
+#include "fvpm/probe_laplace_pressure.hpp"
 #include "fvpm/setup.hpp"
 
 namespace fvpm::verify {
 
 Rows pressure_error_rows(const RunResult& r) {
   Rows rows;
+  const double p_AN = laplace_pressure(r);
   for (int i = 0; i < r.state.size(); ++i) {
     const double rx = r.state.x[i] - r.final.centroid.x(), ry = r.state.y[i] - r.final.centroid.y();
-    rows.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - r.final.p_AN) / r.final.p_AN,
+    rows.push_back({std::hypot(rx, ry) / r.final.R_drop, (r.prim.p[i] - p_AN) / p_AN,
                     double(r.geometry.free_surface[i])});
   }
   return rows;

@@ -37,7 +37,8 @@ void set_impact(Scene& s, const Impact& c, double dx) {
   s.body.velocity_y = -c.F;
   s.body.density = c.W / (std::numbers::pi * r * r);
   s.body.theta_e = c.theta_deg;
-  s.body.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * std::numbers::pi / 180.0);  // deepest fixed-angle meniscus
+  // The deepest fixed-angle meniscus.
+  s.probe.body_watch.sink_depth = 2.0 * std::sin(0.5 * c.theta_deg * std::numbers::pi / 180.0);
   s.fluid.mu = s.fluid.rho0 * c.F_ref * 2.0 * r / c.Re;
   s.fluid.c0 = 12.0 * std::max(c.F, 3.0);  // impact Mach number <= 1/12
   s.run.t_end = c.t_end;
@@ -54,7 +55,7 @@ void set_variant(Scene& s, const Impact& c) {
   if (c.push_speed > 0) {
     s.body.density = 0.0;  // prescribed motion
     s.body.velocity_y = -c.push_speed;
-    s.body.sink_depth = 0.0;
+    s.probe.body_watch = {};  // no float/sink classifier: the force is the result
     if (!c.push_at_impact_mu) s.fluid.mu = impact_push_mu;
     s.fluid.c0 = 12.0;  // flow speeds stay below 1 sqrt(g l_c): Mach <= 1/12
   }
@@ -69,6 +70,7 @@ void set_variant(Scene& s, const Impact& c) {
   }
   if (!c.body) {
     s.body = Scene::Body{};
+    s.probe.body_watch = {};
     s.fluid.c0 = 20.0;  // 10 x the largest gravity-wave speed sqrt(g depth) of the bath
   }
 }

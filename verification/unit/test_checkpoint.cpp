@@ -13,6 +13,7 @@
 #include "fvpm/checkpoint.hpp"
 #include "fvpm/simulation.hpp"
 #include "fvpm/output.hpp"
+#include "fvpm/probe_body_watch.hpp"
 #include "fvpm/setup.hpp"
 #include "test_files.hpp"
 
@@ -54,6 +55,11 @@ void require_same_state(const ParticleState& a, const ParticleState& b) {
   REQUIRE(a.body == b.body);
 }
 
+// Bit for bit: a probe value may be NaN (a contact angle that could not be measured).
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
 // Everything of a history row except its wall-clock time.
 void require_same_history(const std::vector<HistoryRow>& a, const std::vector<HistoryRow>& b) {
   REQUIRE(a.size() == b.size());
@@ -61,12 +67,22 @@ void require_same_history(const std::vector<HistoryRow>& a, const std::vector<Hi
     INFO("history row " << k);
     REQUIRE(a[k].t == b[k].t);
     REQUIRE(a[k].dt == b[k].dt);
-    REQUIRE(a[k].t_star == b[k].t_star);
-    REQUIRE(a[k].KE_star == b[k].KE_star);
-    REQUIRE(a[k].d.eps_p == b[k].d.eps_p);
+    REQUIRE(a[k].d.KE == b[k].d.KE);
     REQUIRE(a[k].d.centroid == b[k].d.centroid);
-    REQUIRE(a[k].d.contact.theta == b[k].d.contact.theta);
+    REQUIRE(a[k].body_centre == b[k].body_centre);
+    REQUIRE(same_bits(a[k].probe, b[k].probe));
   }
+}
+
+// The probes end in the same state, the float/sink watch with the same deepest depth and outcome.
+void require_same_probes(const RunResult& a, const RunResult& b) {
+  REQUIRE(a.probe_columns == b.probe_columns);
+  REQUIRE(a.probes.size() == b.probes.size());
+  for (std::size_t k = 0; k < a.probes.size(); ++k) {
+    INFO("probe " << a.probes[k]->name());
+    REQUIRE(same_bits(a.probes[k]->saved(), b.probes[k]->saved()));
+  }
+  CHECK(body_outcome(a) == body_outcome(b));
 }
 
 void require_restart_identical(const std::string& name, const Scene& scene, long N = ::N) {
@@ -85,6 +101,7 @@ void require_restart_identical(const std::string& name, const Scene& scene, long
   CHECK(whole.neighbour_builds < whole.steps);
   require_same_state(whole.state, second.state);
   require_same_history(whole.history, second.history);
+  require_same_probes(whole, second);
   CHECK(test::slurp(dir.path / "whole" / "final.csv") == test::slurp(dir.path / "second" / "final.csv"));
 }
 
@@ -98,8 +115,9 @@ RunState sample_state() {
   rs.step = 12;
   rs.t = 0.125;
   rs.history.resize(2);
-  rs.history[1].d.contact.ok = true;
+  rs.history[1].probe = {0.25, std::numeric_limits<double>::quiet_NaN()};
   rs.history[1].limiter = DtLimiter::capillary;
+  rs.probes = {{"rayleigh", {2.5}}, {"body_watch", {-0.125}}};
   rs.snapshots = {{0.0, "snap_00000.vtp"}, {0.1, "snap_00001.vtp"}};
   return rs;
 }
@@ -151,11 +169,13 @@ TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (drop
 }
 
 TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (cylinder impact)", "[checkpoint]") {
-  // Gravity about the hydrostatic datum, a dynamic body and its float/sink watch: the BODY block.
-  require_restart_identical("impact", case_scene("vella_impact.toml",
-                                                 {"drop.L=1.6", "drop.L_over_dx=16", "drop.height=0.8",
-                                                  "wall.1.point_x=-0.8", "wall.2.point_x=0.8", "body.centre_y=1.11",
-                                                  "body.velocity_y=-2"}));
+  // Gravity about the hydrostatic datum, a dynamic body (the BODY block) and its float/sink watch,
+  // whose deepest depth so far is in the PROB block.
+  const Scene scene = case_scene("vella_impact.toml", {"drop.L=1.6", "drop.L_over_dx=16", "drop.height=0.8",
+                                                       "wall.1.point_x=-0.8", "wall.2.point_x=0.8",
+                                                       "body.centre_y=1.11", "body.velocity_y=-2"});
+  REQUIRE(scene.probe.body_watch.enabled);
+  require_restart_identical("impact", scene);
 }
 
 TEST_CASE("body watch: a run stopped before t_end leaves the float/sink outcome open", "[checkpoint]") {
@@ -170,9 +190,9 @@ TEST_CASE("body watch: a run stopped before t_end leaves the float/sink outcome 
   const RunResult limited = run(scene, dir.path / "limited");
   REQUIRE(limited.stop == StopKind::max_steps);
   for (const RunResult* r : {&stopped, &limited}) {
-    REQUIRE(r->impact.watched);
+    REQUIRE(find_probe<BodyWatchProbe>(*r) != nullptr);
     REQUIRE(r->history.back().body_contacts > 0);  // the menisci are attached: "floats" would be wrong
-    CHECK(r->impact.outcome == "open");
+    CHECK(body_outcome(*r) == "open");
   }
 }
 
@@ -187,6 +207,10 @@ TEST_CASE("checkpoint: encode and decode are inverse", "[checkpoint]") {
   CHECK(back.t == rs.t);
   CHECK(back.snapshots == rs.snapshots);
   CHECK(back.history[1].limiter == DtLimiter::capillary);
+  CHECK(same_bits(back.history[1].probe, rs.history[1].probe));
+  REQUIRE(back.probes.size() == 2);
+  CHECK(back.probes[1].name == "body_watch");
+  CHECK(back.probes[1].values == rs.probes[1].values);
   CHECK(encode_checkpoint(back, 7) == bytes);
   CHECK(seal(bytes, split_blocks(bytes)) == bytes);  // the test's own view of the layout holds
 }
@@ -200,8 +224,8 @@ TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[c
   require_refused(flipped, "checksum mismatch");
   require_refused("# a scene, not a checkpoint\n", "not an fvpm checkpoint");
   std::string newer = good;
-  newer[8] = 2;
-  require_refused(newer, "format version 2");
+  newer[8] = 3;
+  require_refused(newer, "format version 3");
   require_refused(good + "x", "damaged checkpoint");
 
   std::vector<std::string> blocks = split_blocks(good);
@@ -236,10 +260,10 @@ TEST_CASE("checkpoint: a valid checksum over an impossible state is refused", "[
   bad.s.m[2] = 0.0;
   require_refused(encode_checkpoint(bad, 7), "particle 2: m = 0");
   bad = sample_state();
-  bad.tau = nan;
-  require_refused(encode_checkpoint(bad, 7), "tau = nan");
+  bad.probes[0].values[0] = nan;
+  require_refused(encode_checkpoint(bad, 7), "probe 'rayleigh' state[0] = nan");
   bad = sample_state();
-  bad.tau = inf;  // no surface tension: no Rayleigh period
+  bad.probes[0].values[0] = inf;  // no surface tension: no Rayleigh period
   CHECK_NOTHROW(decode_checkpoint(encode_checkpoint(bad, 7), "ck.bin"));
 }
 

@@ -31,6 +31,7 @@ Scene graded_bath(int levels, double beyond, double axis) {
   s.body.centre_y = 1.5;
   s.body.density = 0.0;  // held: prescribed motion at rest
   s.body.velocity_y = 0.0;
+  s.probe.body_watch = {};  // a held body has no float/sink outcome
   s.drop.coarsen_levels = levels;
   s.drop.coarsen_beyond = beyond;
   validate_scene(s);

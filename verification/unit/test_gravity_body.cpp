@@ -28,6 +28,7 @@ Scene bath_scene(double width, double height, int n_across) {
   s.walls.at(1).point_x = -0.5 * width;
   s.walls.at(2).point_x = 0.5 * width;
   s.body = Scene::Body{};
+  s.probe.body_watch = {};
   s.fluid.c0 = 20.0;
   validate_scene(s);
   return s;

@@ -27,7 +27,7 @@ TEST_CASE("impact scene: speed, viscosity and sound speed follow the mode", "[im
   CHECK(rest.fluid.mu == impact_release_mu);
   CHECK(rest.fluid.c0 == Approx(12.0));
   CHECK(rest.body.density == impact.body.density);  // the weight is W's: it falls freely
-  CHECK(rest.body.sink_depth == impact.body.sink_depth);  // the impact's classifier decides
+  CHECK(rest.probe.body_watch == impact.probe.body_watch);  // the impact's classifier decides
 
   Impact push = c;
   push.push_speed = 0.1;

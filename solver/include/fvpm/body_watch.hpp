@@ -52,8 +52,4 @@ class BodyWatch {
   std::string evidence_;
 };
 
-// Exposed-arc ends of particles i < n_real (not ghosts, mirror.hpp) that lie on solid b: its
-// contact points with the free surface.
-int solid_contacts(const Geometry& geo, int b, int n_real);
-
 }  // namespace fvpm

@@ -9,16 +9,17 @@
 //   size     u64      length of the whole file in bytes, checksum included (finds truncation)
 //   blocks   ...      each: tag (4 ASCII bytes), payload length (u64), payload
 //   checksum u64      FNV-1a 64 of every byte before it
-// Blocks of version 1 (payload fields in order; integers as i64, bools as u8, vectors and strings
+// Blocks of version 2 (payload fields in order; integers as i64, bools as u8, vectors and strings
 // as a u64 count then the items):
-//   "RUN "  scene hash (u64), step, t, dt_first, tau, wall_seconds, next_snapshot
+//   "RUN "  scene hash (u64), step, t, dt_first, wall_seconds, next_snapshot
 //   "PART"  the ParticleState vectors x, y, m, px, py, R, V_evolved
-//   "HIST"  the history rows so far (HistoryRow with its Diagnostics, field by field)
+//   "HIST"  the history rows so far (HistoryRow with its Diagnostics and probe values, field by field)
 //   "SNAP"  the snapshots written so far: (t, file name) pairs, for run.pvd
-//   "BODY"  ParticleState::body (centre and velocity of every disc) and the float/sink
-//           classifier's deepest centre depth so far (body_watch.hpp)
+//   "BODY"  ParticleState::body (centre and velocity of every disc)
 //   "NBRS"  the last neighbour-list build: the positions it was built from (mirror ghosts
 //           included) and the ghosts' sources (StageWork::x_built, y_built, ghost_src)
+//   "PROB"  each enabled probe's state (probe.hpp, Probe::saved): its name, then its values
+//           (the Rayleigh period, the float/sink watch's deepest centre depth so far)
 // Every block must appear exactly once; a reader refuses unknown and missing blocks by name, so a
 // block added later (say rigid bodies) is refused clearly by an older fvpm. Adding a block is one
 // line in the block table of checkpoint.cpp plus its field list and a RunState member. Bump the
@@ -45,7 +46,7 @@
 
 namespace fvpm {
 
-constexpr std::uint32_t checkpoint_format_version = 1;
+constexpr std::uint32_t checkpoint_format_version = 2;
 
 // A checkpoint that cannot be used: one line naming the file and what is wrong with it.
 struct CheckpointError : InputError {

@@ -105,9 +105,6 @@ struct Scene {
     double density = 0;                  // [kg/m^3] rho_s; 0 = prescribed motion
     std::string motion = "vertical";     // vertical | free (translation; no rotation)
     double theta_e = 90;                 // [deg] equilibrium contact angle on the body
-    // Float/sink classifier (simulation.hpp): sunk when the top of the body is this far below
-    // the undisturbed surface with the menisci closed over it; 0 = no classification.
-    double sink_depth = 0;               // [m]
     bool operator==(const Body&) const = default;
   } body;
 
@@ -136,6 +133,34 @@ struct Scene {
     bool progress = true;
     bool operator==(const Output&) const = default;
   } output;
+
+  // Case measurements (probe.hpp), each off unless the scene has its [probe.NAME] section, whose
+  // presence sets `enabled`: their history.csv columns and summary.json entries (docs/outputs.md).
+  struct Probes {
+    struct RayleighKeys {  // t_star: t over the Rayleigh period of the drop at step 0
+      bool enabled = false;
+      bool operator==(const RayleighKeys&) const = default;
+    } rayleigh;
+    struct CapillaryScaleKeys {  // KE_star, u_star: kinetic energy and speed in capillary units
+      bool enabled = false;
+      bool operator==(const CapillaryScaleKeys&) const = default;
+    } capillary_scale;
+    struct LaplacePressureKeys {  // eps_p, p_spread: the pressure against sigma / R
+      bool enabled = false;
+      bool operator==(const LaplacePressureKeys&) const = default;
+    } laplace_pressure;
+    struct ContactAngleKeys {  // the angle of the drop on wall drop.on_wall (contact_angle.hpp)
+      bool enabled = false;
+      double exclusion = 2.0;  // [dx] circle-fit points nearer the wall are left out
+      bool operator==(const ContactAngleKeys&) const = default;
+    } contact_angle;
+    struct BodyWatchKeys {  // float/sink outcome of a dynamic body under gravity (body_watch.hpp)
+      bool enabled = false;
+      double sink_depth = 0;  // [m] the body's top this far below the undisturbed surface: sunk
+      bool operator==(const BodyWatchKeys&) const = default;
+    } body_watch;
+    bool operator==(const Probes&) const = default;
+  } probe;
 
   // The resolved scene as TOML, every key with a "# help [units]" comment. Parses back to an
   // identical Scene. Does not contain `source`, so the same scene hashes the same from anywhere.

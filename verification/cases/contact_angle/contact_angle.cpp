@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/probe_contact_angle.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
@@ -76,17 +77,18 @@ Disc disc_of(const Scene& s) {
   return d;
 }
 
-// The floor replaced by a fixed disc under the drop (prescribed at rest: body.density = 0; no
-// float/sink classifier), the drop a lattice that fills the square down to the disc, from `cloud`.
+// The floor replaced by a fixed disc under the drop (prescribed at rest: body.density = 0), the
+// drop a lattice that fills the square down to the disc, from `cloud`. No floor: its contact-angle
+// probe is off (measure_disc_drop_angle measures against the disc).
 void disc_scene(Scene& s, const AngleRun& a, const std::filesystem::path& cloud) {
   s.walls.clear();
   s.drop.on_wall = -1;
+  s.probe.contact_angle.enabled = false;
   s.body.radius = disc_radius_over_L * s.drop.L;
   s.body.centre_x = s.drop.centre_x;
   s.body.centre_y = -s.body.radius;
   s.body.density = 0.0;
   s.body.theta_e = a.theta_e;
-  s.body.sink_depth = 0.0;
   write_disc_drop_cloud(cloud, disc_of(s), s.drop.L, a.L_over_dx, s.fluid.rho0);
   s.initial.from = cloud.string();
 }
@@ -98,13 +100,15 @@ void print_run(const AngleRun& a) {
   else if (a.on_disc)
     std::printf("  contact_angle: on a disc, L/dx = %d, theta_e = %g: theta = %.3f (circle fit, %d points, rms %.2e), "
                 "KE* = %.3e, %ld steps, %.1f s\n",
-                a.L_over_dx, a.theta_e, a.disc.ok ? a.disc.theta : NAN, a.disc.fit_points, a.disc.fit_rms, a.r.KE_star,
-                a.r.steps, a.r.wall_seconds);
-  else
+                a.L_over_dx, a.theta_e, a.disc.ok ? a.disc.theta : NAN, a.disc.fit_points, a.disc.fit_rms,
+                a.r.final_value("KE_star"), a.r.steps, a.r.wall_seconds);
+  else {
+    const ContactAngle& c = final_contact_angle(a.r);
     std::printf("  contact_angle: L/dx = %d, theta_e = %g: theta = %.3f (hb %.3f, area %.3f, paper-like %.3f), "
                 "KE* = %.3e, %ld steps, %.1f s\n",
-                a.L_over_dx, a.theta_e, a.r.final.contact.theta, a.r.final.contact.theta_hb,
-                a.r.final.contact.theta_area, a.r.final.contact.theta_d, a.r.KE_star, a.r.steps, a.r.wall_seconds);
+                a.L_over_dx, a.theta_e, c.theta, c.theta_hb, c.theta_area, c.theta_d, a.r.final_value("KE_star"),
+                a.r.steps, a.r.wall_seconds);
+  }
   std::fflush(stdout);
 }
 
@@ -143,8 +147,8 @@ void run_all(CaseContext& ctx, std::vector<AngleRun*> runs, bool two_workers) {
 }
 
 double angle_error(const AngleRun& a) {
-  if (!a.error.empty() || !a.r.final.contact.ok) return NAN;
-  return std::abs(a.r.final.contact.theta - a.theta_e);
+  if (!a.error.empty() || !final_contact_angle(a.r).ok) return NAN;
+  return std::abs(final_contact_angle(a.r).theta - a.theta_e);
 }
 
 // Worst values over the whole history of a run.
@@ -163,7 +167,8 @@ void add_checks(Checks& c, const AngleRun& a) {
   for (const HistoryRow& h : a.r.history) {
     c.mass = std::max(c.mass, std::abs(h.d.mass - M0) / M0);
     c.min_wall = std::min(c.min_wall, h.d.min_wall_distance / dx);
-    if (h.d.contact.ok) c.asymmetry = std::max(c.asymmetry, std::abs(h.d.contact.base_mid));
+    const double base_mid = a.r.value(h, "base_mid");  // NaN where the measurement failed
+    if (!std::isnan(base_mid)) c.asymmetry = std::max(c.asymmetry, std::abs(base_mid));
   }
 }
 
@@ -177,7 +182,7 @@ Rows shape_rows(const AngleRun& a) {
 // The fitted circle above the wall (y >= 0), for the figure.
 Rows circle_rows(const AngleRun& a) {
   Rows rows;
-  const ContactAngle& c = a.r.final.contact;
+  const ContactAngle& c = final_contact_angle(a.r);
   for (int k = 0; k <= 720; ++k) {
     const double t = 2.0 * std::numbers::pi * k / 720.0;
     const double x = c.t_c + c.R_c * std::cos(t), y = c.y_c + c.R_c * std::sin(t);
@@ -188,11 +193,11 @@ Rows circle_rows(const AngleRun& a) {
 
 Rows history_rows(const AngleRun& a) {
   Rows rows;
-  for (const HistoryRow& h : a.r.history) {
-    const ContactAngle& c = h.d.contact;
-    rows.push_back({h.t / a.tau, h.KE_star, c.ok ? c.theta : NAN, c.ok ? c.theta_hb : NAN, c.ok ? c.theta_area : NAN,
-                    c.ok ? c.theta_d : NAN, c.ok ? c.base : NAN, h.d.min_wall_distance * a.L_over_dx});
-  }
+  const RunResult& r = a.r;
+  for (const HistoryRow& h : r.history)  // the angle columns are NaN where the measurement failed
+    rows.push_back({h.t / a.tau, r.value(h, "KE_star"), r.value(h, "theta"), r.value(h, "theta_hb"),
+                    r.value(h, "theta_area"), r.value(h, "theta_d"), r.value(h, "base_width"),
+                    h.d.min_wall_distance * a.L_over_dx});
   return rows;
 }
 
@@ -282,9 +287,9 @@ void write_main_tables(CaseContext& ctx, const std::vector<const AngleRun*>& mai
     circles.push_back(circle_rows(*a));
     hist.push_back(history_rows(*a));
     names.push_back(tag(a->L_over_dx, a->theta_e));  // gnuplot index name, e.g. Ldx50_theta80
-    const ContactAngle& c = a->r.final.contact;
+    const ContactAngle& c = final_contact_angle(a->r);
     summary.push_back({double(a->L_over_dx), a->theta_e, c.theta, c.theta - a->theta_e, c.theta_hb, c.theta_area,
-                       c.theta_d, a->r.KE_star, a->t_end_star, a->r.wall_seconds});
+                       c.theta_d, a->r.final_value("KE_star"), a->t_end_star, a->r.wall_seconds});
   }
   write_blocks(ctx.data_dir() / "shapes.dat", {"x", "y", "free_surface", "R"}, shapes, {"L = 1 m, wall y = 0"}, names);
   write_blocks(ctx.data_dir() / "circles.dat", {"x", "y"}, circles, {"fitted circle, y < 0 as NaN"}, names);
@@ -303,9 +308,9 @@ void write_sweep_tables(CaseContext& ctx, const AngleRuns& r) {
     Rows rows;
     for (const AngleRun& a : runs) {
       if (!a.error.empty()) continue;
-      const ContactAngle& c = a.r.final.contact;
-      rows.push_back({a.theta_e, c.theta, c.theta - a.theta_e, c.theta_hb, c.theta_area, c.theta_d, a.r.KE_star,
-                      a.t_end_star});
+      const ContactAngle& c = final_contact_angle(a.r);
+      rows.push_back({a.theta_e, c.theta, c.theta - a.theta_e, c.theta_hb, c.theta_area, c.theta_d,
+                      a.r.final_value("KE_star"), a.t_end_star});
       sweep_hist.push_back(history_rows(a));
       sweep_names.push_back("sweep_" + tag(a.L_over_dx, a.theta_e));
     }
@@ -355,7 +360,7 @@ void write_disc_table(CaseContext& ctx, const AngleRuns& r) {
       const bool ok = a.error.empty() && a.disc.ok;
       rows.push_back({double(a.L_over_dx), a.theta_e, ok ? a.disc.theta : NAN, ok ? a.disc.theta - a.theta_e : NAN,
                       ok ? a.disc.R_c : NAN, ok ? a.disc.fit_rms : NAN, double(a.disc.fit_points),
-                      a.error.empty() ? a.r.KE_star : NAN, a.t_end_star, a.r.wall_seconds});
+                      a.error.empty() ? a.r.final_value("KE_star") : NAN, a.t_end_star, a.r.wall_seconds});
     }
   write_table(ctx.data_dir() / "disc.dat",
               {"L_over_dx", "theta_e", "theta", "error", "R_c", "fit_rms", "fit_points", "KE_star_final", "t_end_star",
@@ -381,7 +386,8 @@ void gate(CaseContext& ctx, const AngleRuns& r, const std::vector<const AngleRun
   for (const AngleRun& a : r.fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
   for (const AngleRun& a : r.coarse)
     ctx.gate(angle_gate(ctx.quick() ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
-  for (const AngleRun& a : r.settle) ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.KE_star : NAN);
+  for (const AngleRun& a : r.settle)
+    ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.final_value("KE_star") : NAN);
   for (const AngleRun& a : r.sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
   for (const AngleRun& a : r.extreme) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
   Checks main_checks, sweep_checks;

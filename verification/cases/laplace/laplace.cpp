@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/probe_rayleigh.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
 #include "harness/drop_data.hpp"
@@ -61,7 +62,7 @@ DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
   for (double c : capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
   DropRun d{L_over_dx, Oh, run_simulation(s, opt)};
   std::printf("  laplace: L/dx = %d, Oh = %g, %s: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
-              start.name().c_str(), d.r.final.eps_p, d.r.KE_star, d.r.steps, d.r.wall_seconds);
+              start.name().c_str(), d.r.final_value("eps_p"), d.r.final_value("KE_star"), d.r.steps, d.r.wall_seconds);
   return d;
 }
 
@@ -81,7 +82,9 @@ Rows particle_rows(const std::vector<double>& x, const std::vector<double>& y,
 
 Rows history_rows(const RunResult& r) {
   Rows rows;
-  for (const HistoryRow& h : r.history) rows.push_back({h.t / r.tau, h.KE_star, h.d.eps_p, h.d.Mach_max});
+  const double tau = rayleigh_period(r);
+  for (const HistoryRow& h : r.history)
+    rows.push_back({h.t / tau, r.value(h, "KE_star"), r.value(h, "eps_p"), h.d.Mach_max});
   return rows;
 }
 
@@ -114,13 +117,14 @@ void write_irregular_data(CaseContext& ctx, const DropRun& lattice, const std::v
     Conservation c;
     add_conservation(c, d.r);
     Rows rows;
-    const double M0 = d.r.history.front().d.mass;  // U = L = 1 (laplace.toml)
+    const double M0 = d.r.history.front().d.mass, tau = rayleigh_period(d.r);  // U = L = 1 (laplace.toml)
     for (const HistoryRow& h : d.r.history)
-      rows.push_back({h.t / d.r.tau, h.KE_star, std::abs(h.d.angular_momentum) / M0});
+      rows.push_back({h.t / tau, d.r.value(h, "KE_star"), std::abs(h.d.angular_momentum) / M0});
     blocks.push_back(rows);
     names.push_back("start=" + start.name());
-    table.push_back({double(start.seed), start.jitter, start.R_alt, c.angular, d.r.KE_star, d.r.final.eps_p,
-                     d.r.final.eps_p - lattice.r.final.eps_p, double(d.r.steps)});
+    const double eps_p = d.r.final_value("eps_p");
+    table.push_back({double(start.seed), start.jitter, start.R_alt, c.angular, d.r.final_value("KE_star"), eps_p,
+                     eps_p - lattice.r.final_value("eps_p"), double(d.r.steps)});
   };
   add(Start{}, lattice);
   for (const IrregularRun& ir : runs) add(ir.start, ir.d);
@@ -139,8 +143,8 @@ void write_common_data(CaseContext& ctx, const std::vector<DropRun>& sweep, cons
   std::vector<Rows> shapes;
   std::vector<std::string> names;
   for (const DropRun& d : sweep) {
-    conv.push_back({1.0 / d.L_over_dx, std::abs(d.r.final.eps_p), d.r.final.eps_p});
-    cost.push_back({d.r.wall_seconds, std::abs(d.r.final.eps_p), d.r.KE_star, double(d.L_over_dx),
+    conv.push_back({1.0 / d.L_over_dx, std::abs(d.r.final_value("eps_p")), d.r.final_value("eps_p")});
+    cost.push_back({d.r.wall_seconds, std::abs(d.r.final_value("eps_p")), d.r.final_value("KE_star"), double(d.L_over_dx),
                     double(d.r.state.size()), d.r.particle_steps_per_second});
     shapes.push_back(particle_rows(d.r.state.x, d.r.state.y, d.r.geometry.free_surface, 1.0));
     names.push_back(fmt::format("L/dx={}", d.L_over_dx));
@@ -179,7 +183,7 @@ void write_oh_sweep_data(CaseContext& ctx, const std::vector<DropRun>& oh_runs, 
       std::vector<std::string> snap_names;
       for (const Capture& c : d.r.captures) {
         snaps.push_back(particle_rows(c.x, c.y, c.free_surface, 1.0));
-        snap_names.push_back(fmt::format("t*={:.2f}", c.t / d.r.tau));
+        snap_names.push_back(fmt::format("t*={:.2f}", c.t / rayleigh_period(d.r)));
       }
       write_blocks(ctx.data_dir() / "snapshots.dat", {"x_over_L", "y_over_L", "free_surface"}, snaps, {}, snap_names);
     }
@@ -227,26 +231,26 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   write_irregular_data(ctx, lattice, irregular);
 
   std::vector<double> h, e;
-  for (const DropRun& d : sweep) { h.push_back(1.0 / d.L_over_dx); e.push_back(d.r.final.eps_p); }
+  for (const DropRun& d : sweep) { h.push_back(1.0 / d.L_over_dx); e.push_back(d.r.final_value("eps_p")); }
   const LineFit fit = fit_order(h, e);
   write_common_data(ctx, sweep, fit);
   write_oh_sweep_data(ctx, oh_runs, coarse_runs);
 
   // Gates.
   for (const DropRun& d : oh_runs) {
-    ctx.gate(oh_gate(quick ? "quick_eps_p" : "eps_p", d.Oh), std::abs(d.r.final.eps_p));
-    ctx.gate(oh_gate(quick ? "quick_p_spread" : "p_spread", d.Oh), d.r.final.p_spread);
-    ctx.gate(oh_gate(quick ? "quick_KE_star" : "KE_star", d.Oh), d.r.KE_star);
-    if (d.Oh >= 0.0166) ctx.gate(oh_gate(quick ? "quick_u_star" : "u_star", d.Oh), d.r.u_star);
+    ctx.gate(oh_gate(quick ? "quick_eps_p" : "eps_p", d.Oh), std::abs(d.r.final_value("eps_p")));
+    ctx.gate(oh_gate(quick ? "quick_p_spread" : "p_spread", d.Oh), d.r.final_value("p_spread"));
+    ctx.gate(oh_gate(quick ? "quick_KE_star" : "KE_star", d.Oh), d.r.final_value("KE_star"));
+    if (d.Oh >= 0.0166) ctx.gate(oh_gate(quick ? "quick_u_star" : "u_star", d.Oh), d.r.final_value("u_star"));
   }
   ctx.gate(quick ? "quick_order" : "order", fit.slope);
-  if (quick) ctx.gate("quick_eps_p_finest", std::abs(sweep.back().r.final.eps_p));
+  if (quick) ctx.gate("quick_eps_p_finest", std::abs(sweep.back().r.final_value("eps_p")));
   // Irregular starts: angular momentum at round-off, and the Laplace pressure of the lattice start.
   Conservation ci;
   double shift = 0;
   for (const IrregularRun& ir : irregular) {
     add_conservation(ci, ir.d.r);
-    shift = std::max(shift, std::abs(ir.d.r.final.eps_p - lattice.r.final.eps_p));
+    shift = std::max(shift, std::abs(ir.d.r.final_value("eps_p") - lattice.r.final_value("eps_p")));
   }
   ctx.gate(quick ? "quick_irregular_angular_momentum" : "irregular_angular_momentum", ci.angular);
   ctx.gate(quick ? "quick_irregular_eps_p_shift" : "irregular_eps_p_shift", shift);

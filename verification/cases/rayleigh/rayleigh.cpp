@@ -177,8 +177,8 @@ Rows history_rows(const EllipseRun& er) {
   for (const HistoryRow& h : er.r.history) {
     const bool in_fit = h.t <= fit_end;
     rows.push_back({h.t / tau, h.d.D_moment, in_fit && er.fD.ok ? er.fD(h.t) : kNaN, h.d.K_star,
-                    in_fit && er.fK.ok && h.t >= 0.25 * tau ? er.fK(h.t) : kNaN, h.d.KE / er.KE_scale, h.d.eps_p,
-                    h.d.p_spread, h.d.Mach_max});
+                    in_fit && er.fK.ok && h.t >= 0.25 * tau ? er.fK(h.t) : kNaN, h.d.KE / er.KE_scale,
+                    er.r.value(h, "eps_p"), er.r.value(h, "p_spread"), h.d.Mach_max});
   }
   return rows;
 }
@@ -187,7 +187,7 @@ void write_eps_r(CaseContext& ctx, const EllipseRun& er, const std::string& file
   const RunResult& r = er.r;
   write_table(ctx.data_dir() / file, {"r_star", "eps_p_i", "free_surface"}, pressure_error_rows(r),
               {fmt::format("{}: t* = {:.4g}, eps_p = {:.6g}, p_spread = {:.3g}", er.spec.tag,
-                           r.t_final / er.relaxed->tau, r.final.eps_p, r.final.p_spread)});
+                           r.t_final / er.relaxed->tau, r.final_value("eps_p"), r.final_value("p_spread"))});
 }
 
 // Largest conservation defects over all runs (relative to M, M U, M U L; U = sqrt(sigma/(rho L)) = 1).
@@ -270,8 +270,8 @@ void run_plan(CaseContext& ctx, const Plan& p, std::map<int, Relaxed>& relaxed, 
   for (int n : p.res) {
     const Relaxed& rx = relaxed[n];
     std::printf("  rayleigh relax L/dx = %d: R = %.6f, rho = M/(pi R^2) = %.6f, tau = %.6f s, KE* = %.2e, "
-                "p_spread = %.2e, %.1f s\n", n, rx.R, rx.rho, rx.tau, rx.r.KE_star, rx.r.final.p_spread,
-                rx.r.wall_seconds);
+                "p_spread = %.2e, %.1f s\n", n, rx.R, rx.rho, rx.tau, rx.r.final_value("KE_star"),
+                rx.r.final_value("p_spread"), rx.r.wall_seconds);
   }
   for (EllipseRun& er : runs) {
     fit_run(er);
@@ -489,8 +489,8 @@ FVPM_CASE(rayleigh, "elliptical drop: Rayleigh period of the n = 2 mode, viscous
     ctx.gate(g_tag("damping_Oh", OhB), std::abs(ratio.damping.at("viscB_Ldx25") - 1.0));
     ctx.gate(g_tag("period_Oh", OhA), std::abs(ratio.period.at("viscA_Ldx25") - 1.0));
     ctx.gate(g_tag("period_Oh", OhB), std::abs(ratio.period.at("viscB_Ldx25") - 1.0));
-    ctx.gate("eps_p_decayed", std::abs(decayed.r.final.eps_p));
-    ctx.gate("p_spread_decayed", decayed.r.final.p_spread);
+    ctx.gate("eps_p_decayed", std::abs(decayed.r.final_value("eps_p")));
+    ctx.gate("p_spread_decayed", decayed.r.final_value("p_spread"));
   }
   ctx.gate("mass", cons.all.mass);
   ctx.gate("momentum", cons.all.momentum);

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "fvpm/output.hpp"
+#include "fvpm/probe_body_watch.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
 #include "harness/case.hpp"
@@ -53,7 +54,7 @@ Run run(CaseContext& ctx, const Scene& s, const std::string& tag, const std::vec
   }
   if (out.ok())
     std::printf("  stability: %s: %d particles, %ld steps, t = %.4g s, eps_p = %.4e, KE* = %.3e, %.1f s\n", tag.c_str(),
-                out.r.state.size(), out.r.steps, out.r.t_final, out.r.final.eps_p, out.r.KE_star,
+                out.r.state.size(), out.r.steps, out.r.t_final, out.r.final_value("eps_p"), out.r.final_value("KE_star"),
                 out.r.wall_seconds);
   else
     std::printf("  stability: %s: STOPPED: %s\n", tag.c_str(), out.error.c_str());
@@ -122,13 +123,14 @@ EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star,
                            s.drop.L_over_dx, s.run.cfl, tau)});
   Rows ke;
   for (const HistoryRow& h : out.r.history) {
-    ke.push_back({h.t / tau, h.KE_star, h.d.eps_p});
-    if (h.t / tau >= t_floor_star) e.KE_late = std::isnan(e.KE_late) ? h.KE_star : std::max(e.KE_late, h.KE_star);
+    const double KE_star = out.r.value(h, "KE_star");
+    ke.push_back({h.t / tau, KE_star, out.r.value(h, "eps_p")});
+    if (h.t / tau >= t_floor_star) e.KE_late = std::isnan(e.KE_late) ? KE_star : std::max(e.KE_late, KE_star);
   }
   write_table(ctx.data_dir() / "energy_ke.dat", {"t_star", "KE_star", "eps_p"}, ke.empty() ? Rows{{NaN, NaN, NaN}} : ke);
   if (out.ok()) {
     e.completed = out.r.stop == StopKind::t_end ? 1.0 : 0.0;
-    e.eps_p = std::abs(out.r.final.eps_p);
+    e.eps_p = std::abs(out.r.final_value("eps_p"));
   } else {
     e.rise = e.rebound = e.KE_late = NaN;
   }
@@ -140,8 +142,8 @@ EnergyResult energy_study(CaseContext& ctx, const Scene& s, double t_floor_star,
 double rest_ratio(const Run& run) {
   if (!run.ok()) return NaN;
   double peak = 0;
-  for (const HistoryRow& h : run.r.history) peak = std::max(peak, h.KE_star);
-  return run.r.KE_star / peak;
+  for (const HistoryRow& h : run.r.history) peak = std::max(peak, run.r.value(h, "KE_star"));
+  return run.r.final_value("KE_star") / peak;
 }
 
 // Histories, final particles and end values of the three drops, for verification/cases/stability/figures.gp.
@@ -150,13 +152,15 @@ void write_nonuniform(CaseContext& ctx, const std::vector<Run>& runs, double tau
   Rows finals;
   for (const Run& r : runs) {
     Rows h, p;
-    for (const HistoryRow& row : r.r.history) h.push_back({row.t / tau, row.KE_star, row.d.eps_p, row.d.p_spread});
+    for (const HistoryRow& row : r.r.history)
+      h.push_back({row.t / tau, r.r.value(row, "KE_star"), r.r.value(row, "eps_p"), r.r.value(row, "p_spread")});
     for (int i = 0; i < r.r.state.size(); ++i)
       p.push_back({r.r.state.x[i], r.r.state.y[i], r.r.state.R[i], double(r.r.geometry.free_surface[i])});
     hist.push_back(h.empty() ? Rows{{NaN, NaN, NaN, NaN}} : h);
     shapes.push_back(p.empty() ? Rows{{NaN, NaN, NaN, NaN}} : p);
-    finals.push_back({double(finals.size()), r.ok() ? r.r.final.eps_p : NaN, r.ok() ? r.r.final.p_spread : NaN,
-                      r.ok() ? r.r.KE_star : NaN, rest_ratio(r)});
+    finals.push_back({double(finals.size()), r.ok() ? r.r.final_value("eps_p") : NaN,
+                      r.ok() ? r.r.final_value("p_spread") : NaN, r.ok() ? r.r.final_value("KE_star") : NaN,
+                      rest_ratio(r)});
   }
   const std::vector<std::string> names{"lattice", "jittered", "two_size"};
   write_blocks(ctx.data_dir() / "nonuniform_history.dat", {"t_star", "KE_star", "eps_p", "p_spread"}, hist, {params}, names);
@@ -186,7 +190,7 @@ std::vector<Run> nonuniform_study(CaseContext& ctx, int L_over_dx, double t_end_
 
 double eps_ratio(const Run& run, const Run& ref) {
   if (!run.ok() || !ref.ok()) return NaN;
-  return std::abs(run.r.final.eps_p) / std::abs(ref.r.final.eps_p);
+  return std::abs(run.r.final_value("eps_p")) / std::abs(ref.r.final_value("eps_p"));
 }
 
 // ---------------------------------------------------------------- impact
@@ -215,7 +219,7 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
   const Run out = run(ctx, s, tag);
   ImpactCheck c;
   c.probe = CflProbe{s.run.cfl, out.ok(), out.r.steps, out.r.wall_seconds, out.error,
-                     out.ok() ? out.r.t_final : NaN, out.r.impact.outcome};
+                     out.ok() ? out.r.t_final : NaN, body_outcome(out.r)};
   Rows rows;
   const double dx = lattice_spacing(s);
   for (const HistoryRow& h : out.r.history)
@@ -224,9 +228,9 @@ ImpactCheck impact_study(CaseContext& ctx, const Impact& in, const std::string& 
   write_table(ctx.data_dir() / (tag + ".dat"), {"t", "minus_body_y", "minus_body_v", "min_solid_distance_over_dx", "mass_drift"},
               rows.empty() ? Rows{{NaN, NaN, NaN, NaN, NaN}} : rows,
               {fmt::format("W = {}, F = {}, 2r/dx = {}, bath {} x {} l_c, c0 = {}: outcome {}", in.W, in.F, in.two_r_over_dx,
-                           in.width, in.depth, s.fluid.c0, out.ok() ? out.r.impact.outcome : "stopped")});
+                           in.width, in.depth, s.fluid.c0, out.ok() ? body_outcome(out.r) : "stopped")});
   if (!out.ok()) return c;
-  c.sinks = out.r.impact.outcome == "sinks" ? 1.0 : 0.0;
+  c.sinks = body_outcome(out.r) == "sinks" ? 1.0 : 0.0;
   c.lost = particles_lost(s, out.r);
   c.min_distance = std::numeric_limits<double>::infinity();
   for (const HistoryRow& h : out.r.history) c.min_distance = std::min(c.min_distance, h.d.min_wall_distance / dx);
@@ -295,7 +299,9 @@ Run hires_run(CaseContext& ctx) {
   const Scene s = drop_scene(laplace_toml, 100, 0.0166, ctx.reference_value("hires_t_star"));
   Run hires = run(ctx, s, "hires_Ldx100");
   Rows rows;
-  for (const HistoryRow& h : hires.r.history) rows.push_back({h.t / tau_nominal(s), h.KE_star, h.d.eps_p, h.d.p_spread});
+  for (const HistoryRow& h : hires.r.history)
+    rows.push_back({h.t / tau_nominal(s), hires.r.value(h, "KE_star"), hires.r.value(h, "eps_p"),
+                    hires.r.value(h, "p_spread")});
   write_table(ctx.data_dir() / "hires.dat", {"t_star", "KE_star", "eps_p", "p_spread"},
               rows.empty() ? Rows{{NaN, NaN, NaN, NaN}} : rows, {"square drop, L/dx = 100, Oh = 0.0166"});
   return hires;
@@ -352,7 +358,7 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
     ctx.gate("impact_mass", imp.mass);
   }
   if (ctx.regime()) {
-    ctx.gate("hires_eps_p", hires.ok() ? std::abs(hires.r.final.eps_p) : NaN);
+    ctx.gate("hires_eps_p", hires.ok() ? std::abs(hires.r.final_value("eps_p")) : NaN);
     ctx.gate("hires_mass", mass_drift(hires));
   }
 }
