@@ -43,6 +43,12 @@ refused() {  # refused NAME REGEX -- command...: as expect, plus "no $tmp/refuse
   check "${name}_no_output" -- [ ! -e "$tmp/refused_$name" ]
 }
 refused zero_dx "zero_dx.toml:3: key 'drop.L' = 0.0: must be > 0" -- "$fvpm" run "$bad/zero_dx.toml"
+refused unknown_probe "unknown_probe.toml:4: unknown probe '\\[probe.raleigh\\]' \\(known: rayleigh, .*did you mean 'rayleigh'" -- \
+  "$fvpm" run "$bad/unknown_probe.toml"
+refused probe_without_wall "probe_without_wall.toml: key 'probe.contact_angle.enabled' = true: needs a drop on a wall" -- \
+  "$fvpm" run "$bad/probe_without_wall.toml"
+refused probe_set "--set: key 'probe.body_watch.sink_depth' = -1: must be >= 0 \\[m\\]" -- \
+  "$fvpm" run "$scene" --set probe.body_watch.sink_depth=-1
 refused zero_rho "zero_rho.toml:3: key 'fluid.rho0' = 0.0: must be > 0" -- "$fvpm" run "$bad/zero_rho.toml"
 refused negative_rho "negative_rho.toml:3: key 'fluid.rho0' = -1.0: must be > 0" -- "$fvpm" run "$bad/negative_rho.toml"
 refused support_too_small "support_too_small.toml:3: key 'kernel.R_over_dx' = 0.7: must be in \\[0.75, 3\\]" -- \

@@ -16,8 +16,10 @@
 #include "fvpm/probe_body_watch.hpp"
 #include "fvpm/setup.hpp"
 #include "test_files.hpp"
+#include "test_runs.hpp"
 
 using namespace fvpm;
+using fvpm::test::run_into;
 using fvpm::test::TempDir;
 namespace fs = std::filesystem;
 
@@ -33,15 +35,6 @@ Scene case_scene(const std::string& file, std::vector<std::string> sets) {
     sets.insert(sets.begin(), s);
   const std::string name = file.substr(0, file.find('.'));  // laplace.toml: verification/cases/laplace/
   return load_scene(std::string(FVPM_SOURCE_DIR) + "/verification/cases/" + name + "/" + file, sets);
-}
-
-RunResult run(const Scene& scene, const fs::path& out, long stop_at_step = -1, const fs::path& restart = {}) {
-  RunOptions opt;
-  opt.out_dir = out;
-  opt.quiet = true;
-  opt.stop_at_step = stop_at_step;
-  opt.restart = restart;
-  return run_simulation(scene, opt);
 }
 
 void require_same_state(const ParticleState& a, const ParticleState& b) {
@@ -87,11 +80,11 @@ void require_same_probes(const RunResult& a, const RunResult& b) {
 
 void require_restart_identical(const std::string& name, const Scene& scene, long N = ::N) {
   const TempDir dir("fvpm_test_checkpoint_" + name);
-  const RunResult whole = run(scene, dir.path / "whole", 2 * N);
-  const RunResult first = run(scene, dir.path / "first", N);
+  const RunResult whole = run_into(scene, dir.path / "whole", 2 * N);
+  const RunResult first = run_into(scene, dir.path / "first", N);
   REQUIRE(first.stop == StopKind::at_step);
   REQUIRE(first.steps == N);
-  const RunResult second = run(scene, dir.path / "second", 2 * N, dir.path / "first" / "checkpoint.bin");
+  const RunResult second = run_into(scene, dir.path / "second", 2 * N, dir.path / "first" / "checkpoint.bin");
   REQUIRE(whole.steps == 2 * N);
   REQUIRE(second.first_step == N);
   REQUIRE(second.steps == 2 * N);
@@ -185,9 +178,9 @@ TEST_CASE("body watch: a run stopped before t_end leaves the float/sink outcome 
                                                        "wall.1.point_x=-0.8", "wall.2.point_x=0.8",
                                                        "body.centre_y=0.95", "body.velocity_y=-2"});
   const TempDir dir("fvpm_test_checkpoint_open");
-  const RunResult stopped = run(scene, dir.path / "stopped", N);
+  const RunResult stopped = run_into(scene, dir.path / "stopped", N);
   REQUIRE(stopped.stop == StopKind::at_step);
-  const RunResult limited = run(scene, dir.path / "limited");
+  const RunResult limited = run_into(scene, dir.path / "limited");
   REQUIRE(limited.stop == StopKind::max_steps);
   for (const RunResult* r : {&stopped, &limited}) {
     REQUIRE(find_probe<BodyWatchProbe>(*r) != nullptr);

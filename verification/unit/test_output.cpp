@@ -21,8 +21,10 @@
 #include "fvpm/simulation.hpp"
 #include "fvpm/vtk.hpp"
 #include "test_files.hpp"
+#include "test_runs.hpp"
 
 namespace fs = std::filesystem;
+using fvpm::test::run_into;
 using fvpm::test::slurp;
 using fvpm::test::TempDir;
 
@@ -97,16 +99,6 @@ snapshots = 1000
 progress = false
 )",
                            "drop_under_disc.toml");
-}
-
-fvpm::RunResult run_into(const fvpm::Scene& scene, const fs::path& out, long stop_at_step = -1,
-                         const fs::path& restart = {}) {
-  fvpm::RunOptions opt;
-  opt.out_dir = out;
-  opt.quiet = true;
-  opt.stop_at_step = stop_at_step;
-  opt.restart = restart;
-  return fvpm::run_simulation(scene, opt);
 }
 
 }  // namespace
