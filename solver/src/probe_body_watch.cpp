@@ -6,9 +6,14 @@ BodyWatchProbe::BodyWatchProbe(const Scene& scene, const PhysicsConfig& cfg)
     : g_(cfg.g), datum_(cfg.hydro.datum()), radius_(scene.body.radius),
       sink_depth_(scene.probe.body_watch.sink_depth), watch_(g_, datum_, radius_, sink_depth_) {}
 
-// The deepest centre depth so far: the rest of the watch is decided anew from each step.
+// At a checkpoint the watch is still open (a decision ends the run): its deepest centre depth so
+// far is all it carries.
 void BodyWatchProbe::restore(const std::vector<double>& state) {
   watch_ = BodyWatch(g_, datum_, radius_, sink_depth_, state.at(0));
+}
+
+std::string BodyWatchProbe::decision() const {
+  return watch_.outcome() == Outcome::open ? "" : std::string("body ") + to_string(watch_.outcome());
 }
 
 BodySample BodyWatchProbe::sample(const ProbeView& v) {

@@ -14,7 +14,8 @@ void LaplacePressureProbe::observe(const ProbeView& v, const Diagnostics& d, std
   values.push_back(spread);
 }
 
-void LaplacePressureProbe::summarise(nlohmann::json& summary, const HistoryRow& last, std::span<const double> own) const {
+void LaplacePressureProbe::summarise(nlohmann::json& summary, const HistoryRow& last,
+                                     std::span<const double> own) const {
   summary["final"]["eps_p"] = own[0];
   summary["final"]["p_spread"] = own[1];
   summary["final"]["p_AN"] = p_AN(last.d.R_drop);

@@ -261,7 +261,8 @@ CsvTable history_table(const std::vector<HistoryRow>& rows, const std::vector<st
   std::vector<double> row(l.names.size());
   for (const HistoryRow& h : rows) {
     const std::vector<double> generic = history_values(h, body);
-    for (std::size_t k = 0; k < row.size(); ++k) row[k] = l.from[k] >= 0 ? generic[l.from[k]] : h.probe.at(-1 - l.from[k]);
+    for (std::size_t k = 0; k < row.size(); ++k)
+      row[k] = l.from[k] >= 0 ? generic[l.from[k]] : h.probe.at(static_cast<std::size_t>(-1 - l.from[k]));
     t.row(row);
   }
   return t;
@@ -336,8 +337,9 @@ nlohmann::json summary_json(const SummarySource& src, const RunResult& res) {
 
 Progress::Progress(bool quiet, double t_end) : quiet_(quiet), tty_(isatty(fileno(stderr))), t_end_(t_end) {}
 
-void Progress::update(long step, double t, double dt, DtLimiter lim, const std::vector<std::pair<std::string, double>>& probes,
-                      double umax, double wall, long psteps) {
+void Progress::update(long step, double t, double dt, DtLimiter lim,
+                      const std::vector<std::pair<std::string, double>>& probes, double umax, double wall,
+                      long psteps) {
   if (quiet_) return;
   const double frac = t / t_end_;
   if (!tty_ && frac < next_) return;

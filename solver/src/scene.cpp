@@ -164,7 +164,8 @@ std::uint64_t Scene::scene_hash() const {
 
 bool Scene::operator==(const Scene& o) const {
   return run == o.run && fluid == o.fluid && kernel == o.kernel && transport == o.transport && ausm == o.ausm &&
-         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && symmetry == o.symmetry && walls == o.walls && output == o.output && probe == o.probe;
+         drop == o.drop && initial == o.initial && gravity == o.gravity && body == o.body && symmetry == o.symmetry &&
+         walls == o.walls && output == o.output && probe == o.probe;
 }
 
 namespace {

@@ -236,7 +236,8 @@ class Run {
 
 Run::Run(const Scene& scene, const RunOptions& opt)
     : scene_(scene), opt_(opt), t_start_(Clock::now()), cfg_(physics_config(scene)), solids_(scene_solids(scene)),
-      rs_(start_state(scene, solids_, opt, cfg_)), probes_(start_probes(scene, cfg_, rs_, opt)), physics_(cfg_, solids_),
+      rs_(start_state(scene, solids_, opt, cfg_)), probes_(start_probes(scene, cfg_, rs_, opt)),
+      physics_(cfg_, solids_),
       preflight_dt_(opt.restart.empty() ? preflight(scene, physics_, rs_) : 0.0), out_lock_(claim_output(opt)), write_(out_lock_ != nullptr),
       integrator_(scene.run.rk_stages), info_(session_info()), provenance_(provenance_lines(info_, scene)),
       has_body_(!solids_.discs.empty()), body_solid_(solids_.disc_solid(0)),
@@ -446,8 +447,8 @@ void Run::write_snapshot(const std::string& name, double time) {
 }
 
 void Run::write_history() {
-  write_file_atomic(opt_.out_dir / "history.csv",
-                    detail::history_table(rs_.history, provenance_, probes_.columns(), probes_.notes(), has_body_).str());
+  const CsvTable t = detail::history_table(rs_.history, provenance_, probes_.columns(), probes_.notes(), has_body_);
+  write_file_atomic(opt_.out_dir / "history.csv", t.str());
 }
 
 void Run::write_outputs() {

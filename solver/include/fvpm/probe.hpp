@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,8 +21,8 @@
 
 namespace fvpm {
 
-// One history column of a probe. It stands after the generic column `after` (history.csv keeps a
-// quantity beside the one it scales). A non-empty `progress` label shows its value on the status
+// One history column of a probe. It stands after the column `after`, a generic one or an earlier
+// probe column (history.csv keeps a quantity beside the one it scales). A non-empty `progress` label shows its value on the status
 // line and in `fvpm run`'s closing line.
 struct ProbeColumn {
   std::string name;
@@ -54,7 +56,7 @@ class Probe {
   virtual void observe(const ProbeView&, const Diagnostics&, std::vector<double>& values) = 0;
   // At the last step of a run that reached run.t_end, when no probe decided before.
   virtual void at_end(const ProbeView&) {}
-  // After decided(): the run's stop_reason ("body floats").
+  // Once decided(): the run's stop_reason ("body floats"); empty before.
   virtual std::string decision() const { return {}; }
   // Its summary.json entries, from the last history row (`own`: its columns' values there).
   virtual void summarise(nlohmann::json& summary, const HistoryRow& last, std::span<const double> own) const = 0;

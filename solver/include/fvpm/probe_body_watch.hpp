@@ -14,7 +14,7 @@ class BodyWatchProbe : public Probe {
   bool decided(const ProbeView& v) override { return watch_.observe(sample(v)) != Outcome::open; }
   void observe(const ProbeView&, const Diagnostics&, std::vector<double>&) override {}
   void at_end(const ProbeView& v) override { watch_.finish(sample(v)); }
-  std::string decision() const override { return std::string("body ") + to_string(watch_.outcome()); }
+  std::string decision() const override;
   void summarise(nlohmann::json& summary, const HistoryRow&, std::span<const double>) const override;
   std::vector<double> saved() const override { return {watch_.max_depth()}; }
   void restore(const std::vector<double>& state) override;
