@@ -12,6 +12,7 @@
 #include "harness/case.hpp"
 #include "harness/drop_data.hpp"
 #include "harness/metrics.hpp"
+#include "harness/oscillation_fit.hpp"
 #include "harness/table.hpp"
 
 using namespace fvpm;
@@ -22,6 +23,7 @@ namespace {
 struct DropRun {
   int L_over_dx;
   double Oh;
+  Scene scene;
   RunResult r;
 };
 
@@ -60,7 +62,7 @@ DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
   opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh, start);
   opt.quiet = true;
   for (double c : capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
-  DropRun d{L_over_dx, Oh, run_simulation(s, opt)};
+  DropRun d{L_over_dx, Oh, s, run_simulation(s, opt)};
   std::printf("  laplace: L/dx = %d, Oh = %g, %s: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
               start.name().c_str(), d.r.final_value("eps_p"), d.r.final_value("KE_star"), d.r.steps, d.r.wall_seconds);
   return d;
@@ -136,6 +138,27 @@ void write_irregular_data(CaseContext& ctx, const DropRun& lattice, const std::v
               {fmt::format("L/dx = {}, Oh = {}; row 1: the lattice start; max_L_star = max over every history row of "
                            "|L_z| / (M U L), U = sqrt(sigma / (rho L)) (also the L_star column of irregular_history.dat)",
                            lattice.L_over_dx, lattice.Oh)});
+}
+
+// KE* of a drop with no energy source decays at least as fast as its slowest viscous motion,
+// the n = 2 shape mode (linear theory of the 2-D drop, harness/oscillation_fit.hpp): rate
+// 2 lambda_2, lambda_2 = -Re s_2 / t_c. An irregular start's KE* is that excitation decaying, or a
+// floor if the cloud kept stirring itself. Returns the decay rate of ln KE* fitted (least squares)
+// over the history rows from t* = t_from on, over 2 lambda_2: >= 1 without a floor. Rows below
+// 1e-18, near round-off, are left out; NaN with fewer than 10 rows.
+double ke_decay_over_slowest_mode(const RunResult& r, double t_from, double mu, double sigma, double rho) {
+  std::vector<double> t, lnKE;
+  const double tau = rayleigh_period(r);
+  for (const HistoryRow& h : r.history)
+    if (const double ke = r.value(h, "KE_star"); h.t / tau >= t_from && ke > 1e-18) {
+      t.push_back(h.t);
+      lnKE.push_back(std::log(ke));
+    }
+  if (t.size() < 10) return NAN;
+  const double R = r.final.R_drop;
+  const double t_c = std::sqrt(rho * R * R * R / sigma);
+  const double lambda2 = -drop_mode_viscous(2, mu / std::sqrt(rho * sigma * R)).real() / t_c;
+  return -fit_line(t, lnKE).slope / (2.0 * lambda2);
 }
 
 void write_common_data(CaseContext& ctx, const std::vector<DropRun>& sweep, const LineFit& fit) {
@@ -254,6 +277,12 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   }
   ctx.gate(quick ? "quick_irregular_angular_momentum" : "irregular_angular_momentum", ci.angular);
   ctx.gate(quick ? "quick_irregular_eps_p_shift" : "irregular_eps_p_shift", shift);
+  double decay = INFINITY;  // the slowest start's
+  for (const IrregularRun& ir : irregular) {
+    const Scene::Fluid& f = ir.d.scene.fluid;
+    decay = std::min(decay, ke_decay_over_slowest_mode(ir.d.r, 0.5 * t_floor(0.0166), f.mu, f.sigma, f.rho0));
+  }
+  ctx.gate(quick ? "quick_irregular_ke_decay" : "irregular_ke_decay", decay);
   Conservation c;
   for (const auto* runs : {&oh_runs, &coarse_runs, &sweep})
     for (const DropRun& d : *runs) add_conservation(c, d.r);
