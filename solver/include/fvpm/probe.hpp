@@ -22,8 +22,8 @@
 namespace fvpm {
 
 // One history column of a probe. It stands after the column `after`, a generic one or an earlier
-// probe column (history.csv keeps a quantity beside the one it scales). A non-empty `progress` label shows its value on the status
-// line and in `fvpm run`'s closing line.
+// probe column (history.csv keeps a quantity beside the one it scales). A non-empty `progress`
+// label shows its value on the status line and in `fvpm run`'s closing line.
 struct ProbeColumn {
   std::string name;
   std::string after;
