@@ -13,8 +13,10 @@ double free_perimeter(const Scene::Drop& drop) {
 
 }  // namespace
 
+double capillary_energy(const Scene& scene) { return scene.fluid.sigma * free_perimeter(scene.drop); }
+
 CapillaryScaleProbe::CapillaryScaleProbe(const Scene& scene, const PhysicsConfig& cfg)
-    : E_surface_(scene.fluid.sigma * free_perimeter(scene.drop)), sigma_(cfg.sigma), mu_(cfg.mu) {}
+    : E_surface_(capillary_energy(scene)), sigma_(cfg.sigma), mu_(cfg.mu) {}
 
 void CapillaryScaleProbe::observe(const ProbeView&, const Diagnostics& d, std::vector<double>& values) {
   values.push_back(d.KE / E_surface_);

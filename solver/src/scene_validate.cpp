@@ -127,12 +127,15 @@ void check_drop(const Scene& s, const std::string& source) {
          "");
 }
 
-// A probe measures what the scene has: the contact angle a drop on a wall; the float/sink watch a
-// dynamic body, gravity (the undisturbed surface is its datum) and a sink depth.
+// A probe measures what the scene has: the contact angle a drop on a wall; the rest criterion
+// surface tension (its energy scale); the float/sink watch a dynamic body, gravity (the
+// undisturbed surface is its datum) and a sink depth.
 void check_probes(const Scene& s, const std::string& source) {
   const auto& p = s.probe;
   if (p.contact_angle.enabled && s.drop.on_wall < 0)
     fail(source, "probe.contact_angle.enabled", "true", "needs a drop on a wall (drop.on_wall >= 0)", "");
+  if (p.at_rest.enabled && !(s.fluid.sigma > 0))
+    fail(source, "probe.at_rest.enabled", "true", "needs surface tension (fluid.sigma > 0): KE_star is KE / (sigma P)", "");
   if (!p.body_watch.enabled) return;
   if (!(s.body.radius > 0 && s.body.density > 0))
     fail(source, "probe.body_watch.enabled", "true", "needs a dynamic [body] (body.radius > 0, body.density > 0)", "");

@@ -1,6 +1,6 @@
 // Probes: a [probe.NAME] section enables a measurement that adds its own history columns; unknown
 // probes and bad keys are one-line errors; the float/sink watch decides after a restart exactly as
-// in a run that never stopped.
+// in a run that never stopped, and so does the rest criterion.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fvpm/probe_at_rest.hpp"
 #include "fvpm/probe_body_watch.hpp"
 #include "fvpm/probe_rayleigh.hpp"
 #include "fvpm/simulation.hpp"
@@ -117,6 +118,8 @@ TEST_CASE("probes: an unknown probe, a bad key or a probe the scene cannot carry
       {error_of("[body]\nradius = 0.2\ndensity = 2\ncentre_y = 2\n[gravity]\ng_y = -1\n[probe.body_watch]\n"),
        "key 'probe.body_watch.sink_depth' = 0: must be > 0 with [probe.body_watch] [m]"},
       {error_of("[body]\nsink_depth = 1\n"), "unknown key 'body.sink_depth' in [body]"},
+      {error_of("[fluid]\nsigma = 0\n[probe.at_rest]\n"), "key 'probe.at_rest.enabled' = true: needs surface tension"},
+      {error_of("[probe.at_rest]\nKE_star = 0\n"), "key 'probe.at_rest.KE_star' = 0: must be > 0"},
       {error_of("", {"probe.nothing.enabled=true"}), "--set: unknown section in key 'probe.nothing.enabled'"},
       {error_of("", {"probe.rayleigh.enable=true"}), "--set: unknown key 'probe.rayleigh.enable' in [probe.rayleigh]"},
   };
@@ -151,4 +154,34 @@ TEST_CASE("probes: the body watch decides after a restart as in a run that never
   CHECK(b.max_depth() == a.max_depth());
   CHECK(b.evidence() == a.evidence());
   CHECK(test::slurp(dir.path / "whole" / "final.csv") == test::slurp(dir.path / "second" / "final.csv"));
+}
+
+TEST_CASE("probes: the rest criterion ends the run once held, also across a restart", "[probe][checkpoint]") {
+  // KE* of the small drop stays far below 1 from the start, so the hold begins at t = 0 and ends at
+  // the first step with t >= 0.3 s (~60 steps), after the restart at step 40: the checkpoint must
+  // carry when the stretch below the threshold began.
+  const Scene scene = small_drop({"run.max_steps=400", "output.history_every=7", "probe.at_rest.enabled=true",
+                                  "probe.at_rest.KE_star=1", "probe.at_rest.hold=0.3"});
+  const TempDir dir("fvpm_test_probes_at_rest");
+  const RunResult whole = run_into(scene, dir.path / "whole");
+  REQUIRE(whole.stop == StopKind::probe);
+  CHECK(whole.stop_reason == "at rest");
+  CHECK(whole.steps > 40);
+  const AtRestProbe& p = require_probe<AtRestProbe>(whole, "[probe.at_rest]");
+  REQUIRE(p.reached());
+  CHECK(p.t_reached() >= 0.3);
+  CHECK(whole.t_final == p.t_reached());
+  const RunResult first = run_into(scene, dir.path / "first", 40);
+  REQUIRE(first.stop == StopKind::at_step);
+  const RunResult second = run_into(scene, dir.path / "second", -1, dir.path / "first" / "checkpoint.bin");
+  CHECK(second.stop_reason == "at rest");
+  CHECK(second.steps == whole.steps);
+  CHECK(test::slurp(dir.path / "whole" / "final.csv") == test::slurp(dir.path / "second" / "final.csv"));
+  // A threshold the moving drop never meets: the run goes to its step limit, not at rest.
+  const RunResult never = run_into(load_scene(source + "/verification/cases/laplace/laplace.toml",
+                                              {"drop.L_over_dx=8", "run.max_steps=20", "output.progress=false",
+                                               "probe.at_rest.enabled=true", "probe.at_rest.KE_star=1e-300"}),
+                                   dir.path / "never");
+  CHECK(never.stop_reason == "max_steps");
+  CHECK_FALSE(require_probe<AtRestProbe>(never, "[probe.at_rest]").reached());
 }

@@ -8,6 +8,9 @@
 
 namespace fvpm {
 
+// sigma P, the energy scale of KE_star [J/m].
+double capillary_energy(const Scene& scene);
+
 class CapillaryScaleProbe : public Probe {
  public:
   CapillaryScaleProbe(const Scene& scene, const PhysicsConfig& cfg);

@@ -145,6 +145,12 @@ struct Scene {
       bool enabled = false;
       bool operator==(const CapillaryScaleKeys&) const = default;
     } capillary_scale;
+    struct AtRestKeys {  // end the run once KE_star has stayed below a threshold (probe_at_rest.hpp)
+      bool enabled = false;
+      double KE_star = 1e-12;  // [-] the threshold on KE / (sigma P)
+      double hold = 1.0;       // [s] how long it must hold without a break
+      bool operator==(const AtRestKeys&) const = default;
+    } at_rest;
     struct LaplacePressureKeys {  // eps_p, p_spread: the pressure against sigma / R
       bool enabled = false;
       bool operator==(const LaplacePressureKeys&) const = default;

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "fvpm/probe_at_rest.hpp"
 #include "fvpm/probe_contact_angle.hpp"
 #include "fvpm/setup.hpp"
 #include "fvpm/simulation.hpp"
@@ -33,9 +34,15 @@ namespace {
 // L/dx = 20; README.md, "Parameters the paper leaves open").
 constexpr double Oh = 0.1;
 
-// The long runs of the KE* floor gate: resolution and end time t* (README.md, "KE* floor").
-constexpr int settle_L_over_dx = 12;
-constexpr double settle_t = 75.0;
+// The runs to rest (README.md, "Drops that come to rest"): L/dx = 25, Lagrangian, four angles, each
+// ended by the rest criterion [probe.at_rest] (KE* <= 1e-12, the paper's Fig. 15 level, held for one
+// t*) or at the cap, the slowest measured approach (80 deg, README.md) with 20% room. The angle gate
+// reads the last rest_window_t of each run.
+constexpr int rest_L_over_dx = 25;
+constexpr double rest_KE_star = 1e-12;
+constexpr double rest_cap_t = 110.0;
+constexpr double rest_window_t = 10.0;
+const double rest_angles[] = {60.0, 80.0, 110.0, 135.0};
 
 struct AngleRun {
   double theta_e = 0;
@@ -46,6 +53,7 @@ struct AngleRun {
   std::string error;  // non-empty: the run stopped (instability, wall crossing)
   double shift = 0;  // particle shifting speed U_s in units of sqrt(sigma / (rho L)) (shifting.hpp); 0 = Lagrangian
   bool on_disc = false;  // the drop rests on a fixed disc instead of the floor (disc_scene)
+  bool to_rest = false;  // ended by the rest criterion [probe.at_rest], t_end_star the cap
   Disc body;             // that disc
   DiscDropAngle disc;    // its angle, measured at the end
 };
@@ -67,7 +75,9 @@ std::string tag(int L_over_dx, double theta_e) { return fmt::format("Ldx{}_theta
 
 std::mutex print_mutex;
 
-std::string run_tag(const AngleRun& a) { return (a.on_disc ? "disc_" : "") + tag(a.L_over_dx, a.theta_e); }
+std::string run_tag(const AngleRun& a) {
+  return (a.on_disc ? "disc_" : a.to_rest ? "rest_" : "") + tag(a.L_over_dx, a.theta_e);
+}
 
 Disc disc_of(const Scene& s) {
   Disc d;
@@ -121,6 +131,11 @@ void run_angle(CaseContext& ctx, AngleRun& a) {
   s.run.t_end = a.t_end_star * a.tau;
   s.run.name = "contact_angle_" + run_tag(a);
   s.transport.shift_speed = a.shift * std::sqrt(s.fluid.sigma / (s.fluid.rho0 * s.drop.L));
+  if (a.to_rest) {
+    s.probe.at_rest.enabled = true;
+    s.probe.at_rest.KE_star = rest_KE_star;
+    s.probe.at_rest.hold = a.tau;
+  }
   RunOptions opt;
   opt.out_dir = ctx.data_dir() / "runs" / run_tag(a);
   opt.quiet = true;
@@ -205,7 +220,7 @@ std::string angle_gate(const char* what, double theta_e) { return fmt::format("{
 
 // The case's runs by role.
 struct AngleRuns {
-  std::vector<AngleRun> fine, coarse, sweep, settle, extreme, disc, disc_fine;
+  std::vector<AngleRun> fine, coarse, sweep, rest, extreme, disc, disc_fine;
 };
 
 AngleRun angle_run(double theta_e, int L_over_dx, double t_end_star, double shift = 0.0, bool on_disc = false) {
@@ -240,10 +255,12 @@ AngleRuns plan(bool quick) {
   for (double th : {80.0, 110.0}) r.coarse.push_back(angle_run(th, 25, 4.0));
   for (double th : {30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0})
     r.sweep.push_back(angle_run(th, sweep_L_over_dx, sweep_t_star, sweep_shift));
-  // KE* floor (below 1e-12, paper Fig. 15): the paper's two angles run long at a coarse resolution.
-  // Once the contact line has settled KE* decays exponentially but slowly (measured ~exp(-0.18 t*)
-  // at L/dx = 20: the free-surface particles drifting toward equal spacing), hence t* = settle_t.
-  for (double th : {80.0, 110.0}) r.settle.push_back(angle_run(th, settle_L_over_dx, settle_t));
+  // To rest (KE* below 1e-12, paper Fig. 15). Once the contact line has settled KE* decays
+  // exponentially but slowly (the free-surface particles drifting toward equal spacing).
+  for (double th : rest_angles) {
+    r.rest.push_back(angle_run(th, rest_L_over_dx, rest_cap_t));
+    r.rest.back().to_rest = true;
+  }
   // Extreme wetting (verification/cases/stability/README.md, "Extreme wetting"), with the sweep's
   // shifting: at 15 deg the drop spreads to a film ~6 particles thick, 3.8 deg high at t* = 20. At
   // 165 deg the base is a quarter of the drop radius; it needs L/dx = 40 (8 and 5 deg low at 20, 30).
@@ -256,7 +273,7 @@ AngleRuns plan(bool quick) {
 // L/dx = 50 runs, each with both cores.
 void run_plan(CaseContext& ctx, AngleRuns& r) {
   std::vector<AngleRun*> small;
-  for (auto* set : {&r.extreme, &r.settle, &r.coarse, &r.disc, &r.sweep})
+  for (auto* set : {&r.rest, &r.extreme, &r.coarse, &r.disc, &r.sweep})
     for (auto& a : *set) small.push_back(&a);
   run_all(ctx, small, true);
   std::vector<AngleRun*> big;
@@ -265,10 +282,10 @@ void run_plan(CaseContext& ctx, AngleRuns& r) {
   run_all(ctx, big, false);
 }
 
-// The main runs (fine, coarse, settle) in the order the report reads them.
+// The main runs (fine, coarse) in the order the report reads them.
 std::vector<const AngleRun*> main_runs(const AngleRuns& r) {
   std::vector<const AngleRun*> mains;
-  for (auto* set : {&r.fine, &r.coarse, &r.settle})
+  for (auto* set : {&r.fine, &r.coarse})
     for (const auto& a : *set) mains.push_back(&a);
   return mains;
 }
@@ -379,6 +396,78 @@ double disc_angle_error(const AngleRun& a) {
   return a.error.empty() && a.disc.ok ? std::abs(a.disc.theta - a.theta_e) : NAN;
 }
 
+// What a run to rest shows.
+struct Rest {
+  bool reached = false;     // the rest criterion held (the run ended there)
+  double t_rest = NAN;      // t* when it held
+  double window_err = NAN;  // max |theta - theta_e| over the run's last rest_window_t [deg]
+  double drift = NAN;       // |theta(end) - theta(end - 1 t*)| [deg per t*]
+  double base_drift = NAN;  // max |base midpoint| over the run / dx
+  int rearrangements = 0;   // changes of n_free_surface after the spreading (t* > rest_window_t)
+};
+
+Rest rest_of(const AngleRun& a) {
+  Rest out;
+  if (!a.error.empty() || a.r.history.empty()) return out;
+  const RunResult& r = a.r;
+  const auto* probe = find_probe<AtRestProbe>(r);
+  out.reached = probe && probe->reached();
+  if (out.reached) out.t_rest = probe->t_reached() / a.tau;
+  const double t_end = r.history.back().t / a.tau, theta_end = r.final_value("theta");
+  out.window_err = out.base_drift = 0.0;
+  int nfs = -1;
+  for (const HistoryRow& h : r.history) {
+    const double ts = h.t / a.tau, theta = r.value(h, "theta"), mid = r.value(h, "base_mid");
+    if (ts >= t_end - rest_window_t) out.window_err = std::max(out.window_err, std::abs(theta - a.theta_e));
+    if (ts >= t_end - 1.0 && std::isnan(out.drift)) out.drift = std::abs(theta_end - theta) / (t_end - ts);
+    if (!std::isnan(mid)) out.base_drift = std::max(out.base_drift, std::abs(mid) * a.L_over_dx);
+    if (ts > rest_window_t && nfs >= 0 && h.d.n_free_surface != nfs) ++out.rearrangements;
+    nfs = h.d.n_free_surface;
+  }
+  if (std::isnan(theta_end)) out.window_err = NAN;  // a failed fit at the end is no measurement
+  return out;
+}
+
+// The runs to rest: rest.dat, and their histories (rest_history.dat; blocks rest_theta<deg>).
+void write_rest_tables(CaseContext& ctx, const AngleRuns& r) {
+  if (r.rest.empty()) return;
+  Rows rows;
+  std::vector<Rows> hist;
+  std::vector<std::string> names;
+  for (const AngleRun& a : r.rest) {
+    const Rest q = rest_of(a);
+    const bool ok = a.error.empty();
+    rows.push_back({a.theta_e, double(q.reached), q.t_rest, ok ? a.r.history.back().t / a.tau : NAN,
+                    ok ? a.r.final_value("KE_star") : NAN, ok ? a.r.final_value("theta") : NAN, q.window_err, q.drift,
+                    q.base_drift, double(q.rearrangements), a.r.wall_seconds});
+    if (!ok) continue;
+    Rows h;
+    for (const HistoryRow& row : a.r.history)
+      h.push_back({row.t / a.tau, a.r.value(row, "KE_star"), a.r.value(row, "theta") - a.theta_e,
+                   double(row.d.n_free_surface)});
+    hist.push_back(std::move(h));
+    names.push_back(fmt::format("rest_theta{}", a.theta_e));
+  }
+  const std::string note = fmt::format("L/dx = {}, Oh = {}, Lagrangian; rest: KE* <= {:g} for one t*, cap t* = {:g}",
+                                       rest_L_over_dx, Oh, rest_KE_star, rest_cap_t);
+  write_table(ctx.data_dir() / "rest.dat",
+              {"theta_e", "at_rest", "t_rest_star", "t_end_star", "KE_star_final", "theta_final", "window_err",
+               "drift_per_t_star", "base_drift_over_dx", "rearrangements", "wall_seconds"},
+              rows, {note, fmt::format("window_err: max |theta - theta_e| over the last {:g} t*", rest_window_t)});
+  write_blocks(ctx.data_dir() / "rest_history.dat", {"t_star", "KE_star", "theta_minus_theta_e", "n_free_surface"}, hist,
+               {note}, names);
+}
+
+void gate_rest(CaseContext& ctx, const AngleRuns& r) {
+  for (const AngleRun& a : r.rest) {
+    const Rest q = rest_of(a);
+    ctx.gate(angle_gate("rest_theta_err_L25", a.theta_e), q.window_err);
+    // The paper's angles come to rest; 60 and 135 deg are reported (README.md, "Drops that come to rest").
+    if (a.theta_e == 80.0 || a.theta_e == 110.0)
+      ctx.gate(angle_gate("rest_KE_star_L25", a.theta_e), a.error.empty() ? a.r.final_value("KE_star") : NAN);
+  }
+}
+
 void gate(CaseContext& ctx, const AngleRuns& r, const std::vector<const AngleRun*>& mains) {
   for (const AngleRun& a : r.disc_fine) ctx.gate(angle_gate("disc_theta_err_L50", a.theta_e), disc_angle_error(a));
   for (const AngleRun& a : r.disc)
@@ -386,19 +475,21 @@ void gate(CaseContext& ctx, const AngleRuns& r, const std::vector<const AngleRun
   for (const AngleRun& a : r.fine) ctx.gate(angle_gate("theta_err_L50", a.theta_e), angle_error(a));
   for (const AngleRun& a : r.coarse)
     ctx.gate(angle_gate(ctx.quick() ? "quick_theta_err_L12" : "theta_err_L25", a.theta_e), angle_error(a));
-  for (const AngleRun& a : r.settle)
-    ctx.gate(angle_gate("KE_star_final", a.theta_e), a.error.empty() ? a.r.final_value("KE_star") : NAN);
+  gate_rest(ctx, r);
   for (const AngleRun& a : r.sweep) ctx.gate(angle_gate("sweep_theta_err", a.theta_e), angle_error(a));
   for (const AngleRun& a : r.extreme) ctx.gate(angle_gate("extreme_theta_err", a.theta_e), angle_error(a));
-  Checks main_checks, sweep_checks;
+  Checks main_checks, sweep_checks, rest_checks;
   for (const AngleRun* a : mains) add_checks(main_checks, *a);
+  // Mass and wall distance over the runs to rest; their base drift is reported (rest.dat).
+  for (const AngleRun& a : r.rest) add_checks(rest_checks, a);
   for (const AngleRun& a : r.sweep) add_checks(sweep_checks, a);
   Checks extreme_checks;  // mass and wall distance only: a 15 deg film drifts by ~1 dx
   for (const AngleRun& a : r.extreme) add_checks(extreme_checks, a);
   ctx.gate("mass", std::max({main_checks.mass, r.sweep.empty() ? 0.0 : sweep_checks.mass,
-                             r.extreme.empty() ? 0.0 : extreme_checks.mass}));
+                             r.extreme.empty() ? 0.0 : extreme_checks.mass, r.rest.empty() ? 0.0 : rest_checks.mass}));
   ctx.gate("min_wall_distance", std::min({main_checks.min_wall, r.sweep.empty() ? INFINITY : sweep_checks.min_wall,
-                                          r.extreme.empty() ? INFINITY : extreme_checks.min_wall}));
+                                          r.extreme.empty() ? INFINITY : extreme_checks.min_wall,
+                                          r.rest.empty() ? INFINITY : rest_checks.min_wall}));
   ctx.gate("base_asymmetry", main_checks.asymmetry);
   // Shifting rearranges the stretched lattice by an instability that round-off seeds, so the sweep's
   // base is not mirror-symmetric to round-off; its gate is a drift bound in particle spacings.
@@ -414,5 +505,6 @@ FVPM_CASE(contact_angle, "square drop on a wall: contact angle by circle fit vs 
   write_main_tables(ctx, mains);
   write_sweep_tables(ctx, runs);
   write_disc_table(ctx, runs);
+  write_rest_tables(ctx, runs);
   gate(ctx, runs, mains);
 }

@@ -2,8 +2,8 @@
 # its equilibrium contact angle (Moghimi & Quinlan 2018, section IV.C, Figs. 14-15; conventions:
 # reports/common.gp). Data: verification/cases/contact_angle/contact_angle.cpp. Gates drawn (thresholds:
 # the gate_<name> variables from verification/cases/contact_angle/gates.toml): disc_theta_err_* on the
-# disc pages (quick tier: quick_disc_theta_err_L12_*), KE_star_final_*, sweep_theta_err_* and
-# extreme_theta_err_* on the sweep page.
+# disc pages (quick tier: quick_disc_theta_err_L12_*), rest_KE_star_L25_* and rest_theta_err_L25_* on
+# the rest pages, sweep_theta_err_* and extreme_theta_err_* on the sweep page.
 # Blocks are named Ldx<N>_theta<deg> (shapes.dat, circles.dat, history.dat); the figure set adapts
 # to the tier (quick: Ldx12_theta60 and Ldx12_theta120; full: L/dx = 50 and 25, plus the sweep).
 
@@ -28,12 +28,10 @@ do for [k = 1:n_runs] { if (ldx_of(word(names, k)) == ldx_max) { fine = fine.wor
 GATE_DISC(n, th) = n == 50 ? (th == 80 ? gate_disc_theta_err_L50_80 : th == 110 ? gate_disc_theta_err_L50_110 : NaN) : \
                    n == 25 ? (th == 80 ? gate_disc_theta_err_L25_80 : th == 110 ? gate_disc_theta_err_L25_110 : NaN) : \
                    n == 12 ? (th == 60 ? gate_quick_disc_theta_err_L12_60 : th == 120 ? gate_quick_disc_theta_err_L12_120 : NaN) : NaN
-# One line for several gates (checked): the KE* floor of both angles, the sweep's bound at every angle,
-# the extreme angles' bound.
-GATE_KE = gate_KE_star_final_80
+# One line for several gates (checked): the KE* at rest of both angles, the sweep's bound at every
+# angle, the extreme angles' bound.
 GATE_SWEEP = gate_sweep_theta_err_90
 GATE_EXTREME = gate_extreme_theta_err_15
-if (gate_KE_star_final_110 != GATE_KE) { print 'contact_angle figures: the KE_star_final gates differ; the page draws the 80 deg one' }
 if (gate_sweep_theta_err_30 != GATE_SWEEP || gate_sweep_theta_err_45 != GATE_SWEEP || gate_sweep_theta_err_60 != GATE_SWEEP || \
     gate_sweep_theta_err_120 != GATE_SWEEP || gate_sweep_theta_err_135 != GATE_SWEEP || gate_sweep_theta_err_150 != GATE_SWEEP) {
   print 'contact_angle figures: the sweep_theta_err gates differ between angles; the page draws the 90 deg one'
@@ -156,8 +154,7 @@ do for [ext in FIG_FORMATS] {
   set yrange [1e-20:1]
   set key top right font ',10'
   plot for [k = 1:n_runs] dat('history.dat') index word(names, k) using 1:2 with lines lt k \
-         title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
-       GATE_KE with lines ls GATE title sprintf('gate: %s (long runs at L/Δx = 12)', pow10_txt(GATE_KE))
+         title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k)))
   load 'end_fig.gp'
 }
 
@@ -176,6 +173,49 @@ do for [ext in FIG_FORMATS] {
          title sprintf('L/Δx = %d, θ_e = %g°', ldx_of(word(names, k)), theta_of(word(names, k))), \
        for [k = 1:n_runs] theta_of(word(names, k)) with lines ls REF notitle
   load 'end_fig.gp'
+}
+
+# ---------------------------------------------------------------- 3b. runs to rest (full tier)
+if (file_ok(dat('rest_history.dat'))) {
+  rest_names = system("awk '/^# rest_theta/ { sub(/^# /, \"\"); printf \"%s \", $0 }' '".dat('rest_history.dat')."'")
+  n_rest = words(rest_names)
+  rest_theta(s) = real(s[11:])
+  GATE_REST_KE = gate_rest_KE_star_L25_80
+  GATE_REST_TH = gate_rest_theta_err_L25_80
+  if (gate_rest_KE_star_L25_110 != GATE_REST_KE) { print 'contact_angle figures: the rest_KE_star gates differ; the page draws the 80 deg one' }
+  if (gate_rest_theta_err_L25_60 != GATE_REST_TH || gate_rest_theta_err_L25_110 != GATE_REST_TH || \
+      gate_rest_theta_err_L25_135 != GATE_REST_TH) { print 'contact_angle figures: the rest_theta_err gates differ; the page draws the 80 deg one' }
+  fig = 'rest_kinetic_energy'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title 'Runs to rest: KE* of the drop on the wall (L/Δx = 25, Oh = 0.1, Lagrangian)'
+    set xlabel 't* [-]'
+    set ylabel 'KE* [-]'
+    set logscale y
+    set format y '10^{%L}'
+    set yrange [1e-16:1e-2]
+    set key top right font ',10'
+    plot for [k = 1:n_rest] dat('rest_history.dat') index word(rest_names, k) using 1:2 with lines lt k \
+           title sprintf('θ_e = %g°', rest_theta(word(rest_names, k))), \
+         GATE_REST_KE with lines ls GATE title sprintf('gate at 80° and 110°: %s, ends the run once held for one t*', pow10_txt(GATE_REST_KE))
+    load 'end_fig.gp'
+  }
+  fig = 'rest_angle'
+  do for [ext in FIG_FORMATS] {
+    reset
+    load 'begin_fig.gp'
+    set title 'Runs to rest: angle error θ - θ_e by circle fit (gated over the last 10 t*)'
+    set xlabel 't* [-]'
+    set ylabel 'θ - θ_e [deg]'
+    set yrange [-4:4]
+    set key top right font ',10'
+    plot for [k = 1:n_rest] dat('rest_history.dat') index word(rest_names, k) using 1:3 with lines lt k \
+           title sprintf('θ_e = %g°', rest_theta(word(rest_names, k))), \
+         GATE_REST_TH with lines ls GATE title sprintf('gate: ±%g°', GATE_REST_TH), \
+         -GATE_REST_TH with lines ls GATE notitle
+    load 'end_fig.gp'
+  }
 }
 
 # ---------------------------------------------------------------- 4. sweep: measured vs prescribed
