@@ -1,5 +1,5 @@
 // Angular momentum: the stage projection and the step balance (angular_momentum.hpp,
-// docs/method.md 2.6).
+// docs/method.md 2.6), then the stage's use of the projection.
 #include "fvpm/angular_momentum.hpp"
 
 #include <algorithm>
@@ -145,6 +145,42 @@ void StepTorque::finish(double dt, const std::vector<double>& x, const std::vect
     px[i] += m[i] * L_[c] * (y[i] - end_.yc[c]);
     py[i] -= m[i] * L_[c] * (x[i] - end_.xc[c]);
   }
+}
+
+void begin_internal_forces(const Rates& r, AngularMomentumWork& work) {
+  work.f_int_x = r.px;
+  work.f_int_y = r.py;
+}
+
+void end_internal_forces(const Rates& r, AngularMomentumWork& work) {
+  for (std::size_t i = 0; i < r.px.size(); ++i) {
+    work.f_int_x[i] = r.px[i] - work.f_int_x[i];
+    work.f_int_y[i] = r.py[i] - work.f_int_y[i];
+  }
+}
+
+void remove_internal_torque(const StageView& v, const SurfaceTensionWork* surface_tension, AngularMomentumWork& work,
+                            Rates& r) {
+  const ParticleState& s = v.s;
+  const int n = v.size();
+  find_regions(s.x, s.y, s.R, v.nbr, v.n_real, work.regions);
+  const std::vector<std::int32_t>& faces = v.geo.solid_face_offset;
+  for (int i = 0; i < v.n_real; ++i)
+    if (faces[i + 1] > faces[i]) work.regions.closed[work.regions.label[i]] = 0;
+  if (surface_tension)
+    for (int i = 0; i < n; ++i) {
+      work.f_int_x[i] += surface_tension->fx[i];
+      work.f_int_y[i] += surface_tension->fy[i];
+    }
+  const std::vector<double>* tau = nullptr;
+  if (!v.lagrangian()) {
+    work.tau_transport.resize(n);
+    for (int i = 0; i < n; ++i)
+      work.tau_transport[i] = (v.tx[i] - v.prim.u[i]) * s.py[i] - (v.ty[i] - v.prim.v[i]) * s.px[i];
+    tau = &work.tau_transport;
+  }
+  remove_internal_torque(work.regions, s.x, s.y, s.m, work.f_int_x, work.f_int_y, tau, r.px, r.py,
+                         work.region_moments);
 }
 
 }  // namespace fvpm

@@ -57,7 +57,7 @@ void Integrator::begin_step(const ParticleState& s, const Physics& ph, StageWork
 void Integrator::finish_step(ParticleState& s, double dt, const Physics& ph, StageWork& w, PhaseTimers& t) {
   const double b01 = stages_ == 2 ? 0.5 : 1.0 / 6.0;
   double t0 = now();
-  torque_.begin(w.regions, w.region_moments, s.x, s.y, s.px, s.py);
+  torque_.begin(w.angular_momentum.regions, w.angular_momentum.region_moments, s.x, s.y, s.px, s.py);
   add_stage_torque(torque_, b01, s, r0_);
   copy_state(y0_, s);  // into existing capacity: no allocation once warm
   copy_state(y1_, s);

@@ -1,5 +1,5 @@
-// Physics: one stage's neighbours, geometry and primitives, and the assembly of its rates. The
-// transport velocity and the viscous term live in transport_velocity.cpp and viscous_term.cpp.
+// Physics: one stage's neighbours, geometry and primitives, the terms in their order, and the
+// combination of their time-step limits. The terms themselves are in their own files.
 #include "fvpm/physics.hpp"
 #include "fvpm/parallel.hpp"
 
@@ -8,30 +8,13 @@
 #include <cmath>
 #include <limits>
 
-#include "fvpm/mirror.hpp"
-#include "fvpm/surface_tension.hpp"
-#include "fvpm/timestep.hpp"
-#include "fvpm/viscous.hpp"
-#include "fvpm/walls.hpp"
-
 #include <fmt/format.h>
-#include <omp.h>
 
 namespace fvpm {
 namespace {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-// A face this small carries no flux worth its ill-conditioned normal (docs/method.md 5.4).
-constexpr double min_face_over_R = 1e-13;
-
-// Fastest solid: the discs' velocities (ParticleState::body, 4 numbers a disc); walls are fixed.
-double max_body_speed(const ParticleState& s) {
-  double speed = 0.0;
-  for (std::size_t k = 0; k + 3 < s.body.size(); k += 4) speed = std::max(speed, std::hypot(s.body[k + 2], s.body[k + 3]));
-  return speed;
 }
 
 }  // namespace
@@ -56,7 +39,8 @@ SolidCrossingError::SolidCrossingError(int particle_, int solid_, Vec2 x_, doubl
 
 // Gravity always runs about a hydrostatic state; without a datum from the caller it is at 0.
 Physics::Physics(PhysicsConfig cfg, Solids solids) : cfg_(cfg), solids_(std::move(solids)) {
-  if (cfg_.gravity() && !cfg_.hydro.enabled()) cfg_.hydro = Hydrostatic(cfg_.eos, cfg_.g, 0.0);
+  GravityParams& g = cfg_.gravity;
+  if (g.enabled() && !g.hydro.enabled()) g.hydro = Hydrostatic(cfg_.eos, g.g, 0.0);
 }
 
 std::vector<double> initial_body_state(const Solids& solids) {
@@ -188,44 +172,59 @@ void Physics::prepare(const ParticleState& real, StageWork& w, PhaseTimers& t) c
   t.geometry += t2 - t1;
 }
 
-// With a symmetry line the rates are those of the extended cloud that prepare() built; the
-// ghosts' entries are computed (they complete their real neighbours' sums) and then not used.
-void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTimers& t) const {
-  const ParticleState& s = cfg_.mirror.enabled ? w.ext : real;
-  const int n = s.size();
-  r.resize(n, static_cast<int>(s.body.size()));
-  double t0 = now();
-  // Transport velocity: Lagrangian x_dot = u, except shifting and the wall-approach correction.
-  const std::vector<double>* tx = &w.prim.u;
-  const std::vector<double>* ty = &w.prim.v;
-  if (!w.solids.empty() || cfg_.shifting()) {
-    transport_velocity(s, w);
-    tx = &w.xdot;
-    ty = &w.ydot;
-  }
+StageView Physics::view(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
+                        const std::vector<double>& ty) const {
+  const std::vector<double>& p_flux = cfg_.gravity.enabled() ? w.p_flux : w.prim.p;
+  return StageView{s, w.nbr, w.geo, w.prim, w.solids, tx, ty, p_flux, w.n_real, w.ghost_src};
+}
+
+// Transport velocity: Lagrangian x_dot = u, except shifting and the wall-approach correction.
+StageView Physics::transported_view(const ParticleState& s, StageWork& w) const {
+  const StageView lagrangian = view(s, w, w.prim.u, w.prim.v);
+  if (w.solids.empty() && !cfg_.transport.shifting()) return lagrangian;
+  transport_velocity(lagrangian, cfg_.transport, w.xdot, w.ydot);
+  return view(s, w, w.xdot, w.ydot);
+}
+
+namespace {
+
+// The centres move with the transport velocity; every other rate starts at 0 (V: add_inviscid).
+void start_rates(const StageView& v, Rates& r) {
+  const int n = v.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
-    r.x[i] = (*tx)[i];
-    r.y[i] = (*ty)[i];
+    r.x[i] = v.tx[i];
+    r.y[i] = v.ty[i];
     r.m[i] = 0.0;
     r.px[i] = 0.0;
     r.py[i] = 0.0;
   }
-  if (cfg_.gravity()) add_gravity(s, w, r);
-  w.f_int_x = r.px;  // what the interparticle terms add to these is internal
-  w.f_int_y = r.py;
-  add_inviscid(s, w, *tx, *ty, r);
-  if (cfg_.viscous()) add_viscous(s, w, r);
-  for (int i = 0; i < n; ++i) {
-    w.f_int_x[i] = r.px[i] - w.f_int_x[i];
-    w.f_int_y[i] = r.py[i] - w.f_int_y[i];
-  }
-  if (!w.solids.empty()) add_walls(s, w, *tx, *ty, r);
-  double t1 = now();
-  if (cfg_.cohesion()) add_surface_tension(s, w, r);
-  if (!s.body.empty()) body_rates(w, r);
-  double t2 = now();
-  remove_internal_torque(s, w, *tx, *ty, r);
+}
+
+}  // namespace
+
+// The terms in a fixed order, each only if the scene enables it. With a symmetry line the rates
+// are those of the extended cloud that prepare() built; the ghosts' entries are computed (they
+// complete their real neighbours' sums) and then not used. What the interparticle terms add is
+// internal, and so is cohesion: the torque removal takes both.
+void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTimers& t) const {
+  const ParticleState& s = cfg_.mirror.enabled ? w.ext : real;
+  r.resize(s.size(), static_cast<int>(s.body.size()));
+  const double t0 = now();
+  const StageView v = transported_view(s, w);
+  start_rates(v, r);
+  if (cfg_.gravity.enabled()) add_gravity(v, cfg_.gravity, cfg_.eos, w.p_flux, r);
+  begin_internal_forces(r, w.angular_momentum);
+  add_inviscid(v, cfg_.ausm, w.inviscid, r);
+  if (cfg_.viscous.enabled()) add_viscous(v, cfg_.viscous, w.viscous, r);
+  end_internal_forces(r, w.angular_momentum);
+  if (!w.solids.empty()) add_walls(v, cfg_.ausm, cfg_.viscous, w.walls, r);
+  const double t1 = now();
+  const SurfaceTensionWork* st = cfg_.surface_tension.enabled() ? &w.surface_tension : nullptr;
+  if (st) add_surface_tension(v, cfg_.surface_tension, w.surface_tension, r);
+  if (!s.body.empty()) body_rates(v, cfg_.gravity, st ? &st->contacts : nullptr, w.walls, r);
+  const double t2 = now();
+  remove_internal_torque(v, st, w.angular_momentum, r);
   for (int i : w.folded) {  // back to the frame of the particle that crossed the line (with_ghosts)
     r.x[i] = -r.x[i];
     r.px[i] = -r.px[i];
@@ -234,249 +233,16 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
   t.surface_tension += t2 - t1;
 }
 
-// The internal terms' net torque per connected region, removed by a rigid rotation field
-// (angular_momentum.hpp, docs/method.md 2.6). Internal: the interparticle fluxes, the remainder,
-// the viscous tractions (f_int, from rates()), cohesion, and the torque sum (x_dot_i - u_i) x p_i
-// of a transport velocity other than u, which is the interparticle exchange's kinematic part.
-// Gravity is external. A region with a particle on a wall or disc is left as it is: a rigid
-// rotation is not a motion the solid allows, whose reaction would take up the field's normal
-// part and leave a net tangential force (a 15 deg film on a wall drifts 0.16 L sideways).
-void Physics::remove_internal_torque(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
-                                     const std::vector<double>& ty, Rates& r) const {
-  const int n = s.size();
-  find_regions(s.x, s.y, s.R, w.nbr, w.n_real, w.regions);
-  const std::vector<std::int32_t>& faces = w.geo.solid_face_offset;
-  for (int i = 0; i < w.n_real; ++i)
-    if (faces[i + 1] > faces[i]) w.regions.closed[w.regions.label[i]] = 0;
-  if (cfg_.cohesion())
-    for (int i = 0; i < n; ++i) {
-      w.f_int_x[i] += w.fst_x[i];
-      w.f_int_y[i] += w.fst_y[i];
-    }
-  const std::vector<double>* tau = nullptr;
-  if (&tx != &w.prim.u) {
-    w.tau_transport.resize(n);
-    for (int i = 0; i < n; ++i)
-      w.tau_transport[i] = (tx[i] - w.prim.u[i]) * s.py[i] - (ty[i] - w.prim.v[i]) * s.px[i];
-    tau = &w.tau_transport;
-  }
-  fvpm::remove_internal_torque(w.regions, s.x, s.y, s.m, w.f_int_x, w.f_int_y, tau, r.px, r.py, w.region_moments);
-}
-
-// AUSM+-up flux of every pair once (the slot of i for j > i), in the frame of the mean transport
-// velocity of the pair. Computing it from both sides would give exact negatives (flux.hpp), so
-// the result is bit-identical to the two-sided loop at half the flux evaluations.
-void Physics::pair_fluxes(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
-                          const std::vector<double>& ty) const {
-  const auto& P = w.prim;
-  const auto& G = w.geo;
-  const int n = s.size();
-  const std::vector<double>& pf = cfg_.gravity() ? w.p_flux : P.p;
-  w.pair_flux.resize(w.nbr.index.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
-    const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
-    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
-      const int j = w.nbr.index[q];
-      if (j < i) continue;
-      StageWork::PairFlux& out = w.pair_flux[q];
-      out = {};
-      const double A = G.beta[q].norm();
-      if (!(A > min_face_over_R * std::max(s.R[i], s.R[j]))) continue;
-      const Vec2 nij = G.beta[q] / A;
-      const FaceState Rj{P.rho[j], Vec2(P.u[j], P.v[j]), pf[j], P.c[j]};
-      const InterfaceFlux f =
-          ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + Vec2(tx[j], ty[j])).dot(nij), cfg_.ausm);
-      out = {A * f.mass, A * f.momentum.x(), A * f.momentum.y()};
-    }
-  }
-}
-
-// Interparticle AUSM+-up fluxes (docs/method.md 2.3, 5) from pair_fluxes. The rest of the
-// moving-interface term, Delta = (gamma_ij x_j - gamma_ji x_i) - beta_ij (x_i + x_j)/2 =
-// (gamma_ij + gamma_ji)(x_j - x_i)/2, is carried by the upwind state (docs/method.md 5.4). Both pieces
-// are antisymmetric in (i, j). tx, ty: transport velocities x_dot (u, or u corrected near walls).
-void Physics::add_inviscid(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
-                           const std::vector<double>& ty, Rates& r) const {
-  pair_fluxes(s, w, tx, ty);
-  const auto& P = w.prim;
-  const auto& G = w.geo;
-  const int n = s.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 xi_dot(tx[i], ty[i]);
-    double dm = 0, dpx = 0, dpy = 0, dV = 0;
-    for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) {
-      const int j = w.nbr.index[q];
-      if (j > i) {
-        const StageWork::PairFlux& f = w.pair_flux[q];
-        dm -= f.m;
-        dpx -= f.px;
-        dpy -= f.py;
-      } else {
-        const StageWork::PairFlux& f = w.pair_flux[w.nbr.rev[q]];
-        dm -= -f.m;
-        dpx -= -f.px;
-        dpy -= -f.py;
-      }
-      const Vec2 xj_dot(tx[j], ty[j]);
-      dV += G.gamma_ij[q].dot(xj_dot - xi_dot);  // corrected eq. (11), Galilean form (docs/method.md 2.4)
-      const double delta = 0.5 * (G.gamma_ij[q] + G.gamma_ji[q]).dot(xj_dot - xi_dot);
-      const int up = delta > 0.0 ? j : i;  // i gains volume from j: it takes j's material
-      dm += P.rho[up] * delta;
-      dpx += P.rho[up] * P.u[up] * delta;
-      dpy += P.rho[up] * P.v[up] * delta;
-    }
-    r.m[i] += dm;
-    r.px[i] += dpx;
-    r.py[i] += dpy;
-    r.V[i] = dV;
-  }
-}
-
-// Wall terms (docs/method.md 2.3, 4.1), per solid face (i, b): pressure -p_b beta_ib from AUSM+-up
-// against the mirror state, no mass flux (impermeable), the no-slip shear force when viscous, and
-// the wall term beta_ib . (u_b - u_i) of the corrected volume equation (docs/method.md 2.4). Each
-// particle writes only its own rates; the force of each face is kept for the body's reaction.
-void Physics::add_walls(const ParticleState& s, StageWork& w, const std::vector<double>& tx,
-                        const std::vector<double>& ty, Rates& r) const {
-  const auto& P = w.prim;
-  const auto& G = w.geo;
-  const int n = s.size();
-  const std::vector<double>& pf = cfg_.gravity() ? w.p_flux : P.p;
-  w.face_force.assign(G.solid_faces.size(), Vec2(0, 0));
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const int f0 = G.solid_face_offset[i], f1 = G.solid_face_offset[i + 1];
-    if (f0 == f1) continue;
-    const Vec2 ui(P.u[i], P.v[i]);
-    const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
-    Vec2 f(0, 0);
-    double dV = 0;
-    for (int q = f0; q < f1; ++q) {
-      const SolidFace& face = G.solid_faces[q];
-      const double A = face.beta.norm();
-      if (!(A > min_face_over_R * s.R[i])) continue;
-      const Vec2 ub = solid_velocity(w.solids, face.solid);
-      Vec2 fq = wall_pressure_force(Li, face.beta, ub, cfg_.ausm);
-      if (cfg_.viscous() && !solid_slips(w.solids, face.solid)) {
-        const double floor = cfg_.wall_delta_min > 0 ? cfg_.wall_delta_min : 0.25 * s.R[i];
-        fq += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, cfg_.mu);
-      }
-      w.face_force[q] = fq;
-      f += fq;
-      dV += face.beta.dot(ub - Vec2(tx[i], ty[i]));
-    }
-    r.px[i] += f.x();
-    r.py[i] += f.y();
-    r.V[i] += dV;
-  }
-}
-
-// Gravity about the hydrostatic state (hydrostatic.hpp): p' = p - p_h for the fluxes, the body
-// force (m_i - rho_h(x_i) V_i) g, and the hydrostatic pressure on the exposed arcs, the part of
-// the free-surface term -p_ambient E_i (p_ambient = 0) that the split leaves.
-void Physics::add_gravity(const ParticleState& s, StageWork& w, Rates& r) const {
-  const Hydrostatic& h = cfg_.hydro;
-  const Vec2 g = cfg_.g;
-  const int n = s.size();
-  w.p_flux.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const Vec2 xi(s.x[i], s.y[i]);
-    const double ph = h.pressure(xi);
-    w.p_flux[i] = w.prim.p[i] - ph;
-    const double excess = s.m[i] - cfg_.eos.density(ph) * w.geo.V[i];
-    r.px[i] += excess * g.x();
-    r.py[i] += excess * g.y();
-  }
-  for (const ExposedArc& a : w.geo.arcs) {
-    const Vec2 f = h.arc_force(Vec2(s.x[a.i], s.y[a.i]), s.R[a.i], a.theta_a, a.theta_b);
-    r.px[a.i] += f.x();
-    r.py[a.i] += f.y();
-  }
-}
-
-// Rigid discs (docs/method.md 4.2): the reaction of every solid face and of the capillary forces at
-// the disc's contact points (the part F_c - F_i the particle does not keep, surface_tension.hpp),
-// plus, with gravity, the hydrostatic pressure the split took out of the faces (p_h at the foot
-// point). Serial sums in face order: the same result on any number of threads.
-void Physics::body_rates(StageWork& w, Rates& r) const {
-  const Solids& solids = w.solids;
-  w.body_force.assign(solids.discs.size(), Vec2(0, 0));
-  // Real particles only: with a symmetry line this is the force on the modelled half of the body.
-  for (std::size_t q = 0; q < w.geo.solid_faces.size(); ++q) {
-    const SolidFace& face = w.geo.solid_faces[q];
-    const int k = solids.disc_index(face.solid);
-    if (k < 0 || face.i >= w.n_real) continue;
-    Vec2 F = -w.face_force[q];
-    if (cfg_.gravity()) F += cfg_.hydro.pressure(face.foot) * face.beta;
-    w.body_force[k] += F;
-  }
-  if (cfg_.cohesion())
-    for (const ContactPoint& c : w.st.contacts) {
-      const int k = solids.disc_index(c.solid);
-      if (k >= 0 && c.i < w.n_real) w.body_force[k] += c.F_c - c.F;
-    }
-  for (std::size_t k = 0; k < solids.discs.size(); ++k) {
-    const Disc& d = solids.discs[k];
-    r.body[4 * k] = d.velocity.x();
-    r.body[4 * k + 1] = d.velocity.y();
-    if (!d.dynamic()) continue;
-    const Vec2 a = cfg_.g + w.body_force[k] / d.mass;
-    r.body[4 * k + 2] = d.vertical_only ? 0.0 : a.x();
-    r.body[4 * k + 3] = a.y();
-  }
-}
-
-void Physics::add_surface_tension(const ParticleState& s, StageWork& w, Rates& r) const {
-  const int n = s.size();
-  w.fst_x.assign(n, 0.0);
-  w.fst_y.assign(n, 0.0);
-  fvpm::add_surface_tension(s.x, s.y, s.R, w.geo, w.solids, cfg_.sigma, w.st, w.fst_x, w.fst_y);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    r.px[i] += w.fst_x[i];
-    r.py[i] += w.fst_y[i];
-  }
-}
-
-// Finite-volume acoustic limit dt <= C V_i / sum_j |beta_ij| (c_i + |u_i|) (docs/method.md 8.3), and the
-// viscous, capillary and gravity limits on the smallest particle length sqrt(V_i).
-// The minima are taken per thread over a static block and then over the threads in order, with
-// std::min throughout (which, like the serial loop, never takes a NaN): a minimum does not
-// depend on the order, so dt is the same for any thread count.
-double Physics::stable_dt(const ParticleState& s, const StageWork& w, DtLimiter& limiter) const {
-  const int n = s.size();
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  const int nthreads = n >= parallel_min_particles ? omp_get_max_threads() : 1;
-  std::vector<double> dt_of_thread(nthreads, inf), h_of_thread(nthreads, inf);
-#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
-  {
-    double dt_t = inf, h_t = inf;
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      double area = 0;
-      for (int q = w.nbr.offset[i]; q < w.nbr.offset[i + 1]; ++q) area += w.geo.beta[q].norm();
-      if (!w.solids.empty())
-        for (int f = w.geo.solid_face_offset[i]; f < w.geo.solid_face_offset[i + 1]; ++f)
-          area += w.geo.solid_faces[f].beta.norm();
-      const double speed = w.prim.c[i] + std::hypot(w.prim.u[i], w.prim.v[i]);
-      if (area > 0) dt_t = std::min(dt_t, cfg_.cfl * w.geo.V[i] / (area * speed));
-      h_t = std::min(h_t, std::sqrt(w.geo.V[i]));
-    }
-    dt_of_thread[omp_get_thread_num()] = dt_t;
-    h_of_thread[omp_get_thread_num()] = h_t;
-  }
-  double dt_a = inf, h_min = inf;
-  for (int k = 0; k < nthreads; ++k) {
-    dt_a = std::min(dt_a, dt_of_thread[k]);
-    h_min = std::min(h_min, h_of_thread[k]);
-  }
+// The smallest of the terms' limits, in a fixed order (ties go to the first). The limits that
+// need no geometry take the smallest particle length sqrt(V_i); each is +inf when its term is off.
+double Physics::stable_dt(const ParticleState& real, const StageWork& w, DtLimiter& limiter) const {
+  const StageView v = view(cfg_.mirror.enabled ? w.ext : real, w, w.prim.u, w.prim.v);
+  const double h_min = parallel_min(w.n_real, [&](int i) { return std::sqrt(w.geo.V[i]); });
   const double rho0 = cfg_.eos.rho0;
-  const double candidates[] = {dt_a, dt_viscous(rho0, h_min, cfg_.mu), dt_capillary(rho0, h_min, cfg_.sigma),
-                               dt_gravity(h_min, cfg_.g.norm()), dt_body(h_min, cfg_.cfl, max_body_speed(s))};
+  const double candidates[] = {acoustic_dt(v, cfg_.cfl), dt_viscous(rho0, h_min, cfg_.viscous.mu),
+                               dt_capillary(rho0, h_min, cfg_.surface_tension.sigma),
+                               dt_gravity(h_min, cfg_.gravity.g.norm()),
+                               dt_body(h_min, cfg_.cfl, max_body_speed(real.body))};
   const DtLimiter names[] = {DtLimiter::acoustic, DtLimiter::viscous, DtLimiter::capillary, DtLimiter::gravity,
                              DtLimiter::body};
   double dt = candidates[0];

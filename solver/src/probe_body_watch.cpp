@@ -3,7 +3,7 @@
 namespace fvpm {
 
 BodyWatchProbe::BodyWatchProbe(const Scene& scene, const PhysicsConfig& cfg)
-    : g_(cfg.g), datum_(cfg.hydro.datum()), radius_(scene.body.radius),
+    : g_(cfg.gravity.g), datum_(cfg.gravity.hydro.datum()), radius_(scene.body.radius),
       sink_depth_(scene.probe.body_watch.sink_depth), watch_(g_, datum_, radius_, sink_depth_) {}
 
 // At a checkpoint the watch is still open (a decision ends the run): its deepest centre depth so

@@ -14,7 +14,7 @@ double free_perimeter(const Scene::Drop& drop) {
 }  // namespace
 
 CapillaryScaleProbe::CapillaryScaleProbe(const Scene& scene, const PhysicsConfig& cfg)
-    : E_surface_(scene.fluid.sigma * free_perimeter(scene.drop)), sigma_(cfg.sigma), mu_(cfg.mu) {}
+    : E_surface_(scene.fluid.sigma * free_perimeter(scene.drop)), sigma_(cfg.surface_tension.sigma), mu_(cfg.viscous.mu) {}
 
 void CapillaryScaleProbe::observe(const ProbeView&, const Diagnostics& d, std::vector<double>& values) {
   values.push_back(d.KE / E_surface_);

@@ -23,7 +23,7 @@ std::vector<std::string> ContactAngleProbe::notes() const {
 }
 
 void ContactAngleProbe::observe(const ProbeView& v, const Diagnostics& d, std::vector<double>& values) {
-  last_ = measure_contact_angle(v.s.x, v.s.y, v.s.R, v.w.geo.V, v.w.geo, v.w.solids, wall_, v.w.st.contacts,
+  last_ = measure_contact_angle(v.s.x, v.s.y, v.s.R, v.w.geo.V, v.w.geo, v.w.solids, wall_, v.w.surface_tension.contacts,
                                 exclusion_);
   const ContactAngle& c = last_;
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -308,7 +308,7 @@ void add_body_entries(const SummarySource& src, nlohmann::json& j) {
                  {"velocity", {hb.body_velocity.x(), hb.body_velocity.y()}},
                  {"force", {hb.body_force.x(), hb.body_force.y()}}, {"contacts", hb.body_contacts}};
   }
-  if (src.cfg.gravity()) j["hydrostatic_datum"] = src.cfg.hydro.datum();
+  if (src.cfg.gravity.enabled()) j["hydrostatic_datum"] = src.cfg.gravity.hydro.datum();
 }
 
 }  // namespace

@@ -291,7 +291,7 @@ Solids scene_solids(const Scene& scene) {
     d.theta_e = scene.body.theta_e;
     d.velocity = Vec2(scene.body.velocity_x, scene.body.velocity_y);
     // On a symmetry line only the half on the modelled side is modelled, and it feels only the
-    // real particles' forces (Physics::body_rates): its mass is the half's.
+    // real particles' forces (walls.hpp body_rates): its mass is the half's.
     d.mass = scene.body.density * std::numbers::pi * d.radius * d.radius * (scene.symmetry.enabled ? 0.5 : 1.0);
     d.vertical_only = scene.body.motion == "vertical";
     s.discs.push_back(d);
@@ -299,19 +299,21 @@ Solids scene_solids(const Scene& scene) {
   return s;
 }
 
+// Each term's parameters from its own scene section (and the lattice spacing where a length
+// scales with it).
 PhysicsConfig physics_config(const Scene& scene) {
+  const double dx = lattice_spacing(scene);
   PhysicsConfig c;
   c.eos = TaitEOS{scene.fluid.rho0, scene.fluid.c0, scene.fluid.gamma};
-  c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
-  c.mu = scene.fluid.mu;
-  c.sigma = scene.fluid.sigma;
-  c.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);
   c.cfl = scene.run.cfl;
-  c.wall_delta_min = 0.25 * lattice_spacing(scene);  // docs/method.md 4.1
-  c.wall_layer = 0.5 * lattice_spacing(scene);       // walls.hpp wall_approach_correction
-  c.shift_speed = scene.transport.shift_speed;
   c.mirror = symmetry_line(scene);
-  if (c.shifting()) c.wall_floor = 0.25 * lattice_spacing(scene);  // walls.hpp wall_approach_correction
+  c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
+  c.viscous = ViscousParams{scene.fluid.mu, 0.25 * dx};  // docs/method.md 4.1
+  c.surface_tension = SurfaceTensionParams{scene.fluid.sigma};
+  c.gravity.g = Vec2(scene.gravity.g_x, scene.gravity.g_y);  // its hydrostatic state: simulation.cpp
+  c.transport.shift_speed = scene.transport.shift_speed;
+  c.transport.wall_layer = 0.5 * dx;                               // walls.hpp wall_approach_correction
+  if (c.transport.shifting()) c.transport.wall_floor = 0.25 * dx;  // walls.hpp wall_approach_correction
   return c;
 }
 

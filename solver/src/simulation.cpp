@@ -61,14 +61,16 @@ RunState start_state(const Scene& scene, const Solids& solids, const RunOptions&
   RunState rs;
   rs.s = make_initial_state(scene, solids);
   rs.s.body = initial_body_state(solids);
-  if (cfg.gravity()) {
+  GravityParams& gravity = cfg.gravity;
+  if (gravity.enabled()) {
     Geometry geo;
     compute_geometry_with_ghosts(rs.s, solids, cfg.mirror, geo);
     std::vector<ExposedArc> real_arcs;  // a ghost's arc mirrors a real one: the datum is the real surface's
     for (const ExposedArc& a : geo.arcs)
       if (a.i < rs.s.size()) real_arcs.push_back(a);
-    cfg.hydro = Hydrostatic(cfg.eos, cfg.g, balanced_datum(cfg.eos, cfg.g, rs.s.x, rs.s.y, rs.s.R, real_arcs));
-    if (scene.initial.from.empty()) apply_hydrostatic_density(rs.s, geo, cfg.hydro);  // a lattice starts at rest
+    const double datum = balanced_datum(cfg.eos, gravity.g, rs.s.x, rs.s.y, rs.s.R, real_arcs);
+    gravity.hydro = Hydrostatic(cfg.eos, gravity.g, datum);
+    if (scene.initial.from.empty()) apply_hydrostatic_density(rs.s, geo, gravity.hydro);  // a lattice starts at rest
   }
   if (!opt.restart.empty()) return read_checkpoint(opt.restart, scene.scene_hash());
   return rs;
@@ -213,7 +215,7 @@ class Run {
   const Clock::time_point t_start_;
   PhysicsConfig cfg_;
   const Solids solids_;
-  RunState rs_;  // start_state also sets cfg_.hydro
+  RunState rs_;  // start_state also sets cfg_.gravity.hydro
   ProbeSet probes_;
   const Physics physics_;
   const double preflight_dt_;                 // 0 for a restart
@@ -366,7 +368,7 @@ HistoryRow Run::history_row(double dt, DtLimiter lim) {
   if (has_body_) {
     h.body_centre = Vec2(s.body[0], s.body[1]);
     h.body_velocity = Vec2(s.body[2], s.body[3]);
-    h.body_force = w_.body_force.empty() ? Vec2(0, 0) : w_.body_force[0];
+    h.body_force = w_.walls.body_force.empty() ? Vec2(0, 0) : w_.walls.body_force[0];
     // On a symmetry line the solver holds the modelled half's force; report the whole body's.
     if (cfg_.mirror.enabled) h.body_force = Vec2(0.0, 2.0 * h.body_force.y());
     h.body_contacts = solid_contacts(w_.geo, body_solid_, s.size());

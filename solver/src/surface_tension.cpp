@@ -1,9 +1,13 @@
+// Surface tension: the cohesion sweep over the free-surface vertices with adhesion at the contact
+// points (docs/method.md 9), the stage's term and its time-step limit.
 #include "fvpm/surface_tension.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
-#include "fvpm/walls.hpp"
+#include "fvpm/parallel.hpp"
 
 namespace fvpm {
 
@@ -16,6 +20,21 @@ Vec2 cohesion_direction(const Vec2& x_i, double R_i, const Vec2& x_j, double R_j
   if ((P - x_i).dot(perp) < 0.0) perp = -perp;
   const double s = (R_i - R_j) / d;
   return std::sqrt(std::max(0.0, 1.0 - s * s)) * e - s * perp;
+}
+
+Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot) {
+  const Vec2 t(-normal_at_Pf.y(), normal_at_Pf.x());
+  return (foot - P_f).dot(t) >= 0.0 ? t : Vec2(-t);
+}
+
+Vec2 adhesion_force(const Vec2& F_c, const Vec2& n_t, double sigma, double theta_e_deg) {
+  const double cos_e = std::cos(theta_e_deg * (std::numbers::pi / 180.0));
+  return (F_c.dot(n_t) - sigma * cos_e) * n_t;
+}
+
+Adhesion adhesion_at(const Solids& solids, int b, const Vec2& P_f, const Vec2& x_i, const Vec2& F_c, double sigma) {
+  const Vec2 n_t = contact_tangent(P_f, solid_normal_at(solids, b, P_f), solid_foot(solids, b, x_i));
+  return Adhesion{n_t, adhesion_force(F_c, n_t, sigma, solid_theta_e(solids, b))};
 }
 
 void add_surface_tension(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
@@ -83,6 +102,23 @@ void add_cohesion(const std::vector<double>& x, const std::vector<double>& y, co
                   const Geometry& g, double sigma, std::vector<double>& fx, std::vector<double>& fy) {
   SurfaceTensionWork work;
   add_surface_tension(x, y, R, g, Solids{}, sigma, work, fx, fy);
+}
+
+void add_surface_tension(const StageView& v, const SurfaceTensionParams& prm, SurfaceTensionWork& work, Rates& r) {
+  const int n = v.size();
+  work.fx.assign(n, 0.0);
+  work.fy.assign(n, 0.0);
+  add_surface_tension(v.s.x, v.s.y, v.s.R, v.geo, v.solids, prm.sigma, work, work.fx, work.fy);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
+  for (int i = 0; i < n; ++i) {
+    r.px[i] += work.fx[i];
+    r.py[i] += work.fy[i];
+  }
+}
+
+double dt_capillary(double rho, double dx, double sigma) {
+  if (!(sigma > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(rho * dx * dx * dx / (2.0 * std::numbers::pi * sigma));
 }
 
 }  // namespace fvpm

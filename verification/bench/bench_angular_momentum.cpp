@@ -34,8 +34,8 @@ struct JitteredDrop {
   }
   static PhysicsConfig config() {
     PhysicsConfig cfg;
-    cfg.sigma = 1.0;
-    cfg.mu = 0.0166;
+    cfg.surface_tension.sigma = 1.0;
+    cfg.viscous.mu = 0.0166;
     return cfg;
   }
   void step() {
@@ -51,19 +51,19 @@ void BM_AngularMomentumStep(benchmark::State& state) {
   JitteredDrop d(static_cast<int>(state.range(0)));
   const int n = d.s.size();
   Regions g;
-  RegionMoments mom = d.w.region_moments;
+  RegionMoments mom = d.w.angular_momentum.region_moments;
   StepTorque torque;
   std::vector<double> fx, fy, px(n), py(n);
   for (auto _ : state) {
-    torque.begin(d.w.regions, mom, d.s.x, d.s.y, d.s.px, d.s.py);
+    torque.begin(d.w.angular_momentum.regions, mom, d.s.x, d.s.y, d.s.px, d.s.py);
     for (int stage = 0; stage < 2; ++stage) {
       fx = d.r.px;  // Physics::rates: the rates before the interparticle terms, then the difference
       fy = d.r.py;
       for (int i = 0; i < n; ++i) {
         fx[i] = d.r.px[i] - fx[i];
         fy[i] = d.r.py[i] - fy[i];
-        fx[i] += d.w.fst_x[i];  // cohesion
-        fy[i] += d.w.fst_y[i];
+        fx[i] += d.w.surface_tension.fx[i];  // cohesion
+        fy[i] += d.w.surface_tension.fy[i];
       }
       find_regions(d.s.x, d.s.y, d.s.R, d.w.nbr, n, g);
       px = d.r.px;

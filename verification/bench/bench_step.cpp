@@ -21,9 +21,9 @@ enum Term { bare = 0, cohesion = 1, viscous = 2, gravity = 3, all_terms = 4 };
 PhysicsConfig config_with(Term t) {
   PhysicsConfig cfg;
   const bool all = t == all_terms;
-  cfg.sigma = (all || t == cohesion) ? 1.0 : 0.0;
-  cfg.mu = (all || t == viscous) ? 0.0166 : 0.0;
-  if (all || t == gravity) cfg.g = Vec2(0.0, -1.0);
+  cfg.surface_tension.sigma = (all || t == cohesion) ? 1.0 : 0.0;
+  cfg.viscous.mu = (all || t == viscous) ? 0.0166 : 0.0;
+  if (all || t == gravity) cfg.gravity.g = Vec2(0.0, -1.0);
   return cfg;
 }
 
@@ -55,7 +55,7 @@ void time_steps(benchmark::State& state, int n_side, double R_over_dx, const Phy
 void BM_Step(benchmark::State& state) {
   const fvpm::bench::ThreadCount threads(static_cast<int>(state.range(1)));
   PhysicsConfig cfg = config_with(state.range(2) ? viscous : bare);
-  cfg.sigma = 1.0;
+  cfg.surface_tension.sigma = 1.0;
   time_steps(state, static_cast<int>(state.range(0)), 0.1 * static_cast<double>(state.range(3)), cfg);
 }
 

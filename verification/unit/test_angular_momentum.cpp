@@ -32,8 +32,8 @@ ParticleState jittered_drop(int L_over_dx, double L, double cx, unsigned seed, c
 // The laplace case's fluid (rho0 = sigma = 1, c0 = 10), Oh = 0.0166 on L = 1.
 PhysicsConfig capillary_fluid() {
   PhysicsConfig cfg;
-  cfg.mu = 0.0166;
-  cfg.sigma = 1.0;
+  cfg.viscous.mu = 0.0166;
+  cfg.surface_tension.sigma = 1.0;
   return cfg;
 }
 
@@ -204,13 +204,13 @@ TEST_CASE("angular momentum: a drop on a wall is left alone, a free drop beside 
   Rates r;
   ph.prepare(s, w, t);
   ph.rates(s, w, r, t);
-  REQUIRE(w.regions.count == 2);
-  const int c_wall = w.regions.label[0], c_free = w.regions.label[n_wall];
+  REQUIRE(w.angular_momentum.regions.count == 2);
+  const int c_wall = w.angular_momentum.regions.label[0], c_free = w.angular_momentum.regions.label[n_wall];
   REQUIRE(c_wall != c_free);
-  CHECK(!w.regions.closed[c_wall]);
-  CHECK(w.region_moments.alpha[c_wall] == 0.0);
-  REQUIRE(w.regions.closed[c_free]);
-  REQUIRE(w.region_moments.alpha[c_free] != 0.0);  // the jittered free drop had an internal torque
+  CHECK(!w.angular_momentum.regions.closed[c_wall]);
+  CHECK(w.angular_momentum.region_moments.alpha[c_wall] == 0.0);
+  REQUIRE(w.angular_momentum.regions.closed[c_free]);
+  REQUIRE(w.angular_momentum.region_moments.alpha[c_free] != 0.0);  // the jittered free drop had an internal torque
   // dL/dt of the free region's rates about its centre: zero to round-off (no external term).
   double M = 0, mx = 0, my = 0;
   for (int i = n_wall; i < s.size(); ++i) {
@@ -225,7 +225,7 @@ TEST_CASE("angular momentum: a drop on a wall is left alone, a free drop beside 
     scale += std::hypot(s.x[i] - xc, s.y[i] - yc) * std::hypot(r.px[i], r.py[i]);
   }
   CHECK(std::abs(T) <= 1e-14 * scale);
-  CHECK(std::abs(w.region_moments.T[c_free]) > 1e-10 * scale);  // what was removed was not round-off
+  CHECK(std::abs(w.angular_momentum.region_moments.T[c_free]) > 1e-10 * scale);  // what was removed was not round-off
 }
 
 TEST_CASE("angular momentum: a half scene on a symmetry line gives the whole scene's motion", "[angular_momentum][mirror]") {

@@ -85,7 +85,7 @@ TEST_CASE("free-slip wall: no shear, so a layer sliding along it keeps its momen
     initialise_at_rest(s, solids, 1.0);
     for (int i = 0; i < s.size(); ++i) s.px[i] = 0.1 * s.m[i];
     PhysicsConfig cfg;
-    cfg.mu = 0.05;
+    cfg.viscous.mu = 0.05;
     Physics ph(cfg, solids);
     Integrator integ(2);
     StageWork w;
@@ -125,7 +125,7 @@ TEST_CASE("symmetry line: a particle that crosses it carries on as its mirror pa
     initialise_at_rest(s, Solids{}, 1.0, line);
     for (int i = 0; i < n; ++i) s.px[i] = (s.x[i] > 0 ? -4.0 : 4.0) * s.m[i];
     PhysicsConfig cfg;
-    cfg.mu = 0.01;
+    cfg.viscous.mu = 0.01;
     cfg.mirror = line;
     Physics ph(cfg, Solids{});
     Integrator integ(2);

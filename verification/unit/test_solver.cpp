@@ -26,8 +26,8 @@ SmallRun advance(int threads, double skin_over_R, int steps, int rk_stages = 2, 
   scene.drop.jitter = 0.1;
   scene.kernel.R_over_dx = 1.2;
   PhysicsConfig cfg;
-  cfg.mu = 0.02;
-  cfg.sigma = 1.0;
+  cfg.viscous.mu = 0.02;
+  cfg.surface_tension.sigma = 1.0;
   cfg.skin_over_R = skin_over_R;
   Physics ph(cfg, Solids{});
   SmallRun run{make_drop_lattice(scene)};

@@ -5,7 +5,8 @@
 #include <limits>
 #include <random>
 
-#include "fvpm/timestep.hpp"
+#include "fvpm/hydrostatic.hpp"
+#include "fvpm/surface_tension.hpp"
 #include "fvpm/viscous.hpp"
 
 using fvpm::GradientLSQ;

@@ -94,8 +94,8 @@ TEST_CASE("walls: a drop on a wall exchanges no mass with it (rates of a moving 
     s.py[i] = 0.3 * U(gen) * s.m[i];
   }
   PhysicsConfig cfg;
-  cfg.mu = 0.05;
-  cfg.sigma = 1.0;
+  cfg.viscous.mu = 0.05;
+  cfg.surface_tension.sigma = 1.0;
   const Physics ph(cfg, floor_wall(70.0));
   StageWork w;
   PhaseTimers t;

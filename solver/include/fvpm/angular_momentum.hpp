@@ -15,9 +15,12 @@
 //  * one in contact with a wall or disc: a rigid rotation is not a motion the solid allows, and
 //    the solid's reaction to the field would leave a net force (docs/method.md 2.6).
 // Every sum runs serially in particle order: the same bits on any number of threads.
+// The stage's part (AngularMomentumWork and the functions after it) wraps the first.
 #include <vector>
 
 #include "fvpm/neighbours.hpp"
+#include "fvpm/stage.hpp"
+#include "fvpm/surface_tension.hpp"
 
 namespace fvpm {
 
@@ -55,6 +58,30 @@ double remove_internal_torque(const Regions& g, const std::vector<double>& x, co
                               const std::vector<double>& m, const std::vector<double>& fx,
                               const std::vector<double>& fy, const std::vector<double>* tau_extra,
                               std::vector<double>& px_rate, std::vector<double>& py_rate, RegionMoments& mom);
+
+// Scratch of the stage's torque removal: the stage's regions and their sums (the step's
+// StepTorque starts from those of its first stage), the momentum rates of the internal terms, the
+// transport velocity's torque per particle.
+struct AngularMomentumWork {
+  Regions regions;
+  RegionMoments region_moments;
+  std::vector<double> f_int_x, f_int_y, tau_transport;
+};
+
+// Around the interparticle terms (the fluxes, the remainder, the viscous tractions): the momentum
+// rates before them, then what they added, into work.f_int_x, f_int_y.
+void begin_internal_forces(const Rates& r, AngularMomentumWork& work);
+void end_internal_forces(const Rates& r, AngularMomentumWork& work);
+
+// The stage's internal torque removed per connected region (docs/method.md 2.6): internal are the
+// forces of end_internal_forces, cohesion (the forces of surface_tension, if given) and the
+// torque sum (x_dot_i - u_i) x p_i of a transport velocity other than u, the interparticle
+// exchange's kinematic part. Gravity is external. A region with a particle on a wall or disc is
+// left as it is: a rigid rotation is not a motion the solid allows, whose reaction would take up
+// the field's normal part and leave a net tangential force (a 15 deg film on a wall drifts 0.16 L
+// sideways).
+void remove_internal_torque(const StageView& v, const SurfaceTensionWork* surface_tension, AngularMomentumWork& work,
+                            Rates& r);
 
 // The step's angular momentum balance per closed region. Runge-Kutta methods conserve linear
 // invariants but not the quadratic sum x_i x p_i: even where no stage's rates carry a torque,

@@ -23,7 +23,11 @@
 //  * |M_L|, |M_R| >= 1, same sign: pure upwind (M_p and p_u vanish since Mbar^2 >= 1).
 // The ill-conditioned-pair split of docs/method.md 5.4 is the caller's job; so is the choice of reconstructed
 // (L, R) states and the wall mirror state of docs/method.md 4.1.
-// Pure functions: no allocation, no I/O, no threads.
+// The flux functions are pure: no allocation, no I/O, no threads. The stage's pressure term built
+// on them, add_inviscid, and its time-step limit, acoustic_dt, follow at the end.
+#include <vector>
+
+#include "fvpm/stage.hpp"
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
@@ -72,5 +76,21 @@ AusmInterface ausm_plus_up_interface(const FaceState& L, const FaceState& R, con
 // Moving-interface flux F.n - U w of docs/method.md 5.3 (d(V U)_L/dt -= |beta| * flux).
 InterfaceFlux ausm_plus_up_flux(const FaceState& L, const FaceState& R, const Vec2& n, double w,
                                 const AusmParams& prm = {});
+
+// Scratch of add_inviscid: A |beta_ij| times the AUSM+-up flux (mass, momentum x, y) of each pair,
+// computed once, in the slot of the lower index; the other particle reads it negated (the flux is
+// exactly antisymmetric).
+struct InviscidWork {
+  struct PairFlux { double m = 0, px = 0, py = 0; };
+  std::vector<PairFlux> pair_flux;
+};
+
+// Interparticle AUSM+-up fluxes and the moving-interface remainder into the mass and momentum
+// rates; the volume rate of the corrected eq. (11) (docs/method.md 2.3, 2.4, 5). Always on.
+void add_inviscid(const StageView& v, const AusmParams& prm, InviscidWork& work, Rates& r);
+
+// Finite-volume acoustic limit dt <= cfl V_i / sum_j |beta_ij| (c_i + |u_i|), the sum over the
+// interparticle and solid faces, over the real particles (docs/method.md 8.3); +inf without faces.
+double acoustic_dt(const StageView& v, double cfl);
 
 }  // namespace fvpm

@@ -11,7 +11,7 @@
 // approximately V_i grad p for a disordered cloud, and AUSM's pressure diffusion turns the
 // hydrostatic pressure difference of two particles at rest into a mass flux). The replaced terms
 // have the same continuum limit: sum_j p_h beta_ij + solid and exposed-arc terms -> V_i grad p_h.
-// The p_h part of the free-surface term does not cancel and is kept (Physics::add_gravity).
+// The p_h part of the free-surface term does not cancel and is kept (add_gravity).
 //
 // Exact Tait hydrostatics, z = depth below the datum along g, B = rho0 c0^2 / gamma:
 //     dp/dz = rho(p) |g|,  rho = rho0 (1 + p/B)^(1/gamma)
@@ -21,6 +21,7 @@
 
 #include "fvpm/eos.hpp"
 #include "fvpm/geometry.hpp"
+#include "fvpm/stage.hpp"
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
@@ -55,5 +56,23 @@ class Hydrostatic {
 double balanced_datum(const TaitEOS& eos, const Vec2& g, const std::vector<double>& x,
                       const std::vector<double>& y, const std::vector<double>& R,
                       const std::vector<ExposedArc>& arcs);
+
+// The gravity term's parameters (scene [gravity]).
+struct GravityParams {
+  Vec2 g{0.0, 0.0};  // [m/s^2]; 0 disables the term
+  // The reference state it runs about: set with g (simulation.cpp, from the initial particles;
+  // else Physics sets a datum at 0).
+  Hydrostatic hydro;
+  bool enabled() const { return g.x() != 0.0 || g.y() != 0.0; }
+};
+
+// Gravity about the hydrostatic state: p_flux = p - p_h, the pressure the fluxes see; the body
+// force (m_i - rho_h(x_i) V_i) g and the hydrostatic pressure on the exposed arcs into the
+// momentum rates. eos: the fluid's.
+void add_gravity(const StageView& v, const GravityParams& prm, const TaitEOS& eos, std::vector<double>& p_flux,
+                 Rates& r);
+
+// Body force: dt <= 0.25 sqrt(dx / |g|)  (docs/method.md 8.3) [s]. +inf if g == 0.
+double dt_gravity(double dx, double g);
 
 }  // namespace fvpm

@@ -9,7 +9,7 @@ namespace fvpm {
 
 class LaplacePressureProbe : public Probe {
  public:
-  explicit LaplacePressureProbe(const PhysicsConfig& cfg) : sigma_(cfg.sigma) {}
+  explicit LaplacePressureProbe(const PhysicsConfig& cfg) : sigma_(cfg.surface_tension.sigma) {}
   std::string name() const override { return "laplace_pressure"; }
   std::vector<ProbeColumn> columns() const override { return {{"eps_p", "R", "eps_p"}, {"p_spread", "eps_p"}}; }
   void observe(const ProbeView& v, const Diagnostics& d, std::vector<double>& values) override;

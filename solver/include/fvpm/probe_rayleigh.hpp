@@ -8,7 +8,7 @@ namespace fvpm {
 
 class RayleighProbe : public Probe {
  public:
-  explicit RayleighProbe(const PhysicsConfig& cfg) : rho0_(cfg.eos.rho0), sigma_(cfg.sigma) {}
+  explicit RayleighProbe(const PhysicsConfig& cfg) : rho0_(cfg.eos.rho0), sigma_(cfg.surface_tension.sigma) {}
   std::string name() const override { return "rayleigh"; }
   std::vector<ProbeColumn> columns() const override { return {{"t_star", "t"}}; }
   void start(const ProbeView&, const Diagnostics& d) override;

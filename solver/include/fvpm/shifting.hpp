@@ -19,11 +19,15 @@
 //     its floor, then keeps every centre at least 0.25 dx from the wall.
 // Not bit-identical to Lagrangian transport, and it leaves a small steady circulation (KE* ~ 1e-6
 // to 1e-5 on a wall, verification/cases/contact_angle/README.md), so the paper's cases run without it.
+//
+// The stage's transport velocity (transport_velocity, at the end) is u plus shifting plus the
+// wall-approach correction of walls.hpp; every term reads it (StageView::tx, ty).
 #include <vector>
 
 #include "fvpm/geometry.hpp"
 #include "fvpm/neighbours.hpp"
 #include "fvpm/solids.hpp"
+#include "fvpm/stage.hpp"
 
 namespace fvpm {
 
@@ -41,5 +45,23 @@ void add_shifting_velocity(const ShiftInputs& in, double U_s, std::vector<double
 
 // d/dr of the 2-D Wendland C2 kernel with support radius `support` (W integrates to 1) [1/m^3].
 double wendland_c2_dwdr(double r, double support);
+
+// Parameters of the transport velocity (scene [transport], and the lattice spacing).
+struct TransportParams {
+  // Speed scale of particle shifting [m/s]; 0 = Lagrangian transport, not computed.
+  double shift_speed = 0.0;
+  // Wall layer of the wall-approach correction (walls.hpp wall_approach_correction) [m]
+  // (setup.cpp: 0.5 dx, the initial lattice distance). 0: 0.5 R_i.
+  double wall_layer = 0.0;
+  // Floor of that correction (walls.hpp; setup.cpp: 0.25 dx with shifting, else 0) [m].
+  double wall_floor = 0.0;
+  bool shifting() const { return shift_speed > 0.0; }
+};
+
+// The stage's transport velocity into (xdot, ydot): u, plus the shifting velocity if enabled, then
+// the wall-approach correction of that velocity summed over the solid faces of i. Reads neither
+// v.tx nor v.ty. Called only with solids or shifting: elsewhere x_dot = u.
+void transport_velocity(const StageView& v, const TransportParams& prm, std::vector<double>& xdot,
+                        std::vector<double>& ydot);
 
 }  // namespace fvpm

@@ -2,7 +2,11 @@
 // Viscous stresses at interparticle faces and walls (docs/method.md sections 6 and 4.1).
 // Convention: (grad u)_ab = du_a/dx_b. Newtonian stress, paper eq. (1)-(4) / docs/method.md 2.1:
 //   tau = mu (G + G^T) - (2/3) mu tr(G) I.
-// Pure functions: no allocation, no I/O, no threads.
+// The gradient and stress functions are pure: no allocation, no I/O, no threads. The stage's
+// viscous term built on them, add_viscous, and its time-step limit follow at the end.
+#include <vector>
+
+#include "fvpm/stage.hpp"
 #include "fvpm/vec2.hpp"
 
 namespace fvpm {
@@ -48,5 +52,26 @@ Vec2 viscous_face_traction(const Mat2& G_i, const Mat2& G_j, const Vec2& x_i, co
 // (docs/method.md 4.1: 0.25 dx); length_beta = |beta_ib| [m]. Free-slip walls: do not call.
 Vec2 wall_traction(const Vec2& u_i, const Vec2& u_wall, const Vec2& n_b, double distance,
                    double length_beta, double mu);
+
+// The viscous term's parameters (scene [fluid] mu, and the lattice spacing).
+struct ViscousParams {
+  double mu = 0.0;  // dynamic viscosity [Pa s]; 0 disables the term
+  // Floor of the wall distance delta_i in the no-slip shear stress mu u_t / delta_i and in the
+  // gradient's wall points [m] (docs/method.md 4.1: 0.25 dx; setup.cpp). 0: 0.25 R_i.
+  double wall_delta_min = 0.0;
+  bool enabled() const { return mu > 0.0; }
+};
+
+// Scratch of add_viscous: the least-squares velocity gradient of every particle.
+struct ViscousWork {
+  std::vector<Mat2> grad;
+};
+
+// Viscous stress at the interparticle faces into the momentum rates (docs/method.md 6); the wall
+// shear is the solids' term (walls.hpp add_walls).
+void add_viscous(const StageView& v, const ViscousParams& prm, ViscousWork& work, Rates& r);
+
+// Viscous diffusion: dt <= C_v rho dx^2 / mu  (docs/method.md 8.3) [s]. +inf if mu <= 0.
+double dt_viscous(double rho, double dx, double mu, double C_v = 0.125);
 
 }  // namespace fvpm

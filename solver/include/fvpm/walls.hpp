@@ -1,6 +1,7 @@
 #pragma once
-// Wall (solid boundary) terms of the FVPM system, as pure functions of one particle state and one
-// solid face: no neighbour loops, no I/O, no threads.
+// The solids' term (walls and discs): the face functions, pure functions of one particle state
+// and one solid face (no neighbour loops, no I/O, no threads); then the stage's wall term, the
+// discs' equations of motion and the body time-step limit, with their scratch.
 //
 // Impermeable wall b moving with surface velocity u_b (docs/method.md 2.3, 4.1), no ghost particles:
 //   mass       0
@@ -14,10 +15,16 @@
 // (docs/method.md 4.1): a particle moving into the wall is pushed back. The mass term is NOT
 // taken from AUSM (it would be round-off, not zero): impermeability is exact by construction.
 //
-// Adhesion at a contact point P_f (paper eqs. 16-17, docs/method.md 9.2 and [A7]); see adhesion_force.
+// Adhesion at a contact point P_f is surface tension's (surface_tension.hpp).
+#include <vector>
+
 #include "fvpm/flux.hpp"
+#include "fvpm/hydrostatic.hpp"
 #include "fvpm/solids.hpp"
+#include "fvpm/stage.hpp"
+#include "fvpm/surface_tension.hpp"
 #include "fvpm/vec2.hpp"
+#include "fvpm/viscous.hpp"
 
 namespace fvpm {
 
@@ -59,30 +66,31 @@ Vec2 wall_pressure_force(const FaceState& s, const Vec2& beta_ib, const Vec2& u_
 Vec2 wall_approach_correction(const Vec2& u_i, const Vec2& u_b, const Vec2& N, double s, double layer,
                               double floor = 0.0);
 
-// n_t of eq. (17): the unit tangent of the solid surface at the contact point P_f that points
-// INTO THE LIQUID, i.e. from P_f toward the foot point of the contact particle's centre on the
-// solid (docs/method.md 9.2). normal_at_Pf: unit solid normal at P_f (into the fluid).
-Vec2 contact_tangent(const Vec2& P_f, const Vec2& normal_at_Pf, const Vec2& foot);
-
-// Capillary force applied to a contact particle i for ONE free-surface vertex, paper eq. (17)
-// in the reading of docs/method.md 9.2 (the only one that gives Young's equilibrium):
-//   F_c = sigma t_ij, the cohesive force on i from the vertex at the other end of i's exposed
-//         arc that ends on the solid at P_f;
-//   cos theta_d = F_c . n_t / |F_c|   (dynamic angle between the cohesive force and the wall);
-//   F_i = (|F_c| cos theta_d - sigma cos theta_e) n_t = (F_c . n_t - sigma cos theta_e) n_t.
-// The wall-normal part of F_c is not applied to i (the wall balances it) and the adhesion
-// sigma_SV - sigma_SL = sigma cos theta_e (eq. 16) pulls toward the vapour. With |F_c| = sigma:
-// sigma (cos theta_d - cos theta_e) n_t, i.e. theta_d < theta_e (over-spread) pulls the contact
-// line back into the liquid, theta_d > theta_e pushes it out, zero at theta_d = theta_e.
-// The solid receives F_c - F_i (a dynamic disc feels it: Physics::body_rates). theta_e in degrees.
-Vec2 adhesion_force(const Vec2& F_c, const Vec2& n_t, double sigma, double theta_e_deg);
-
-// Adhesion at a contact point P_f on solid b, of the contact particle centred at x_i whose cohesion
-// share there is F_c: n_t (contact_tangent, from the solid's normal at P_f and x_i's foot point) and
-// the force of eq. (17) with the solid's theta_e. The one call the cohesion sweep makes per contact.
-struct Adhesion {
-  Vec2 n_t, F;
+// Scratch of the solids' term.
+struct WallWork {
+  std::vector<Vec2> face_force;  // force on the particle through each solid face [N/m]
+  std::vector<Vec2> body_force;  // fluid force on each disc [N/m] (with discs; the run's history reads it)
 };
-Adhesion adhesion_at(const Solids& solids, int b, const Vec2& P_f, const Vec2& x_i, const Vec2& F_c, double sigma);
+
+// Per solid face (i, b) (docs/method.md 2.3, 4.1): the pressure -p_b beta_ib from AUSM+-up against
+// the mirror state, no mass flux (impermeable), the no-slip shear force when viscous, and the wall
+// term beta_ib . (u_b - x_dot_i) of the corrected volume equation (docs/method.md 2.4). The force
+// of each face is kept in work.face_force for the disc's reaction (body_rates).
+void add_walls(const StageView& v, const AusmParams& ausm, const ViscousParams& viscous, WallWork& work, Rates& r);
+
+// Rigid discs (docs/method.md 4.2): the fluid's force on each (the reaction of its faces, the
+// hydrostatic pressure the gravity split took out of them, and the capillary forces at its contact
+// points if contacts is given) into work.body_force, and the discs' rates in r.body: velocity, and
+// for a disc with mass g + F / m.
+void body_rates(const StageView& v, const GravityParams& gravity, const std::vector<ContactPoint>* contacts,
+                WallWork& work, Rates& r);
+
+// The fastest disc of ParticleState::body (4 numbers a disc: x, y, u, v) [m/s]; walls are fixed.
+double max_body_speed(const std::vector<double>& body);
+
+// A moving solid crosses at most cfl * dx per step: dt <= cfl dx / |V_body| [s]. The fluid's
+// response is in the acoustic limit; this one keeps a body faster than the fluid can follow from
+// passing through it between two geometry updates. +inf if no body moves.
+double dt_body(double dx, double cfl, double body_speed);
 
 }  // namespace fvpm
