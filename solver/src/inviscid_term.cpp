@@ -14,25 +14,30 @@ namespace {
 // velocity of the pair. Computing it from both sides would give exact negatives (flux.hpp), so
 // the result is bit-identical to the two-sided loop at half the flux evaluations.
 void pair_fluxes(const StageView& v, const AusmParams& prm, InviscidWork& work) {
-  const auto& P = v.prim;
-  const auto& G = v.geo;
-  const auto& pf = v.p_flux;
+  const Primitives& P = v.prim;
+  const std::vector<Vec2>& beta = v.geo.beta;
+  const NeighbourList& nbr = v.nbr;
+  const std::vector<double>& pf = v.p_flux;
+  const std::vector<double>& tx = v.tx;
+  const std::vector<double>& ty = v.ty;
+  const std::vector<double>& R = v.s.R;
+  std::vector<InviscidWork::PairFlux>& flux = work.pair_flux;
   const int n = v.size();
-  work.pair_flux.resize(v.nbr.index.size());
+  flux.resize(nbr.index.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
-    const Vec2 ui(P.u[i], P.v[i]), xi_dot(v.tx[i], v.ty[i]);
+    const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
     const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
-    for (int q = v.nbr.offset[i]; q < v.nbr.offset[i + 1]; ++q) {
-      const int j = v.nbr.index[q];
+    for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
+      const int j = nbr.index[q];
       if (j < i) continue;
-      InviscidWork::PairFlux& out = work.pair_flux[q];
+      InviscidWork::PairFlux& out = flux[q];
       out = {};
-      const double A = G.beta[q].norm();
-      if (!(A > min_face_over_R * std::max(v.s.R[i], v.s.R[j]))) continue;
-      const Vec2 nij = G.beta[q] / A;
+      const double A = beta[q].norm();
+      if (!(A > min_face_over_R * std::max(R[i], R[j]))) continue;
+      const Vec2 nij = beta[q] / A;
       const FaceState Rj{P.rho[j], Vec2(P.u[j], P.v[j]), pf[j], P.c[j]};
-      const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + Vec2(v.tx[j], v.ty[j])).dot(nij), prm);
+      const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + Vec2(tx[j], ty[j])).dot(nij), prm);
       out = {A * f.mass, A * f.momentum.x(), A * f.momentum.y()};
     }
   }
@@ -45,24 +50,26 @@ void pair_fluxes(const StageView& v, const AusmParams& prm, InviscidWork& work) 
 // is carried by the upwind state (docs/method.md 5.4). Both pieces are antisymmetric in (i, j).
 void add_inviscid(const StageView& v, const AusmParams& prm, InviscidWork& work, Rates& r) {
   pair_fluxes(v, prm, work);
-  const auto& P = v.prim;
-  const auto& G = v.geo;
-  const auto& tx = v.tx;
-  const auto& ty = v.ty;
+  const Primitives& P = v.prim;
+  const Geometry& G = v.geo;
+  const NeighbourList& nbr = v.nbr;
+  const std::vector<double>& tx = v.tx;
+  const std::vector<double>& ty = v.ty;
+  const std::vector<InviscidWork::PairFlux>& flux = work.pair_flux;
   const int n = v.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (int i = 0; i < n; ++i) {
     const Vec2 xi_dot(tx[i], ty[i]);
     double dm = 0, dpx = 0, dpy = 0, dV = 0;
-    for (int q = v.nbr.offset[i]; q < v.nbr.offset[i + 1]; ++q) {
-      const int j = v.nbr.index[q];
+    for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
+      const int j = nbr.index[q];
       if (j > i) {
-        const InviscidWork::PairFlux& f = work.pair_flux[q];
+        const InviscidWork::PairFlux& f = flux[q];
         dm -= f.m;
         dpx -= f.px;
         dpy -= f.py;
       } else {
-        const InviscidWork::PairFlux& f = work.pair_flux[v.nbr.rev[q]];
+        const InviscidWork::PairFlux& f = flux[nbr.rev[q]];
         dm -= -f.m;
         dpx -= -f.px;
         dpy -= -f.py;
@@ -84,10 +91,11 @@ void add_inviscid(const StageView& v, const AusmParams& prm, InviscidWork& work,
 
 double acoustic_dt(const StageView& v, double cfl) {
   const Geometry& G = v.geo;
+  const NeighbourList& nbr = v.nbr;
   const bool solids = !v.solids.empty();
   return parallel_min(v.n_real, [&](int i) {
     double area = 0;
-    for (int q = v.nbr.offset[i]; q < v.nbr.offset[i + 1]; ++q) area += G.beta[q].norm();
+    for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) area += G.beta[q].norm();
     if (solids)
       for (int f = G.solid_face_offset[i]; f < G.solid_face_offset[i + 1]; ++f) area += G.solid_faces[f].beta.norm();
     const double speed = v.prim.c[i] + std::hypot(v.prim.u[i], v.prim.v[i]);

@@ -36,9 +36,11 @@ void add_wall_points(const StageView& v, const ViscousParams& prm, int i, Gradie
 Mat2 velocity_gradient(const StageView& v, const ViscousParams& prm, int i) {
   const ParticleState& s = v.s;
   const Primitives& P = v.prim;
+  const NeighbourList& nbr = v.nbr;
   GradientLSQ lsq;
-  for (int q = v.nbr.offset[i]; q < v.nbr.offset[i + 1]; ++q) {
-    const int j = v.nbr.index[q];
+  const int q_end = nbr.offset[i + 1];  // read once: the call in the loop could, to the compiler, change it
+  for (int q = nbr.offset[i]; q < q_end; ++q) {
+    const int j = nbr.index[q];
     if (!supports_overlap(s.x[j] - s.x[i], s.y[j] - s.y[i], s.R[i], s.R[j])) continue;  // skin pair
     lsq.add(Vec2(s.x[j] - s.x[i], s.y[j] - s.y[i]), Vec2(P.u[j] - P.u[i], P.v[j] - P.v[i]));
   }
@@ -60,12 +62,14 @@ void mirror_ghost_gradients(const StageView& v, std::vector<Mat2>& grad) {
 Vec2 face_tractions(const StageView& v, const std::vector<Mat2>& grad, double mu, int i) {
   const ParticleState& s = v.s;
   const Primitives& P = v.prim;
+  const NeighbourList& nbr = v.nbr;
+  const std::vector<Vec2>& beta = v.geo.beta;
   const Vec2 xi(s.x[i], s.y[i]), ui(P.u[i], P.v[i]);
   Vec2 f(0, 0);
-  for (int q = v.nbr.offset[i]; q < v.nbr.offset[i + 1]; ++q) {
-    const int j = v.nbr.index[q];
-    f += viscous_face_traction(grad[i], grad[j], xi, Vec2(s.x[j], s.y[j]), ui, Vec2(P.u[j], P.v[j]),
-                               v.geo.beta[q], mu);
+  const int q_end = nbr.offset[i + 1];  // read once: the call in the loop could, to the compiler, change it
+  for (int q = nbr.offset[i]; q < q_end; ++q) {
+    const int j = nbr.index[q];
+    f += viscous_face_traction(grad[i], grad[j], xi, Vec2(s.x[j], s.y[j]), ui, Vec2(P.u[j], P.v[j]), beta[q], mu);
   }
   return f;
 }

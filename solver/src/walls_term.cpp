@@ -11,8 +11,10 @@ namespace fvpm {
 
 // Each particle writes only its own rates.
 void add_walls(const StageView& v, const AusmParams& ausm, const ViscousParams& viscous, WallWork& work, Rates& r) {
-  const auto& P = v.prim;
-  const auto& G = v.geo;
+  const Primitives& P = v.prim;
+  const Geometry& G = v.geo;
+  const Solids& solids = v.solids;
+  const std::vector<double>& R = v.s.R;
   const int n = v.size();
   work.face_force.assign(G.solid_faces.size(), Vec2(0, 0));
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
@@ -26,11 +28,11 @@ void add_walls(const StageView& v, const AusmParams& ausm, const ViscousParams& 
     for (int q = f0; q < f1; ++q) {
       const SolidFace& face = G.solid_faces[q];
       const double A = face.beta.norm();
-      if (!(A > min_face_over_R * v.s.R[i])) continue;
-      const Vec2 ub = solid_velocity(v.solids, face.solid);
+      if (!(A > min_face_over_R * R[i])) continue;
+      const Vec2 ub = solid_velocity(solids, face.solid);
       Vec2 fq = wall_pressure_force(Li, face.beta, ub, ausm);
-      if (viscous.enabled() && !solid_slips(v.solids, face.solid)) {
-        const double floor = viscous.wall_delta_min > 0 ? viscous.wall_delta_min : 0.25 * v.s.R[i];
+      if (viscous.enabled() && !solid_slips(solids, face.solid)) {
+        const double floor = viscous.wall_delta_min > 0 ? viscous.wall_delta_min : 0.25 * R[i];
         fq += wall_traction(ui, ub, face.beta / A, std::max(face.distance, floor), A, viscous.mu);
       }
       work.face_force[q] = fq;
