@@ -32,6 +32,12 @@ using namespace fvpm::verify;
 
 namespace {
 
+// A drop probe's final value; NaN for a run whose scene does not enable it (the impact's bath).
+double final_or_nan(const RunResult& r, const char* column) {
+  const auto& c = r.probe_columns;
+  return std::find(c.begin(), c.end(), column) == c.end() ? NAN : r.final_value(column);
+}
+
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
 // One in-process run; an instability is a result here (error), not an exception.
@@ -54,8 +60,8 @@ Run run(CaseContext& ctx, const Scene& s, const std::string& tag, const std::vec
   }
   if (out.ok())
     std::printf("  stability: %s: %d particles, %ld steps, t = %.4g s, eps_p = %.4e, KE* = %.3e, %.1f s\n", tag.c_str(),
-                out.r.state.size(), out.r.steps, out.r.t_final, out.r.final_value("eps_p"), out.r.final_value("KE_star"),
-                out.r.wall_seconds);
+                out.r.state.size(), out.r.steps, out.r.t_final, final_or_nan(out.r, "eps_p"),
+                final_or_nan(out.r, "KE_star"), out.r.wall_seconds);
   else
     std::printf("  stability: %s: STOPPED: %s\n", tag.c_str(), out.error.c_str());
   std::fflush(stdout);
