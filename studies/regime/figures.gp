@@ -2,7 +2,7 @@
 # impact (Moghimi & Quinlan 2018, section IV.D, Fig. 16; Vella & Metcalfe 2007) by bisection. Data:
 # studies/regime/regime.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m, sqrt(l_c/g) = 1 s. Gates drawn
 # (thresholds: the gate_<name> variables from studies/regime/gates.toml, the paper's pair from its
-# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_change_W0.6.
+# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_change_R0.03_W1.
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
@@ -17,7 +17,7 @@ if (gate_Fc_above_model_R0_03_W0_2 != GATE_LOWER || gate_Fc_above_model_R0_03_W0
 }
 
 # ---------------------------------------------------------------- 1. regime diagram at R = 0.2 (Fig. 16)
-# Every run at R = 0.2 and the bisected brackets: W = 0.36, and W = 0.6 (the bath-size check's).
+# Every run at R = 0.2 and the bisected bracket at W = 0.36.
 fig = 'R0.2'
 do for [ext in FIG_FORMATS] {
   reset
@@ -121,8 +121,8 @@ if (file_ok(dat('bath_size.dat'))) {
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    GATE_BATH_FC = gate_bath_Fc_change_W0_6
-    set title sprintf("Bath-size sensitivity of the critical Froude number (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'
+    GATE_BATH_FC = gate_bath_Fc_change_R0_03_W1
+    set title sprintf("Bath-size sensitivity of the critical Froude number at R = 0.03, W = 1 (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'
     set xlabel 'bath width / l_c [-]'
     set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
     set xrange [*:*]

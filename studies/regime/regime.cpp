@@ -33,10 +33,12 @@ using namespace fvpm::verify::vella;
 
 namespace {
 
-constexpr double bath_check_W = 0.6;  // the cheapest weight (F_c ~ 4, c0 = 12 F) for the bath-size check
-constexpr double bath_check_width = 0.01;  // its brackets, / F_c: resolves a 2% change of F_c
+// The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.7 sqrt(l_c/g),
+// when long waves have had time to reach the side walls and return): the enlarged bath starts
+// from that weight's bracket, and needs only its two ends when F_c has moved less than its width.
+constexpr double bath_check_W = 1.0;
+constexpr double bath_check_width = 0.02;
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
-constexpr double weights_R02[] = {small_R_W, bath_check_W};  // the bisections at R = 0.2
 // The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
 // below the 2r/dx = 8 bracket [3.2827, 3.3123]): with the sinking run (3.342) it brackets F_c at
 // 2r/dx = 16 in one run where a bisection would take four (4.2-4.4 h each).
@@ -65,8 +67,8 @@ std::vector<Bracket> brackets(const std::vector<Bisection>& bs) { return {bs.beg
 // The boundaries the study bisects.
 struct Boundaries {
   std::vector<Bisection> at_R003;  // the regime boundary at R = 0.03, one per regime_start weight
-  std::vector<Bisection> at_R02;   // R = 0.2: W = 0.36 and the bath-size check's W = 0.6
-  Bisection enlarged;              // W = 0.6 again in the enlarged bath
+  Bisection at_R02;                // R = 0.2, W = 0.36
+  Bisection enlarged;              // R = 0.03, W = 1 again in the enlarged bath
   const Bisection* bath_base = nullptr;  // its base-bath bisection, once both have run
   Bisection small_R;               // W = 0.36 at R = 0.05
   // W = 0.36 at the three radii: the excess over the model against R.
@@ -144,21 +146,23 @@ double model_Fc_small_R(const Impact& base) {
   return critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
 }
 
-// The bath-size weight's bisection, then the same in a 1.5x wider, 1.4x deeper bath, from the base
-// bracket (bisect() widens it if F_c has moved out). Both brackets are narrower than 1% of F_c, so
-// the change of their midpoints resolves the 2% of bath_Fc_change_W0.6.
-void bisect_with_bath_check(CaseContext& ctx, const Impact& base, double W, Boundaries& out, Bisection& res) {
-  const double theta = base.theta_deg * pi / 180.0;
-  Impact b = base;
-  b.W = W;
-  const double Fm = critical_froude_fixed_angle(W, base.R, theta);
-  res = bisect(ctx, b, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", W), W == bath_check_W ? bath_check_width : 0.02);
-  if (W != bath_check_W || !std::isfinite(res.lo)) return;
-  Impact big = b;
-  big.width = 1.5 * base.width;
-  big.depth = 1.4 * base.depth;
-  out.enlarged = bisect(ctx, big, res.lo, res.hi, fmt::format("bath_x1.5_W{}", W), bath_check_width);
-  out.bath_base = &res;
+// The bath-size check: F_c at R = 0.03, W = 1 again in a 1.5x wider, 1.4x deeper bath, from the
+// base bracket (bisect() widens it if F_c has moved out).
+void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, const Bisection& base_bath) {
+  if (!std::isfinite(base_bath.lo) || !std::isfinite(base_bath.hi)) return;
+  Impact big = small_R;
+  big.width = 1.5 * small_R.width;
+  big.depth = 1.4 * small_R.depth;
+  out.enlarged = bisect(ctx, big, base_bath.lo, base_bath.hi, fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W),
+                        bath_check_width);
+  out.bath_base = &base_bath;
+}
+
+// How far F_c can have moved with the bath: the largest relative distance between an end of one
+// bracket and the far end of the other. NaN without both brackets.
+double bath_change(const Bisection& base_bath, const Bisection& enlarged) {
+  const double v = std::max(enlarged.hi / base_bath.lo - 1.0, 1.0 - enlarged.lo / base_bath.hi);
+  return std::isfinite(v) ? v : NAN;
 }
 
 // The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: paper_sink),
@@ -270,10 +274,14 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
         ends = {&t.small_float, &t.small_sink};
       }
       out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
+      if (p.W == bath_check_W) bisect_enlarged_bath(ctx, in, out, out.at_R003[k]);
     });
-  out.at_R02.resize(std::size(weights_R02));
-  for (std::size_t k = 0; k < out.at_R02.size(); ++k)
-    bisections.push_back([&, k] { bisect_with_bath_check(ctx, base, weights_R02[k], out, out.at_R02[k]); });
+  bisections.push_back([&] {
+    Impact in = base;
+    in.W = small_R_W;
+    const double Fm = critical_froude_fixed_angle(in.W, in.R, theta);
+    out.at_R02 = bisect(ctx, in, 0.8 * Fm, 3.0 * Fm, fmt::format("bisect_W{}", in.W));
+  });
   bisections.push_back([&] {
     Impact in = base;
     in.R = small_R_radius;
@@ -287,12 +295,10 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
 }
 
 std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const Impact& base) const {
-  const Bisection *at_02 = nullptr, *at_003 = nullptr;
-  for (const Bisection& b : at_R02)
-    if (b.W == small_R_W) at_02 = &b;
+  const Bisection* at_003 = nullptr;
   for (const Bisection& b : at_R003)
     if (b.W == small_R_W) at_003 = &b;
-  return {{at_02, base.R}, {&small_R, small_R_radius}, {at_003, paper_small_R}};
+  return {{&at_R02, base.R}, {&small_R, small_R_radius}, {at_003, paper_small_R}};
 }
 
 // ---- tables for studies/regime/figures.gp ----
@@ -302,10 +308,8 @@ std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const 
 void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {
   std::vector<const ImpactRun*> all{&t.slow, &t.fast, &t.paper_float, &t.paper_sink};
   for (auto& r : t.brackets) all.push_back(&r);
-  for (auto& b : bounds.at_R02)
-    for (auto& r : b.runs) all.push_back(&r);
-  for (auto& r : bounds.enlarged.runs) all.push_back(&r);
-  write_regime_tables(ctx, "", base, all, brackets(bounds.at_R02));
+  for (auto& r : bounds.at_R02.runs) all.push_back(&r);
+  write_regime_tables(ctx, "", base, all, {bounds.at_R02});
   std::vector<const ImpactRun*> all_small{&t.small_float, &t.small_sink};
   for (auto& b : bounds.at_R003)
     for (auto& r : b.runs)
@@ -326,11 +330,12 @@ void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, co
                names);
   if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
     const Bisection& b1 = bounds.enlarged;
+    const Impact& small = t.small_float.in;
     auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
     write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-                {{base.width, base.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
-                 {1.5 * base.width, 1.4 * base.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
-                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(base))});
+                {{small.width, small.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
+                 {1.5 * small.width, 1.4 * small.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
+                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(small))});
   }
 }
 
@@ -395,19 +400,20 @@ void write_radius_study(CaseContext& ctx, const Impact& base, const StudyRuns& t
 
 void print_boundaries(const Impact& base, const Boundaries& bounds) {
   const double theta = base.theta_deg * pi / 180.0;
-  for (const auto* set : {&bounds.at_R02, &bounds.at_R003})
-    for (const Bisection& b : *set) {
-      const double R = set == &bounds.at_R003 ? paper_small_R : base.R;
-      const double Fm = critical_froude_fixed_angle(b.W, R, theta);
-      std::printf("  regime: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
-                  "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
-                  b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
-                  0.5 * b.W * (b.hi * b.hi - Fm * Fm));
-    }
+  std::vector<std::pair<const Bisection*, double>> all{{&bounds.at_R02, base.R}};
+  for (const Bisection& b : bounds.at_R003) all.push_back({&b, paper_small_R});
+  for (const auto& [bp, R] : all) {
+    const Bisection& b = *bp;
+    const double Fm = critical_froude_fixed_angle(b.W, R, theta);
+    std::printf("  regime: W = %g: bisected F_c in [%.4f, %.4f]; model (R = %g, theta = %g) %.4f, point load %.4f; "
+                "barrier beyond the model's W (F_c^2 - F_model^2) / 2 in [%.3f, %.3f] sigma l_c\n",
+                b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
+                0.5 * b.W * (b.hi * b.hi - Fm * Fm));
+  }
   if (bounds.bath_base)
-    std::printf("  regime: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", base.width,
-                base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width, 1.4 * base.depth,
-                bounds.enlarged.lo, bounds.enlarged.hi);
+    std::printf("  regime: R = %g: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", paper_small_R,
+                base.width, base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width,
+                1.4 * base.depth, bounds.enlarged.lo, bounds.enlarged.hi);
 }
 
 // ---- gates (studies/regime/gates.toml) ----
@@ -419,9 +425,8 @@ double largest_change_from_reference(const CaseContext& ctx, const Boundaries& b
   std::map<std::string, double> stored;
   for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime.csv"))
     stored[r.at("bisection")] = 0.5 * (std::stod(r.at("lo")) + std::stod(r.at("hi")));
-  std::vector<const Bisection*> all{&bounds.enlarged, &bounds.small_R};
-  for (const auto* set : {&bounds.at_R003, &bounds.at_R02})
-    for (const Bisection& b : *set) all.push_back(&b);
+  std::vector<const Bisection*> all{&bounds.enlarged, &bounds.small_R, &bounds.at_R02};
+  for (const Bisection& b : bounds.at_R003) all.push_back(&b);
   double largest = 0;
   for (const Bisection* b : all) {
     const auto it = stored.find(b->tag);
@@ -449,7 +454,8 @@ void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const
     if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
   }
   ctx.gate("boundary_decreasing_in_W", decreasing_violations);
-  ctx.gate("bath_Fc_change_W0.6", bounds.bath_base ? std::abs(bounds.enlarged.Fc() / bounds.bath_base->Fc() - 1.0) : NAN);
+  ctx.gate(fmt::format("bath_Fc_change_R{}_W{}", paper_small_R, bath_check_W),
+           bounds.bath_base ? bath_change(*bounds.bath_base, bounds.enlarged) : NAN);
   const ImpactRun* fine = study_run(t, base, base.R, 16);
   ctx.gate("sink_run_depth_resolution_R0.2", fine && fine->error.empty() && t.paper_sink.error.empty()
                                                  ? std::abs(fine->max_depth / t.paper_sink.max_depth - 1.0)

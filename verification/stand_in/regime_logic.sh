@@ -106,7 +106,7 @@ d=$out/regime
 check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 4
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
-check bath_size -- brackets "$d/bath_size.dat" 3 4 0.01 0.6 0.2 '$1'
+check bath_size -- brackets "$d/bath_size.dat" 3 4 0.02 1 0.03 '$1'
 check four_weights -- test "$(awk '!/^#/ && NF' "$d/boundary_R0.03.dat" | wc -l)" -eq 4
 
 # Never more than --jobs in flight (local: exactly that many at the busiest; Slurm may hold fewer);
@@ -192,7 +192,7 @@ check study_refused_outside_tier -- test $? -eq 2
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
 for g in Fc_above_model_R0.03_W0.2 Fc_above_model_R0.03_W0.36 Fc_above_model_R0.03_W0.6 Fc_above_model_R0.03_W1 \
-         boundary_decreasing_in_W bath_Fc_change_W0.6 model_excess_falls_with_R paper_floats_R0.03_res16 \
+         boundary_decreasing_in_W bath_Fc_change_R0.03_W1 model_excess_falls_with_R paper_floats_R0.03_res16 \
          paper_sinks_R0.03_res16 sink_run_depth_resolution_R0.2 \
          sink_run_depth_grows_as_R_falls Fc_vs_reference; do
   check "gate_$g" -- grep -qw -- "$g" <<< "$gates"
