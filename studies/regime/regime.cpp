@@ -35,9 +35,8 @@ namespace {
 
 // The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.7 sqrt(l_c/g),
 // when long waves have had time to reach the side walls and return): the enlarged bath starts
-// from that weight's bracket, and needs only its two ends when F_c has moved less than its width.
+// from that weight's bracket (bisect_enlarged_bath).
 constexpr double bath_check_W = 1.0;
-constexpr double bath_check_width = 0.02;
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
 // The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
 // below the 2r/dx = 8 bracket [3.2827, 3.3123]): with the sinking run (3.342) it brackets F_c at
@@ -93,8 +92,15 @@ constexpr RegimeStart regime_start[] = {{0.2, 1.05, 1.15}, {0.36, 1.0, 1.3}, {0.
 Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome : "error", r.wall_seconds}; }
 // `ends`: runs already made at lo and hi (the paper's pair); when they bracket F_c, the bisection
 // starts from them and does not run its ends again.
+BisectOptions regime_bisect_options() {
+  BisectOptions opt;
+  opt.width = 0.02;
+  opt.F_max = F_max;
+  return opt;
+}
 Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, const std::string& tag,
-                 double width = 0.02, std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
+                 const BisectOptions& opt = regime_bisect_options(),
+                 std::pair<const ImpactRun*, const ImpactRun*> ends = {}) {
   Bisection b;
   b.tag = tag;
   b.W = base.W;
@@ -114,9 +120,6 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
     }
     return out;
   };
-  BisectOptions opt;
-  opt.width = width;
-  opt.F_max = F_max;
   const BisectResult res = bisect_critical(run, lo, hi, opt, given);
   b.lo = res.lo;
   b.hi = res.hi;
@@ -147,14 +150,20 @@ double model_Fc_small_R(const Impact& base) {
 }
 
 // The bath-size check: F_c at R = 0.03, W = 1 again in a 1.5x wider, 1.4x deeper bath, from the
-// base bracket (bisect() widens it if F_c has moved out).
+// base bracket [lo, hi]. The gate passes only if F_c_big lies within [hi / (1 + g), lo (1 + g)]
+// (bath_change), so an end whose outcome changes moves once, to just inside that edge (0.99 g:
+// hi -> lo (1 + 0.99 g), lo -> hi / (1 + 0.99 g)); a second move could not pass. Two runs when
+// F_c has stayed inside the base bracket, three when it has moved by less than the gate.
 void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, const Bisection& base_bath) {
   if (!std::isfinite(base_bath.lo) || !std::isfinite(base_bath.hi)) return;
   Impact big = small_R;
   big.width = 1.5 * small_R.width;
   big.depth = 1.4 * small_R.depth;
-  out.enlarged = bisect(ctx, big, base_bath.lo, base_bath.hi, fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W),
-                        bath_check_width);
+  const double g = ctx.gate_threshold(fmt::format("bath_Fc_change_R{}_W{}", small_R.R, small_R.W));
+  BisectOptions opt = regime_bisect_options();
+  opt.expand = (1.0 + 0.99 * g) * base_bath.lo / base_bath.hi;
+  opt.max_expansions = opt.expand > 1.0 ? 1 : 0;  // a base bracket as wide as the gate leaves no room
+  out.enlarged = bisect(ctx, big, base_bath.lo, base_bath.hi, fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W), opt);
   out.bath_base = &base_bath;
 }
 
@@ -273,7 +282,7 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
         run_all(ctx, {&t.small_float, &t.small_sink});
         ends = {&t.small_float, &t.small_sink};
       }
-      out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), 0.02, ends);
+      out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), regime_bisect_options(), ends);
       if (p.W == bath_check_W) bisect_enlarged_bath(ctx, in, out, out.at_R003[k]);
     });
   bisections.push_back([&] {

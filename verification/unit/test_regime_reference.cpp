@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -44,7 +45,7 @@ TEST_CASE("regime references: each stored bracket is what its stored runs say", 
     ++s.runs;
   }
   const auto brackets = read_csv_records(reference_dir / "vella_impact_regime.csv");
-  REQUIRE(brackets.size() == 8);
+  REQUIRE(brackets.size() == 7);
   for (const Record& b : brackets) {
     INFO(b.at("bisection"));
     const Seen& s = seen.at(b.at("bisection"));
@@ -52,8 +53,7 @@ TEST_CASE("regime references: each stored bracket is what its stored runs say", 
     CHECK(s.lo == lo);
     CHECK(s.hi == hi);
     CHECK(s.runs == std::stoi(b.at("runs")));
-    const double width = b.at("bisection").rfind("bath_x", 0) == 0 ? 0.01 : 0.02;  // BisectOptions width
-    CHECK((hi - lo) <= width * 0.5 * (lo + hi) * (1 + 1e-9));
+    CHECK((hi - lo) <= 0.02 * 0.5 * (lo + hi) * (1 + 1e-9));  // the bisection's width
     CHECK(lo < hi);  // monotone: no float above a sink
   }
 }
@@ -72,6 +72,14 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   const double theta = 100.0 * std::numbers::pi / 180.0;
   const auto brackets = read_csv_records(reference_dir / "vella_impact_regime.csv");
   double previous = INFINITY, lo_8 = NAN, hi_8 = NAN;
+  std::map<std::string, std::pair<double, double>> bracket;
+  for (const Record& b : brackets) bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
+  // bath_Fc_change_R0.03_W1: the largest change of F_c the two baths' brackets allow.
+  REQUIRE(bracket.count("bisect_R0.03_W1"));
+  REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
+  const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
+  const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
+  CHECK(std::max(hi_big / lo_base - 1.0, 1.0 - lo_big / hi_base) <= regime_threshold("bath_Fc_change_R0.03_W1"));
   for (const Record& b : brackets) {
     if (b.at("bisection").rfind("bisect_R0.03_W", 0) != 0) continue;
     const std::string W = b.at("W");
