@@ -150,28 +150,51 @@ double model_Fc_small_R(const Impact& base) {
 }
 
 // The bath-size check: F_c at R = 0.03, W = 1 again in a 1.5x wider, 1.4x deeper bath, from the
-// base bracket [lo, hi]. The gate passes only if F_c_big lies within [hi / (1 + g), lo (1 + g)]
-// (bath_change), so an end whose outcome changes moves once, to just inside that edge (0.99 g:
-// hi -> lo (1 + 0.99 g), lo -> hi / (1 + 0.99 g)); a second move could not pass. Two runs when
-// F_c has stayed inside the base bracket, three when it has moved by less than the gate.
-void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, const Bisection& base_bath) {
+// base bracket (harness/bisection.hpp compare_boundaries): the enlarged bath runs at the base
+// bracket's ends, then, while the brackets allow both a change above the gate and one below it,
+// one round more, the base bracket's midpoint (which narrows the base bisection itself) beside the
+// enlarged bath's midpoint or, while it is open, the gate's edge from the base midpoint.
+void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, Bisection& base_bath) {
   if (!std::isfinite(base_bath.lo) || !std::isfinite(base_bath.hi)) return;
   Impact big = small_R;
   big.width = 1.5 * small_R.width;
   big.depth = 1.4 * small_R.depth;
   const double g = ctx.gate_threshold(fmt::format("bath_Fc_change_R{}_W{}", small_R.R, small_R.W));
-  BisectOptions opt = regime_bisect_options();
-  opt.expand = (1.0 + 0.99 * g) * base_bath.lo / base_bath.hi;
-  opt.max_expansions = opt.expand > 1.0 ? 1 : 0;  // a base bracket as wide as the gate leaves no room
-  out.enlarged = bisect(ctx, big, base_bath.lo, base_bath.hi, fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W), opt);
+  Bisection& e = out.enlarged;
+  e.tag = fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W);
+  e.W = small_R.W;
+  const RunTrialPairs run = [&](const std::vector<double>& Fa, const std::vector<double>& Fb) {
+    std::vector<ImpactRun> ra, rb;
+    for (double f : Fa) ra.push_back(make_run(small_R, f, base_bath.tag));
+    for (double f : Fb) rb.push_back(make_run(big, f, e.tag));
+    std::vector<ImpactRun*> jobs;
+    for (auto* v : {&ra, &rb})
+      for (ImpactRun& r : *v) jobs.push_back(&r);
+    run_all(ctx, jobs);
+    std::pair<std::vector<Trial>, std::vector<Trial>> t;
+    for (const ImpactRun& r : ra) {
+      t.first.push_back(as_trial(r));
+      base_bath.runs.push_back(r);
+    }
+    for (const ImpactRun& r : rb) {
+      t.second.push_back(as_trial(r));
+      e.runs.push_back(r);
+    }
+    return t;
+  };
+  const CompareResult c = compare_boundaries(run, base_bath.lo, base_bath.hi, g);
+  base_bath.lo = c.failed ? NAN : c.a_lo;
+  base_bath.hi = c.failed ? NAN : c.a_hi;
+  e.lo = c.failed ? NAN : c.b_lo;
+  e.hi = c.failed ? NAN : c.b_hi;
+  e.wall = c.wall;
   out.bath_base = &base_bath;
 }
 
-// How far F_c can have moved with the bath: the largest relative distance between an end of one
-// bracket and the far end of the other. NaN without both brackets.
+// How far F_c can have moved with the bath (boundary_move's at_most): +inf while the enlarged
+// bracket is open, NaN without both brackets.
 double bath_change(const Bisection& base_bath, const Bisection& enlarged) {
-  const double v = std::max(enlarged.hi / base_bath.lo - 1.0, 1.0 - enlarged.lo / base_bath.hi);
-  return std::isfinite(v) ? v : NAN;
+  return boundary_move(base_bath.lo, base_bath.hi, enlarged.lo, enlarged.hi).at_most;
 }
 
 // The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: paper_sink),

@@ -92,4 +92,61 @@ BisectResult bisect_critical(const RunTrials& run, double lo, double hi, const B
   return b;
 }
 
+BoundaryMove boundary_move(double a_lo, double a_hi, double b_lo, double b_hi) {
+  return {std::max(b_hi / a_lo - 1.0, 1.0 - b_lo / a_hi), std::max({b_lo / a_hi - 1.0, 1.0 - b_hi / a_lo, 0.0})};
+}
+
+namespace {
+
+// Folds decided trials into a bracket; false on an undecided trial or a crossing of the ends.
+bool narrow(const std::vector<Trial>& t, double& lo, double& hi) {
+  for (const Trial& x : t) {
+    if (!x.decided()) return false;
+    if (x.sinks())
+      hi = std::min(hi, x.F);
+    else
+      lo = std::max(lo, x.F);
+  }
+  return lo < hi;
+}
+
+// b's next trial (compare_boundaries): its midpoint, or the gate's edge from a's midpoint m.
+double probe_b(const CompareResult& c, double m, double g) {
+  const double edge = 1.0 + 0.99 * g;
+  if (std::isfinite(c.b_lo) && std::isfinite(c.b_hi)) return 0.5 * (c.b_lo + c.b_hi);
+  if (std::isfinite(c.b_lo)) return edge * m > c.b_lo ? edge * m : edge * c.b_lo;
+  return m / edge < c.b_hi ? m / edge : c.b_hi / edge;
+}
+
+bool run_round(const RunTrialPairs& run, const std::vector<double>& Fa, const std::vector<double>& Fb,
+               CompareResult& c) {
+  const auto [ta, tb] = run(Fa, Fb);
+  c.a_trials.insert(c.a_trials.end(), ta.begin(), ta.end());
+  c.b_trials.insert(c.b_trials.end(), tb.begin(), tb.end());
+  double longest = 0;
+  for (const auto* t : {&ta, &tb})
+    for (const Trial& x : *t) longest = std::max(longest, x.wall_seconds);
+  c.wall += longest;
+  c.failed = !narrow(ta, c.a_lo, c.a_hi) || !narrow(tb, c.b_lo, c.b_hi);
+  return !c.failed;
+}
+
+}  // namespace
+
+CompareResult compare_boundaries(const RunTrialPairs& run, double a_lo, double a_hi, double g, int max_rounds) {
+  CompareResult c;
+  c.a_lo = a_lo;
+  c.a_hi = a_hi;
+  c.b_lo = -INFINITY;
+  c.b_hi = INFINITY;
+  if (!run_round(run, {}, {a_lo, a_hi}, c)) return c;
+  for (int round = 0; round < max_rounds; ++round) {
+    const BoundaryMove mv = c.move();
+    if (mv.at_most < g || mv.at_least >= g) break;
+    const double m = 0.5 * (c.a_lo + c.a_hi);
+    if (!run_round(run, {m}, {probe_b(c, m, g)}, c)) break;
+  }
+  return c;
+}
+
 }  // namespace fvpm::verify

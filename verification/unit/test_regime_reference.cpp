@@ -14,6 +14,7 @@
 
 #include <toml++/toml.h>
 
+#include "harness/bisection.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 
@@ -79,7 +80,7 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
   const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
   const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
-  CHECK(std::max(hi_big / lo_base - 1.0, 1.0 - lo_big / hi_base) <= regime_threshold("bath_Fc_change_R0.03_W1"));
+  CHECK(boundary_move(lo_base, hi_base, lo_big, hi_big).at_most <= regime_threshold("bath_Fc_change_R0.03_W1"));
   for (const Record& b : brackets) {
     if (b.at("bisection").rfind("bisect_R0.03_W", 0) != 0) continue;
     const std::string W = b.at("W");
