@@ -2,7 +2,7 @@
 // bracket is what its runs say (the largest F that floats, the smallest that sinks, both ends
 // present), narrower than the bisection's width, and the runs are monotone in F: the numbers the
 // regime gates compare a new tier with are consistent with the runs they come from, and pass the
-// regime gates that need no new run.
+// regime gates that need no new run, but for the bath-size gate, which they show failing.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -75,12 +75,6 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   double previous = INFINITY, lo_8 = NAN, hi_8 = NAN;
   std::map<std::string, std::pair<double, double>> bracket;
   for (const Record& b : brackets) bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
-  // bath_Fc_change_R0.03_W1: the largest change of F_c the two baths' brackets allow.
-  REQUIRE(bracket.count("bisect_R0.03_W1"));
-  REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
-  const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
-  const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
-  CHECK(boundary_move(lo_base, hi_base, lo_big, hi_big).at_most <= regime_threshold("bath_Fc_change_R0.03_W1"));
   for (const Record& b : brackets) {
     if (b.at("bisection").rfind("bisect_R0.03_W", 0) != 0) continue;
     const std::string W = b.at("W");
@@ -104,4 +98,22 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   REQUIRE(std::isfinite(lo_16));
   REQUIRE(std::isfinite(hi_16));
   CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
+}
+
+// The bath-size gate on the stored brackets: they decide it, and against the base bath. In the
+// 6 x 3.5 bath the body floats at an F 2.3% above one at which it sinks in the 4 x 2.5 bath, so F_c at
+// R = 0.03, W = 1 moves by at least that much and bath_Fc_change_R0.03_W1 (<= 2%) fails: the base
+// bath is too small for a 2% statement at the slowest boundary (studies/regime/README.md, "Bath
+// size"). Brackets from a larger base bath will change this finding, and this test with them.
+TEST_CASE("regime references: the bath-size brackets show F_c moving by at least 2%", "[reference]") {
+  std::map<std::string, std::pair<double, double>> bracket;
+  for (const Record& b : read_csv_records(reference_dir / "vella_impact_regime.csv"))
+    bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
+  REQUIRE(bracket.count("bisect_R0.03_W1"));
+  REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
+  const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
+  const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
+  const BoundaryMove move = boundary_move(lo_base, hi_base, lo_big, hi_big);
+  CHECK(move.at_least >= regime_threshold("bath_Fc_change_R0.03_W1"));
+  CHECK(lo_big > hi_base);  // F_c rises with the bath
 }
