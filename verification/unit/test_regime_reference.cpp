@@ -2,7 +2,7 @@
 // bracket is what its runs say (the largest F that floats, the smallest that sinks, both ends
 // present), narrower than the bisection's width, and the runs are monotone in F: the numbers the
 // regime gates compare a new tier with are consistent with the runs they come from, and pass the
-// regime gates that need no new run.
+// regime gates that need no new run, but for the bath-size gate, which they show failing.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,9 +10,11 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <toml++/toml.h>
 
+#include "harness/bisection.hpp"
 #include "harness/table.hpp"
 #include "harness/vella_model.hpp"
 
@@ -44,7 +46,7 @@ TEST_CASE("regime references: each stored bracket is what its stored runs say", 
     ++s.runs;
   }
   const auto brackets = read_csv_records(reference_dir / "vella_impact_regime.csv");
-  REQUIRE(brackets.size() == 8);
+  REQUIRE(brackets.size() == 7);
   for (const Record& b : brackets) {
     INFO(b.at("bisection"));
     const Seen& s = seen.at(b.at("bisection"));
@@ -52,8 +54,7 @@ TEST_CASE("regime references: each stored bracket is what its stored runs say", 
     CHECK(s.lo == lo);
     CHECK(s.hi == hi);
     CHECK(s.runs == std::stoi(b.at("runs")));
-    const double width = b.at("bisection").rfind("bath_x", 0) == 0 ? 0.01 : 0.02;  // BisectOptions width
-    CHECK((hi - lo) <= width * 0.5 * (lo + hi) * (1 + 1e-9));
+    CHECK((hi - lo) <= 0.02 * 0.5 * (lo + hi) * (1 + 1e-9));  // the bisection's width
     CHECK(lo < hi);  // monotone: no float above a sink
   }
 }
@@ -72,6 +73,8 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   const double theta = 100.0 * std::numbers::pi / 180.0;
   const auto brackets = read_csv_records(reference_dir / "vella_impact_regime.csv");
   double previous = INFINITY, lo_8 = NAN, hi_8 = NAN;
+  std::map<std::string, std::pair<double, double>> bracket;
+  for (const Record& b : brackets) bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
   for (const Record& b : brackets) {
     if (b.at("bisection").rfind("bisect_R0.03_W", 0) != 0) continue;
     const std::string W = b.at("W");
@@ -95,4 +98,22 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   REQUIRE(std::isfinite(lo_16));
   REQUIRE(std::isfinite(hi_16));
   CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
+}
+
+// The bath-size gate on the stored brackets: they decide it, and against the base bath. In the
+// 6 x 3.5 bath the body floats at an F 2.3% above one at which it sinks in the 4 x 2.5 bath, so F_c at
+// R = 0.03, W = 1 moves by at least that much and bath_Fc_change_R0.03_W1 (<= 2%) fails: the base
+// bath is too small for a 2% statement at the slowest boundary (studies/regime/README.md, "Bath
+// size"). Brackets from a larger base bath will change this finding, and this test with them.
+TEST_CASE("regime references: the bath-size brackets show F_c moving by at least 2%", "[reference]") {
+  std::map<std::string, std::pair<double, double>> bracket;
+  for (const Record& b : read_csv_records(reference_dir / "vella_impact_regime.csv"))
+    bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
+  REQUIRE(bracket.count("bisect_R0.03_W1"));
+  REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
+  const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
+  const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
+  const BoundaryMove move = boundary_move(lo_base, hi_base, lo_big, hi_big);
+  CHECK(move.at_least >= regime_threshold("bath_Fc_change_R0.03_W1"));
+  CHECK(lo_big > hi_base);  // F_c rises with the bath
 }
