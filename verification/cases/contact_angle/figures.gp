@@ -195,7 +195,7 @@ if (file_ok(dat('rest_history.dat'))) {
     set logscale y
     set format y '10^{%L}'
     set yrange [1e-16:1e-2]
-    set key top right font ',10'
+    set key bottom left font ',10'
     plot for [k = 1:n_rest] dat('rest_history.dat') index word(rest_names, k) using 1:2 with lines lt k \
            title sprintf('θ_e = %g°', rest_theta(word(rest_names, k))), \
          GATE_REST_KE with lines ls GATE title sprintf('gate at 80° and 110°: %s, ends the run once held for one t*', pow10_txt(GATE_REST_KE))
