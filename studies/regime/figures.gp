@@ -122,7 +122,7 @@ if (file_ok(dat('bath_size.dat'))) {
     reset
     load 'begin_fig.gp'
     GATE_BATH_FC = gate_bath_Fc_change_R0_03_W1
-    set title sprintf("Bath-size sensitivity of the critical Froude number at R = 0.03, W = 1 (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'
+    set title sprintf("Bath-size sensitivity of the critical Froude number at R = 0.03, W = 1 (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'  # not a gate: W = 1 is the body's weight
     set xlabel 'bath width / l_c [-]'
     set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
     set xrange [*:*]
