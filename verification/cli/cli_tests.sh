@@ -191,7 +191,8 @@ expect out_empty 2 "--out is empty" -- "$fvpm" run "$scene" --set run.max_steps=
 # it crosses at most cfl x h per step instead of passing through the fluid between two stages.
 expect fast_body 0 "" -- "$fvpm" run "$src/examples/cylinder_impact.toml" --set body.density=0 --set body.velocity_y=-3000 \
   --set probe.body_watch.enabled=false --set run.max_steps=5 --out "$tmp/fast_body" --quiet
-check fast_body_limits_dt -- test "$(awk -F, '!/^#/ && n++ == 1 {print $4}' "$tmp/fast_body/history.csv")" = 5
+check fast_body_limits_dt -- test "$(awk -F, '/^#/ {next} !n++ {for (k = 1; k <= NF; ++k) if ($k == "dt_limiter") c = k; next}
+  n == 2 {print $c}' "$tmp/fast_body/history.csv")" = 5
 
 # A run that stays past the weakly compressible bound is warned, once, even with --quiet; one
 # within it is not (verification/cli/mach_2mm_drop.toml).
