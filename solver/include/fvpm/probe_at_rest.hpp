@@ -4,6 +4,7 @@
 // instant below the threshold proves nothing: an oscillating drop passes through KE ~ 0 twice a
 // period, so `hold` should exceed the slowest period the scene can ring at. Checked every step.
 // summary.json: at_rest; stop_reason "at rest".
+#include <cmath>
 #include <limits>
 
 #include "fvpm/probe.hpp"
@@ -20,8 +21,8 @@ class AtRestProbe : public Probe {
   void summarise(nlohmann::json& summary, const HistoryRow&, std::span<const double>) const override;
   std::vector<double> saved() const override { return {below_since_}; }
   void restore(const std::vector<double>& state) override { below_since_ = state.at(0); }
-  bool reached() const { return t_reached_ == t_reached_; }  // not NaN
-  double t_reached() const { return t_reached_; }            // [s]; NaN until at rest
+  bool reached() const { return !std::isnan(t_reached_); }
+  double t_reached() const { return t_reached_; }  // [s]; NaN until at rest
 
  private:
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
