@@ -147,7 +147,8 @@ constexpr auto particle_block = [](auto& io, auto& c) {
 constexpr auto body_block = [](auto& io, auto& c) { io(c.run.s.body); };
 constexpr auto neighbour_block = [](auto& io, auto& c) {
   io(c.run.x_built), io(c.run.y_built);
-  io.sequence(c.run.ghost_src, [](auto& io2, auto& k) { io2(k); });
+  io.sequence(c.run.ghosts.src, [](auto& io2, auto& k) { io2(k); });
+  io.sequence(c.run.ghosts.across, [](auto& io2, auto& r) { io2(r); });
 };
 constexpr auto history_block = [](auto& io, auto& c) { io.sequence(c.run.history, history_row_fields); };
 constexpr auto snapshot_block = [](auto& io, auto& c) {
@@ -273,11 +274,16 @@ void check_finite_state(const RunState& rs, const Reader& file) {
 // The last list build: none yet, or the n real particles' positions then plus one per ghost.
 void check_neighbour_build(const RunState& rs, const Reader& file) {
   const std::size_t n = rs.s.x.size(), built = rs.x_built.size();
-  if (rs.y_built.size() != built || (built != 0 && built != n + rs.ghost_src.size()))
+  const MirrorGhosts& g = rs.ghosts;
+  if (rs.y_built.size() != built || (built != 0 && built != n + g.size()))
     file.fail(fmt::format("neighbour build of {} / {} positions for {} particles and {} ghosts", built,
-                          rs.y_built.size(), n, rs.ghost_src.size()));
-  for (int k : rs.ghost_src)
+                          rs.y_built.size(), n, g.size()));
+  if (g.across.size() != g.size())
+    file.fail(fmt::format("{} ghost sources and {} ghost reflections", g.size(), g.across.size()));
+  for (int k : g.src)
     if (k < 0 || static_cast<std::size_t>(k) >= n) file.fail(fmt::format("ghost source {} out of range", k));
+  for (Reflection r : g.across)
+    if (r < across_x || r > (across_x | across_y)) file.fail(fmt::format("ghost reflection {} out of range", r));
 }
 
 }  // namespace

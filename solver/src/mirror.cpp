@@ -9,53 +9,107 @@
 
 namespace fvpm {
 
-void select_ghost_sources(const ParticleState& s, double x0, double band, std::vector<int>& src) {
-  src.clear();
-  for (int i = 0; i < s.size(); ++i)
-    if (s.x[i] - x0 < band) src.push_back(i);
+std::vector<Reflection> SymmetryLines::images() const {
+  if (!enabled) return {};
+  if (!horizontal) return {across_x};
+  return {across_x, across_y, across_x | across_y};
 }
 
-void extend_with_ghosts(const ParticleState& s, double x0, const std::vector<int>& src, ParticleState& ext) {
-  const int n = s.size(), g = static_cast<int>(src.size());
+Reflection SymmetryLines::crossed(double px, double py) const {
+  if (!enabled) return 0;
+  return (px < x ? across_x : 0) | (horizontal && py < y ? across_y : 0);
+}
+
+std::vector<Reflection> reported_images(const SymmetryLines& lines) {
+  std::vector<Reflection> out{0};
+  if (lines.horizontal)
+    for (Reflection r : lines.images()) out.push_back(r);
+  return out;
+}
+
+void select_ghost_sources(const ParticleState& s, const SymmetryLines& lines, double band, MirrorGhosts& ghosts) {
+  ghosts.src.clear();
+  ghosts.across.clear();
+  for (Reflection r : lines.images())
+    for (int i = 0; i < s.size(); ++i) {
+      const bool near_x = s.x[i] - lines.x < band, near_y = s.y[i] - lines.y < band;
+      if ((r & across_x) && !near_x) continue;
+      if ((r & across_y) && !near_y) continue;
+      ghosts.src.push_back(i);
+      ghosts.across.push_back(r);
+    }
+}
+
+namespace {
+
+// Particle i of s becomes its image across r: the position and the momentum across each line.
+void reflect_particle(ParticleState& s, int i, const SymmetryLines& lines, Reflection r) {
+  if (r & across_x) {
+    s.x[i] = lines.reflect_x(r, s.x[i]);
+    s.px[i] = -s.px[i];
+  }
+  if (r & across_y) {
+    s.y[i] = lines.reflect_y(r, s.y[i]);
+    s.py[i] = -s.py[i];
+  }
+}
+
+}  // namespace
+
+void extend_with_ghosts(const ParticleState& s, const SymmetryLines& lines, const MirrorGhosts& ghosts,
+                        ParticleState& ext) {
+  const int n = s.size(), g = static_cast<int>(ghosts.size());
   ext.resize(n + g);
   for (int i = 0; i < n; ++i) ext.copy_particle(i, s, i);
   for (int k = 0; k < g; ++k) {
-    const int i = src[k], e = n + k;
-    ext.copy_particle(e, s, i);  // then mirrored: x about x0, and the x momentum
-    ext.x[e] = 2.0 * x0 - s.x[i];
-    ext.px[e] = -s.px[i];
+    ext.copy_particle(n + k, s, ghosts.src[k]);
+    reflect_particle(ext, n + k, lines, ghosts.across[k]);
   }
   ext.body = s.body;
 }
 
-void fold_across_mirror(ParticleState& s, double x0) {
-  for (int i = 0; i < s.size(); ++i)
-    if (s.x[i] < x0) {
-      s.x[i] = 2.0 * x0 - s.x[i];
-      s.px[i] = -s.px[i];
-    }
+void fold_across_mirror(ParticleState& s, const SymmetryLines& lines) {
+  for (int i = 0; i < s.size(); ++i) reflect_particle(s, i, lines, lines.crossed(s.x[i], s.y[i]));
 }
 
-void copy_to_ghosts(std::vector<double>& v, int n, const std::vector<int>& src, double sign) {
-  for (std::size_t k = 0; k < src.size(); ++k) v[n + k] = sign * v[src[k]];
+void copy_to_ghosts(std::vector<double>& v, int n, const MirrorGhosts& ghosts, MirrorComponent c) {
+  const Reflection flips = c == MirrorComponent::x ? across_x : c == MirrorComponent::y ? across_y : 0;
+  for (std::size_t k = 0; k < ghosts.size(); ++k) {
+    const double value = v[ghosts.src[k]];
+    v[n + k] = (ghosts.across[k] & flips) ? -value : value;
+  }
 }
 
-void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, const SymmetryLine& line, Geometry& geo) {
+namespace {
+
+// Every particle on the modelled side, else the key of the line it is not beyond.
+void check_modelled_side(const ParticleState& s, const SymmetryLines& lines) {
+  for (int i = 0; i < s.size(); ++i) {
+    if (!(s.x[i] > lines.x))
+      throw GeometryError(fmt::format("key 'symmetry.x' = {}: particle {} at ({}, {}) is not on the modelled side x > {}",
+                                      lines.x, i, s.x[i], s.y[i], lines.x));
+    if (lines.horizontal && !(s.y[i] > lines.y))
+      throw GeometryError(fmt::format("key 'symmetry.y' = {}: particle {} at ({}, {}) is not on the modelled side y > {}",
+                                      lines.y, i, s.x[i], s.y[i], lines.y));
+  }
+}
+
+}  // namespace
+
+void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, const SymmetryLines& lines,
+                                  Geometry& geo) {
   NeighbourList nbr;
-  if (!line.enabled) {
+  if (!lines.enabled) {
     build_neighbours(s.x, s.y, s.R, nbr);
     compute_geometry(s.x, s.y, s.R, solids, nbr, geo);
     return;
   }
-  for (int i = 0; i < s.size(); ++i)
-    if (!(s.x[i] > line.x))
-      throw GeometryError(fmt::format("key 'symmetry.x' = {}: particle {} at ({}, {}) is not on the modelled side x > {}",
-                                              line.x, i, s.x[i], s.y[i], line.x));
+  check_modelled_side(s, lines);
   const double rmax = s.R.empty() ? 0.0 : *std::max_element(s.R.begin(), s.R.end());
-  std::vector<int> src;
+  MirrorGhosts ghosts;
   ParticleState ext;
-  select_ghost_sources(s, line.x, 2.0 * rmax, src);
-  extend_with_ghosts(s, line.x, src, ext);
+  select_ghost_sources(s, lines, 2.0 * rmax, ghosts);
+  extend_with_ghosts(s, lines, ghosts, ext);
   build_neighbours(ext.x, ext.y, ext.R, nbr);
   compute_geometry(ext.x, ext.y, ext.R, solids, nbr, geo);
 }

@@ -107,33 +107,37 @@ bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, con
 // The real particles plus their mirror ghosts (mirror.hpp). The ghost sources are chosen anew
 // only when the neighbour list has to be rebuilt anyway (a real particle moved more than half the
 // skin), so the ghost count and order stay fixed between builds and the list stays valid. A
-// source within band = 2 R_max + skin of the line covers every pair that can form before then.
+// source within band = 2 R_max + skin of a line covers every pair that can form before then.
 const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& w) const {
-  // A particle that crossed the line within the step is, in the whole scene, its mirror partner
+  // A particle that crossed a line within the step is, in the whole scene, its mirror partner
   // coming the other way (FVPM supports pass through each other): the stage uses its mirror
   // image, and rates() mirrors its rates back (w.folded).
-  const double x0 = cfg_.mirror.x;
+  const SymmetryLines& lines = cfg_.mirror;
   w.folded.clear();
+  w.folded_across.clear();
   for (int i = 0; i < real.size(); ++i)
-    if (real.x[i] < x0) w.folded.push_back(i);
+    if (const Reflection r = lines.crossed(real.x[i], real.y[i])) {
+      w.folded.push_back(i);
+      w.folded_across.push_back(r);
+    }
   const ParticleState* src = &real;
   if (!w.folded.empty()) {
     w.fold = real;
-    fold_across_mirror(w.fold, x0);
+    fold_across_mirror(w.fold, lines);
     src = &w.fold;
   }
   const ParticleState& s = *src;
   const int n = s.size();
   const RadiusRange radii = radius_range(s);
   const double rmax = radii.max, skin = cfg_.skin_over_R * radii.min;
-  const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghost_src.size() &&
+  const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghosts.size() &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (!valid) {
-    select_ghost_sources(s, x0, 2.0 * rmax + skin, w.ghost_src);
+    select_ghost_sources(s, lines, 2.0 * rmax + skin, w.ghosts);
     w.x_built.clear();  // forces the rebuild in update_neighbours
   }
   w.n_real = n;
-  extend_with_ghosts(s, x0, w.ghost_src, w.ext);
+  extend_with_ghosts(s, lines, w.ghosts, w.ext);
   return w.ext;
 }
 
@@ -165,7 +169,7 @@ void Physics::prepare(const ParticleState& real, StageWork& w, PhaseTimers& t) c
   GeometryOptions opt;
   opt.check_centres = false;  // just done, with the diagnosis of a run that went unstable
   compute_geometry(s.x, s.y, s.R, w.solids, w.nbr, w.geo, opt);
-  if (cfg_.mirror.enabled) copy_to_ghosts(w.geo.V, w.n_real, w.ghost_src);
+  if (cfg_.mirror.enabled) copy_to_ghosts(w.geo.V, w.n_real, w.ghosts);
   w.prim.compute(s, w.geo, cfg_.eos);
   double t2 = now();
   t.neighbours += t1 - t0;
@@ -175,7 +179,7 @@ void Physics::prepare(const ParticleState& real, StageWork& w, PhaseTimers& t) c
 StageView Physics::view(const ParticleState& s, const StageWork& w, const std::vector<double>& tx,
                         const std::vector<double>& ty) const {
   const std::vector<double>& p_flux = cfg_.gravity.enabled() ? w.p_flux : w.prim.p;
-  return StageView{s, w.nbr, w.geo, w.prim, w.solids, tx, ty, p_flux, w.n_real, w.ghost_src};
+  return StageView{s, w.nbr, w.geo, w.prim, w.solids, tx, ty, p_flux, w.n_real, w.ghosts};
 }
 
 // Transport velocity: Lagrangian x_dot = u, except shifting and the wall-approach correction.
@@ -198,6 +202,22 @@ void start_rates(const StageView& v, Rates& r) {
     r.m[i] = 0.0;
     r.px[i] = 0.0;
     r.py[i] = 0.0;
+  }
+}
+
+// Back to the frame of each particle that crossed a line (Physics::with_ghosts): its rates of
+// position and momentum across that line flip.
+void unfold_rates(const StageWork& w, Rates& r) {
+  for (std::size_t k = 0; k < w.folded.size(); ++k) {
+    const int i = w.folded[k];
+    if (w.folded_across[k] & across_x) {
+      r.x[i] = -r.x[i];
+      r.px[i] = -r.px[i];
+    }
+    if (w.folded_across[k] & across_y) {
+      r.y[i] = -r.y[i];
+      r.py[i] = -r.py[i];
+    }
   }
 }
 
@@ -225,10 +245,7 @@ void Physics::rates(const ParticleState& real, StageWork& w, Rates& r, PhaseTime
   if (!s.body.empty()) body_rates(v, cfg_.gravity, st ? &st->contacts : nullptr, w.walls, r);
   const double t2 = now();
   remove_internal_torque(v, st, w.angular_momentum, r);
-  for (int i : w.folded) {  // back to the frame of the particle that crossed the line (with_ghosts)
-    r.x[i] = -r.x[i];
-    r.px[i] = -r.px[i];
-  }
+  unfold_rates(w, r);
   t.fluxes += (t1 - t0) + (now() - t2);
   t.surface_tension += t2 - t1;
 }

@@ -25,7 +25,7 @@ std::vector<std::shared_ptr<Probe>> make_probes(const Scene& scene, const Physic
   std::vector<std::shared_ptr<Probe>> out;
   if (p.rayleigh.enabled) out.push_back(std::make_shared<RayleighProbe>(cfg));
   if (p.capillary_scale.enabled) out.push_back(std::make_shared<CapillaryScaleProbe>(scene, cfg));
-  if (p.at_rest.enabled) out.push_back(std::make_shared<AtRestProbe>(scene));
+  if (p.at_rest.enabled) out.push_back(std::make_shared<AtRestProbe>(scene, cfg));
   if (p.laplace_pressure.enabled) out.push_back(std::make_shared<LaplacePressureProbe>(cfg));
   if (p.contact_angle.enabled) out.push_back(std::make_shared<ContactAngleProbe>(scene));
   if (p.body_watch.enabled) out.push_back(std::make_shared<BodyWatchProbe>(scene, cfg));

@@ -6,15 +6,18 @@
 
 namespace fvpm {
 
-AtRestProbe::AtRestProbe(const Scene& scene)
-    : E_surface_(capillary_energy(scene)), KE_star_(scene.probe.at_rest.KE_star), hold_(scene.probe.at_rest.hold) {}
+AtRestProbe::AtRestProbe(const Scene& scene, const PhysicsConfig& cfg)
+    : E_surface_(capillary_energy(scene)), KE_star_(scene.probe.at_rest.KE_star), hold_(scene.probe.at_rest.hold),
+      images_(reported_images(cfg.mirror).size()) {}
 
 namespace {
 
-// Summed in particle order: the same bits at any thread count.
-double kinetic_energy(const ParticleState& s) {
+// Summed in particle order, each particle once per reported image (the same energy in each):
+// the same bits at any thread count.
+double kinetic_energy(const ParticleState& s, std::size_t images) {
   double KE = 0.0;
-  for (int i = 0; i < s.size(); ++i) KE += 0.5 * (s.px[i] * s.px[i] + s.py[i] * s.py[i]) / s.m[i];
+  for (int i = 0; i < s.size(); ++i)
+    for (std::size_t k = 0; k < images; ++k) KE += 0.5 * (s.px[i] * s.px[i] + s.py[i] * s.py[i]) / s.m[i];
   return KE;
 }
 
@@ -22,7 +25,7 @@ double kinetic_energy(const ParticleState& s) {
 
 bool AtRestProbe::decided(const ProbeView& v) {
   if (reached()) return true;
-  const double ke_star = kinetic_energy(v.s) / E_surface_;
+  const double ke_star = kinetic_energy(v.s, images_) / E_surface_;
   if (!(ke_star <= KE_star_)) {
     below_since_ = nan;
     return false;

@@ -67,6 +67,8 @@ const std::vector<Binding<Scene>>& scene_bindings() {
       {"body.theta_e", FVPM_FIELD(Scene, body.theta_e), open(0, 180), "deg", "equilibrium contact angle on the body"},
       {"symmetry.enabled", FVPM_FIELD(Scene, symmetry.enabled), any(), "", "model only the side x > symmetry.x of a mirror-symmetric scene (ghost particles mirror it)"},
       {"symmetry.x", FVPM_FIELD(Scene, symmetry.x), any(), "m", "the mirror line x = symmetry.x"},
+      {"symmetry.horizontal", FVPM_FIELD(Scene, symmetry.horizontal), any(), "", "also mirror about the horizontal line y = symmetry.y: model only the quarter x > symmetry.x, y > symmetry.y of a doubly symmetric free drop (needs symmetry.enabled; no body, walls or gravity); diagnostics and probes report the whole drop"},
+      {"symmetry.y", FVPM_FIELD(Scene, symmetry.y), any(), "m", "the horizontal mirror line y = symmetry.y"},
       {"gravity.g_x", FVPM_FIELD(Scene, gravity.g_x), any(), "m/s^2", "gravity, x"},
       {"gravity.g_y", FVPM_FIELD(Scene, gravity.g_y), any(), "m/s^2", "gravity, y"},
       {"output.history_every", FVPM_FIELD(Scene, output.history_every), ge(1), "steps", "history.csv row every N steps"},

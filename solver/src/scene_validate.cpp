@@ -53,9 +53,31 @@ void check_body_clear_of_walls(const Scene& s, const std::string& source) {
   }
 }
 
+// The horizontal line makes a quarter scene of a free drop: the second line of the vertical one,
+// with nothing that is not its own mirror image about both. Gravity along the vertical line points
+// across the horizontal one; a body could not be centred on both lines and move; a wall would have
+// to be its own image about both lines or stand clear of both, which a free drop does not need.
+void check_horizontal_symmetry(const Scene& s, const std::string& source) {
+  if (!s.symmetry.horizontal) return;
+  if (!s.symmetry.enabled)
+    fail(source, "symmetry.horizontal", "true",
+         "needs symmetry.enabled = true (the vertical line x = symmetry.x): the two lines model a quarter", "");
+  if (s.gravity.g_y != 0.0)
+    fail(source, "gravity.g_y", shortest(s.gravity.g_y), "must be 0 with the horizontal symmetry line (symmetry.horizontal)",
+         "m/s^2");
+  if (s.body.radius > 0)
+    fail(source, "body.radius", shortest(s.body.radius),
+         "must be 0 with the horizontal symmetry line (symmetry.horizontal): a quarter scene has no body", "m");
+  if (!s.walls.empty())
+    fail(source, "symmetry.horizontal", "true",
+         fmt::format("cannot be combined with walls (the scene has {} [[{}]]): a quarter scene is a free drop",
+                     s.walls.size(), wall_section), "");
+}
+
 // A symmetry line mirrors the whole scene: the body sits on it and moves along it, every wall
 // is its own mirror image near the line (horizontal) or stands on the modelled side (vertical).
 void check_symmetry(const Scene& s, const std::string& source) {
+  check_horizontal_symmetry(s, source);
   if (!s.symmetry.enabled) return;
   if (s.body.radius > 0 && s.body.centre_x != s.symmetry.x)
     fail(source, "body.centre_x", shortest(s.body.centre_x),

@@ -71,13 +71,14 @@ struct LatticeContext {
   double body_r;  // lattice points closer than this to the body centre are left out; -1 = no body
   std::mt19937_64 rng;
   long cap = max_particles();
+  SymmetryLines lines;
 
   explicit LatticeContext(const Scene& sc)
       : scene(sc), dx(lattice_spacing(sc)), L(sc.drop.L), n(sc.drop.L_over_dx),
         n_up(sc.drop.shape == "rectangle" ? lattice_rows(sc) : n), circle(sc.drop.shape == "circle"),
         body_c(sc.body.centre_x, sc.body.centre_y),
         // Lattice points within dx/2 of the body are left out, as next to a wall.
-        body_r(sc.body.radius > 0 ? sc.body.radius + 0.5 * dx : -1.0), rng(sc.drop.seed) {}
+        body_r(sc.body.radius > 0 ? sc.body.radius + 0.5 * dx : -1.0), rng(sc.drop.seed), lines(symmetry_lines(sc)) {}
   bool in_body(const Vec2& p) const { return (p - body_c).norm() < body_r; }
   // Explicit uniform in [-1, 1): std distributions are implementation-defined.
   double uniform() { return 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0; }
@@ -127,18 +128,41 @@ void lay_on_wall(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
     }
 }
 
-// A free drop (or bath) centred on drop.centre.
+// A lattice point on a mirror line: refused, naming the key that puts a column (row) there.
+[[noreturn]] void refuse_on_line(const Scene& scene, char line, double at) {
+  const bool by_height = line == 'y' && scene.drop.shape == "rectangle" && scene.drop.height > 0;
+  const std::string key = by_height ? fmt::format("key 'drop.height' = {}", scene.drop.height)
+                                    : fmt::format("key 'drop.L_over_dx' = {}", scene.drop.L_over_dx);
+  throw SceneError(fmt::format("{}: {}: a lattice {} lies on the mirror line {} = symmetry.{} = {}, where a particle "
+                               "would coincide with its own ghost: centre the drop on the line with an even {}",
+                               scene.source, key, line == 'x' ? "column" : "row", line, line, at,
+                               by_height ? "number of rows (drop.height / dx)" : "drop.L_over_dx"));
+}
+
+// Whether the lattice point q (before its jitter) is in the modelled part of the scene.
+bool in_modelled_part(const LatticeContext& c, const Vec2& q) {
+  const SymmetryLines& m = c.lines;
+  if (!m.enabled) return true;
+  if (std::abs(q.x() - m.x) < 0.25 * c.dx) refuse_on_line(c.scene, 'x', m.x);
+  if (m.horizontal && std::abs(q.y() - m.y) < 0.25 * c.dx) refuse_on_line(c.scene, 'y', m.y);
+  return m.crossed(q.x(), q.y()) == 0;
+}
+
+// A free drop (or bath) centred on drop.centre; with symmetry lines its modelled part.
 void lay_free(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
   const Scene& scene = c.scene;
   const double dx = c.dx, L = c.L;
+  const Vec2 centre(scene.drop.centre_x, scene.drop.centre_y);
   for (int a = 0; a < c.n; ++a)
     for (int b = 0; b < c.n_up; ++b) {
       double px = (a + 0.5) * dx - 0.5 * L, py = (b + 0.5) * dx - 0.5 * c.n_up * dx;
       if (c.circle && px * px + py * py > 0.25 * L * L) continue;
-      if (scene.drop.jitter > 0) {
+      const Vec2 q = Vec2(px, py) + centre;
+      if (scene.drop.jitter > 0) {  // drawn for every point, so a kept one has the whole lattice's
         px += scene.drop.jitter * dx * c.uniform();
         py += scene.drop.jitter * dx * c.uniform();
       }
+      if (!in_modelled_part(c, q)) continue;
       const Vec2 p(px + scene.drop.centre_x, py + scene.drop.centre_y);
       if (c.in_body(p)) continue;
       c.add(s, R, p, scene.kernel.R_over_dx * dx);
@@ -165,9 +189,9 @@ ParticleState make_drop_lattice(const Scene& scene) {
   return s;
 }
 
-void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLine& line) {
+void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLines& lines) {
   Geometry geo;
-  compute_geometry_with_ghosts(s, solids, line, geo);
+  compute_geometry_with_ghosts(s, solids, lines, geo);
   for (int i = 0; i < s.size(); ++i) {
     s.m[i] = rho0 * geo.V[i];
     s.V_evolved[i] = geo.V[i];
@@ -199,6 +223,10 @@ std::string solid_name(const Solids& solids, int b) {
 // that produced it: no particles at all, or a centre inside a wall or the body. Checked
 // before the first geometry sweep, which would only say "inside solid b".
 void check_initial_state(const Scene& scene, const ParticleState& s, const Solids& solids) {
+  if (s.size() == 0 && scene.symmetry.enabled)  // a lattice only, laid on the modelled side (lay_free)
+    throw SceneError(fmt::format("{}: key 'drop.centre' = ({}, {}): no lattice point lies on the modelled side of the "
+                                 "symmetry line(s): the fluid is empty", scene.source, scene.drop.centre_x,
+                                 scene.drop.centre_y));
   if (s.size() == 0)  // a lattice only: a cloud file without particles is refused by its reader
     throw SceneError(fmt::format("{}: key 'body.radius' = {}: the body covers every lattice point of the drop: "
                                  "the fluid is empty", scene.source, scene.body.radius));
@@ -222,6 +250,18 @@ void check_initial_state(const Scene& scene, const ParticleState& s, const Solid
                                      s.y[i], solid_name(solids, b)));
 }
 
+// The mass centroid of the particles and their reported images (mirror.hpp reported_images).
+Vec2 whole_centroid(const ParticleState& s, const SymmetryLines& lines) {
+  double M = 0, mx = 0, my = 0;
+  for (Reflection r : reported_images(lines))
+    for (int i = 0; i < s.size(); ++i) {
+      M += s.m[i];
+      mx += s.m[i] * lines.reflect_x(r, s.x[i]);
+      my += s.m[i] * lines.reflect_y(r, s.y[i]);
+    }
+  return Vec2(mx / M, my / M);
+}
+
 // The initial.from cloud; its errors name the scene and the key as well as the CSV file and line.
 CsvColumns load_initial_columns(const Scene& scene) {
   const std::string key = fmt::format("{}: key 'initial.from' = '{}'", scene.source, scene.initial.from);
@@ -236,14 +276,17 @@ CsvColumns load_initial_columns(const Scene& scene) {
 
 }  // namespace
 
-SymmetryLine symmetry_line(const Scene& scene) { return {scene.symmetry.enabled, scene.symmetry.x}; }
+SymmetryLines symmetry_lines(const Scene& scene) {
+  const Scene::Symmetry& m = scene.symmetry;
+  return {m.enabled, m.x, m.horizontal, m.y};
+}
 
 ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
   ParticleState s;
   if (scene.initial.from.empty()) {
     s = make_drop_lattice(scene);
     check_initial_state(scene, s, solids);  // before initialise_at_rest sweeps the geometry
-    initialise_at_rest(s, solids, scene.fluid.rho0, symmetry_line(scene));
+    initialise_at_rest(s, solids, scene.fluid.rho0, symmetry_lines(scene));
   } else {
     CsvColumns c = load_initial_columns(scene);
     check_fits_in_memory(scene, static_cast<double>(c[0].size()), fmt::format("key 'initial.from' = '{}'", scene.initial.from));
@@ -263,13 +306,12 @@ ParticleState make_initial_state(const Scene& scene, const Solids& solids) {
     }
   }
   if (scene.initial.deform == "ellipse") {
-    double M = 0, mx = 0, my = 0;
-    for (int i = 0; i < s.size(); ++i) { M += s.m[i]; mx += s.m[i] * s.x[i]; my += s.m[i] * s.y[i]; }
-    apply_ellipse_map(s, scene.initial.e, mx / M, my / M);
+    const Vec2 c = whole_centroid(s, symmetry_lines(scene));
+    apply_ellipse_map(s, scene.initial.e, c.x(), c.y());
   }
   check_initial_state(scene, s, solids);  // a cloud file, or a lattice the ellipse map moved
   Geometry geo;  // the evolved-volume diagnostic starts from the geometric volume
-  compute_geometry_with_ghosts(s, solids, symmetry_line(scene), geo);
+  compute_geometry_with_ghosts(s, solids, symmetry_lines(scene), geo);
   s.V_evolved.assign(geo.V.begin(), geo.V.begin() + s.size());
   return s;
 }
@@ -306,7 +348,7 @@ PhysicsConfig physics_config(const Scene& scene) {
   PhysicsConfig c;
   c.eos = TaitEOS{scene.fluid.rho0, scene.fluid.c0, scene.fluid.gamma};
   c.cfl = scene.run.cfl;
-  c.mirror = symmetry_line(scene);
+  c.mirror = symmetry_lines(scene);
   c.ausm = AusmParams{scene.ausm.M_inf, scene.ausm.K_p, scene.ausm.K_u, scene.ausm.sigma_p};
   c.viscous = ViscousParams{scene.fluid.mu, 0.25 * dx};  // docs/method.md 4.1
   c.surface_tension = SurfaceTensionParams{scene.fluid.sigma};

@@ -247,7 +247,7 @@ Run::Run(const Scene& scene, const RunOptions& opt)
   if (!rs_.x_built.empty()) {  // a restart: the neighbour build the run had (checkpoint.hpp, NBRS)
     w_.x_built = rs_.x_built;
     w_.y_built = rs_.y_built;
-    w_.ghost_src = rs_.ghost_src;
+    w_.ghosts = rs_.ghosts;
     w_.n_real = rs_.s.size();
   }
   res_.threads = info_.threads;
@@ -411,8 +411,8 @@ void Run::advance(double dt) {
   } catch (const SolidCrossingError& e) {
     throw crossed(e);
   }
-  // A particle that crossed the symmetry line continues as its mirror partner (mirror.hpp).
-  if (cfg_.mirror.enabled) fold_across_mirror(rs_.s, cfg_.mirror.x);
+  // A particle that crossed a symmetry line continues as its mirror partner (mirror.hpp).
+  if (cfg_.mirror.enabled) fold_across_mirror(rs_.s, cfg_.mirror);
   rs_.t += dt;
   ++rs_.step;
 }
@@ -474,7 +474,7 @@ void Run::checkpoint() {
   rs_.probes = probes_.saved();
   rs_.x_built = w_.x_built;
   rs_.y_built = w_.y_built;
-  rs_.ghost_src = w_.ghost_src;
+  rs_.ghosts = w_.ghosts;
   res_.checkpoint = opt_.out_dir / "checkpoint.bin";
   write_checkpoint(res_.checkpoint, rs_, scene_.scene_hash());
   res_.timers.output += seconds_since(t0);

@@ -45,8 +45,8 @@ void transport_velocity(const StageView& v, const TransportParams& prm, std::vec
   ydot = v.prim.v;
   if (prm.shifting()) add_shifting_velocity({v.s.x, v.s.y, v.s.R, v.nbr, v.geo, v.solids}, prm.shift_speed, xdot, ydot);
   if (!v.solids.empty()) correct_near_walls(v, prm, xdot, ydot);
-  copy_to_ghosts(xdot, v.n_real, v.ghost_src, -1.0);
-  copy_to_ghosts(ydot, v.n_real, v.ghost_src);
+  copy_to_ghosts(xdot, v.n_real, v.ghosts, MirrorComponent::x);
+  copy_to_ghosts(ydot, v.n_real, v.ghosts, MirrorComponent::y);
 }
 
 }  // namespace fvpm

@@ -48,12 +48,16 @@ Mat2 velocity_gradient(const StageView& v, const ViscousParams& prm, int i) {
   return lsq.solve();
 }
 
-// A ghost's gradient is its source's, mirrored: x -> -x and u -> -u flip du/dy and dv/dx.
+// A ghost's gradient is its source's, mirrored: across x, x -> -x and u -> -u flip du/dy and
+// dv/dx; across y, y -> -y and v -> -v flip them too. A corner image flips them twice: it keeps
+// them. The diagonal stays under either.
 void mirror_ghost_gradients(const StageView& v, std::vector<Mat2>& grad) {
-  for (std::size_t k = 0; k < v.ghost_src.size(); ++k) {
-    Mat2 G = grad[v.ghost_src[k]];
-    G(0, 1) = -G(0, 1);
-    G(1, 0) = -G(1, 0);
+  for (std::size_t k = 0; k < v.ghosts.size(); ++k) {
+    Mat2 G = grad[v.ghosts.src[k]];
+    if (v.ghosts.across[k] != (across_x | across_y)) {
+      G(0, 1) = -G(0, 1);
+      G(1, 0) = -G(1, 0);
+    }
     grad[v.n_real + k] = G;
   }
 }

@@ -50,7 +50,7 @@ void write_disc_drop_cloud(const std::filesystem::path& path, const Disc& disc, 
     }
   s.R.assign(s.x.size(), dx);
   Geometry g;
-  compute_geometry_with_ghosts(s, just(disc), SymmetryLine{}, g);
+  compute_geometry_with_ghosts(s, just(disc), SymmetryLines{}, g);
   std::string csv = "x,y,u,v,m,R\n";
   for (int k = 0; k < s.size(); ++k) csv += fmt::format("{},{},0,0,{},{}\n", s.x[k], s.y[k], rho0 * g.V[k], s.R[k]);
   write_file_atomic(path, csv);
@@ -58,7 +58,7 @@ void write_disc_drop_cloud(const std::filesystem::path& path, const Disc& disc, 
 
 DiscDropAngle measure_disc_drop_angle(const ParticleState& s, const Disc& disc, double exclusion) {
   Geometry g;
-  compute_geometry_with_ghosts(s, just(disc), SymmetryLine{}, g);
+  compute_geometry_with_ghosts(s, just(disc), SymmetryLines{}, g);
   std::vector<Vec2> points;
   auto keep = [&](const Vec2& p) {
     if (distance_to_surface(disc, p) >= exclusion) points.push_back(p);

@@ -17,7 +17,7 @@ namespace {
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
 
 // A jittered L_over_dx^2 drop of side L centred at (cx, 0), at rest, m = rho0 V_i.
-ParticleState jittered_drop(int L_over_dx, double L, double cx, unsigned seed, const SymmetryLine& line = {}) {
+ParticleState jittered_drop(int L_over_dx, double L, double cx, unsigned seed, const SymmetryLines& line = {}) {
   Scene sc;
   sc.drop.L_over_dx = L_over_dx;
   sc.drop.L = L;
@@ -68,7 +68,7 @@ void run_steps(ParticleState& s, const Physics& ph, int rk_stages, int steps, bo
     integ.begin_step(s, ph, w, t);
     DtLimiter lim;
     integ.finish_step(s, ph.stable_dt(s, w, lim), ph, w, t);
-    if (fold) fold_across_mirror(s, ph.config().mirror.x);
+    if (fold) fold_across_mirror(s, ph.config().mirror);
   }
 }
 
@@ -233,7 +233,7 @@ TEST_CASE("angular momentum: a half scene on a symmetry line gives the whole sce
   // and one away from it (the whole has its mirror twin, turning the other way). The ghosts'
   // forces on the half are external to it: the region across the line must not be projected on
   // its own, while the one away from it must, as in the whole scene.
-  const SymmetryLine line{true, 0.0};
+  const SymmetryLines line{true, 0.0};
   ParticleState across = jittered_drop(5, 0.5, 0.25, 3), away = jittered_drop(6, 0.6, 1.2, 4);
   ParticleState half = joined(across, away, 0, away.size());
   ParticleState whole = joined(half, half, 0, half.size());

@@ -217,8 +217,8 @@ TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[c
   require_refused(flipped, "checksum mismatch");
   require_refused("# a scene, not a checkpoint\n", "not an fvpm checkpoint");
   std::string newer = good;
-  newer[8] = 3;
-  require_refused(newer, "format version 3");
+  newer[8] = 4;
+  require_refused(newer, "format version 4");
   require_refused(good + "x", "damaged checkpoint");
 
   std::vector<std::string> blocks = split_blocks(good);
@@ -234,8 +234,12 @@ TEST_CASE("checkpoint: damaged, foreign and incompatible files are refused", "[c
   odd.y_built = {0.0};
   require_refused(encode_checkpoint(odd, 7), "neighbour build of 2 / 1 positions");
   odd.x_built = odd.y_built = std::vector<double>(n + 1, 0.0);
-  odd.ghost_src = {static_cast<int>(n)};
+  odd.ghosts = {{static_cast<int>(n)}, {across_x}};
   require_refused(encode_checkpoint(odd, 7), "ghost source");
+  odd.ghosts = {{0}, {across_x | across_y | 4}};
+  require_refused(encode_checkpoint(odd, 7), "ghost reflection 7 out of range");
+  odd.ghosts = {{0}, {}};
+  require_refused(encode_checkpoint(odd, 7), "1 ghost sources and 0 ghost reflections");
 }
 
 TEST_CASE("checkpoint: a valid checksum over an impossible state is refused", "[checkpoint]") {
@@ -290,4 +294,11 @@ TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (half
                                                   "wall.1.normal_y=-1", "body.centre_y=1.02", "body.velocity_y=-2",
                                                   "run.max_steps=300"}),
                             150);
+}
+
+TEST_CASE("checkpoint: 2N steps = N steps + restart + N steps, bit for bit (quarter drop on two lines)",
+          "[checkpoint][mirror]") {
+  // Ghosts across either line and the corner ghosts: the NBRS block keeps each ghost's reflection.
+  require_restart_identical("quarter", case_scene("laplace.toml", {"drop.L_over_dx=10", "symmetry.enabled=true",
+                                                                   "symmetry.horizontal=true"}));
 }

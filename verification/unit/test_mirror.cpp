@@ -121,7 +121,7 @@ TEST_CASE("symmetry line: a particle that crosses it carries on as its mirror pa
     s.px.assign(n, 0.0);
     s.py.assign(n, 0.0);
     s.V_evolved.assign(n, 0.0);
-    const SymmetryLine line{half, 0.0};
+    const SymmetryLines line{half, 0.0};
     initialise_at_rest(s, Solids{}, 1.0, line);
     for (int i = 0; i < n; ++i) s.px[i] = (s.x[i] > 0 ? -4.0 : 4.0) * s.m[i];
     PhysicsConfig cfg;
@@ -134,7 +134,7 @@ TEST_CASE("symmetry line: a particle that crosses it carries on as its mirror pa
     for (int k = 0; k < 30; ++k) {
       integ.begin_step(s, ph, w, t);
       integ.finish_step(s, 1e-3, ph, w, t);
-      if (half) fold_across_mirror(s, 0.0);
+      if (half) fold_across_mirror(s, line);
     }
     std::vector<std::pair<double, double>> right;
     for (int i = 0; i < n; ++i)

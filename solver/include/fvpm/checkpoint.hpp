@@ -9,7 +9,7 @@
 //   size     u64      length of the whole file in bytes, checksum included (finds truncation)
 //   blocks   ...      each: tag (4 ASCII bytes), payload length (u64), payload
 //   checksum u64      FNV-1a 64 of every byte before it
-// Blocks of version 2 (payload fields in order; integers as i64, bools as u8, vectors and strings
+// Blocks of version 3 (payload fields in order; integers as i64, bools as u8, vectors and strings
 // as a u64 count then the items):
 //   "RUN "  scene hash (u64), step, t, dt_first, wall_seconds, next_snapshot
 //   "PART"  the ParticleState vectors x, y, m, px, py, R, V_evolved
@@ -17,7 +17,8 @@
 //   "SNAP"  the snapshots written so far: (t, file name) pairs, for run.pvd
 //   "BODY"  ParticleState::body (centre and velocity of every disc)
 //   "NBRS"  the last neighbour-list build: the positions it was built from (mirror ghosts
-//           included) and the ghosts' sources (StageWork::x_built, y_built, ghost_src)
+//           included), the ghosts' sources and the lines each is reflected across
+//           (StageWork::x_built, y_built, ghosts; version 3 added the reflections)
 //   "PROB"  each enabled probe's state (probe.hpp, Probe::saved): its name, then its values
 //           (the Rayleigh period, the float/sink watch's deepest centre depth so far)
 // Every block must appear exactly once; a reader refuses unknown and missing blocks by name, so a
@@ -46,7 +47,7 @@
 
 namespace fvpm {
 
-constexpr std::uint32_t checkpoint_format_version = 2;
+constexpr std::uint32_t checkpoint_format_version = 3;
 
 // A checkpoint that cannot be used: one line naming the file and what is wrong with it.
 struct CheckpointError : InputError {

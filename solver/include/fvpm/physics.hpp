@@ -40,9 +40,9 @@ struct PhysicsConfig {
   // Verlet skin of the neighbour list, as a fraction of the smallest support radius: the list is
   // rebuilt only when some particle has moved more than half the skin. Results do not depend on it.
   double skin_over_R = 0.2;
-  // Symmetry line x = mirror_x (mirror.hpp): every stage runs on the particles plus the mirror
-  // images of those near the line; only the real particles' rates are used.
-  SymmetryLine mirror;
+  // Symmetry lines (mirror.hpp): every stage runs on the particles plus the mirror images of
+  // those near the lines; only the real particles' rates are used.
+  SymmetryLines mirror;
   AusmParams ausm;                       // [ausm]: the pressure term, also at the solid faces
   ViscousParams viscous;                 // [fluid] mu
   SurfaceTensionParams surface_tension;  // [fluid] sigma
@@ -61,14 +61,16 @@ struct PhaseTimers {
 struct StageWork {
   // Written by Physics::prepare.
   Solids solids;  // the solids at this stage: discs moved to the state's body positions
-  // With a symmetry line: the real particles followed by their mirror ghosts (mirror.hpp), the
-  // ghosts' sources (fixed between neighbour-list builds), and the number of real particles. Every
+  // With symmetry lines: the real particles followed by their mirror ghosts (mirror.hpp), the
+  // ghosts (fixed between neighbour-list builds), and the number of real particles. Every
   // per-particle array of the stage then has the extended size; index i < n_real is real particle i.
   ParticleState ext;
-  std::vector<int> ghost_src;
+  MirrorGhosts ghosts;
   int n_real = 0;
-  std::vector<int> folded;  // real particles that crossed the line this stage (Physics::with_ghosts)
-  ParticleState fold;       // the stage state with those replaced by their mirror images
+  // Real particles that crossed a line this stage, and the lines each crossed (Physics::with_ghosts).
+  std::vector<int> folded;
+  std::vector<Reflection> folded_across;
+  ParticleState fold;  // the stage state with those replaced by their mirror images
   NeighbourList nbr;
   std::vector<double> x_built, y_built;  // positions at the last neighbour-list build
   long neighbour_builds = 0;

@@ -3,6 +3,7 @@
 // break for `hold` seconds (P the initial free perimeter, as capillary_scale's KE_star). A single
 // instant below the threshold proves nothing: an oscillating drop passes through KE ~ 0 twice a
 // period, so `hold` should exceed the slowest period the scene can ring at. Checked every step.
+// KE is the diagnostics' (mirror.hpp reported_images): the whole drop's in a quarter scene.
 // summary.json: at_rest; stop_reason "at rest".
 #include <cmath>
 #include <limits>
@@ -13,7 +14,7 @@ namespace fvpm {
 
 class AtRestProbe : public Probe {
  public:
-  explicit AtRestProbe(const Scene& scene);
+  AtRestProbe(const Scene& scene, const PhysicsConfig& cfg);
   std::string name() const override { return "at_rest"; }
   bool decided(const ProbeView& v) override;
   void observe(const ProbeView&, const Diagnostics&, std::vector<double>&) override {}
@@ -27,6 +28,7 @@ class AtRestProbe : public Probe {
  private:
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double E_surface_, KE_star_, hold_;
+  std::size_t images_;  // copies of each particle in the reported KE
   double below_since_ = nan;  // start of the current stretch below the threshold [s]; NaN above it
   double t_reached_ = nan;
   double KE_star_reached_ = nan;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fvpm/diagnostics.hpp"
+#include "fvpm/mirror.hpp"
 
 namespace fvpm {
 
@@ -95,7 +96,7 @@ struct RunState {
   std::vector<std::pair<double, std::string>> snapshots;  // (t, file name) written so far
   // The last neighbour-list build (StageWork): empty before the first step.
   std::vector<double> x_built, y_built;
-  std::vector<int> ghost_src;
+  MirrorGhosts ghosts;
 };
 
 }  // namespace fvpm

@@ -110,10 +110,14 @@ struct Scene {
 
   // A vertical mirror line x = symmetry.x (mirror.hpp): the scene models the side x > symmetry.x
   // of a mirror-symmetric flow, the other side is the mirror image (ghost particles). A body must be
-  // centred on the line and move along it; only its half on the modelled side is modelled.
+  // centred on the line and move along it; only its half on the modelled side is modelled. With
+  // `horizontal` also the line y = symmetry.y: the scene models the quarter x > x, y > y of a
+  // doubly symmetric free drop (no body, no walls, no gravity), and reports the whole drop.
   struct Symmetry {
     bool enabled = false;
-    double x = 0;  // [m]
+    double x = 0;             // [m]
+    bool horizontal = false;  // needs enabled
+    double y = 0;             // [m]
     bool operator==(const Symmetry&) const = default;
   } symmetry;
 

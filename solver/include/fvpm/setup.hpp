@@ -26,18 +26,22 @@ void check_fits_in_memory(const Scene& scene, double particles, const std::strin
 // centres at (k + 1/2) dx, optionally jittered (fixed seed), support radius R_over_dx * dx.
 // With drop.on_wall = b >= 0 the lattice sits on wall b: centres at (k + 1/2) dx from the wall,
 // the base centred on the foot point of (centre_x, centre_y) (scene.hpp). A rectangle (a bath) has
-// lattice_rows() rows. Points within dx/2 of the [body] disc are left out.
+// lattice_rows() rows. Points within dx/2 of the [body] disc are left out. With symmetry lines a
+// free drop is laid whole and only its points on the modelled side are kept (each with the jitter
+// it has in the whole lattice): the modelled part of the whole scene, exactly. A point on a line
+// (within dx/4) is refused, since its particle would coincide with its own ghost.
 ParticleState make_drop_lattice(const Scene& scene);
 
-// Sets m = rho0 V_i and zero momentum (V with the mirror ghosts of a symmetry line, mirror.hpp).
-void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLine& line = {});
+// Sets m = rho0 V_i and zero momentum (V with the mirror ghosts of the symmetry lines, mirror.hpp).
+void initialise_at_rest(ParticleState& s, const Solids& solids, double rho0, const SymmetryLines& lines = {});
 
 // The scene's initial state: the drop lattice at rest, or an earlier run's final.csv
-// ([initial] from), with the optional deformation map applied about the mass centroid.
+// ([initial] from), with the optional deformation map applied about the mass centroid (of the
+// whole drop in a quarter scene: mirror.hpp reported_images).
 ParticleState make_initial_state(const Scene& scene, const Solids& solids);
 
-// The scene's [symmetry] line (mirror.hpp).
-SymmetryLine symmetry_line(const Scene& scene);
+// The scene's [symmetry] lines (mirror.hpp).
+SymmetryLines symmetry_lines(const Scene& scene);
 
 // The scene's walls and body as the solver's solids (a body on a symmetry line is its half).
 Solids scene_solids(const Scene& scene);

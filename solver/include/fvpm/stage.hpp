@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fvpm/geometry.hpp"
+#include "fvpm/mirror.hpp"
 #include "fvpm/neighbours.hpp"
 #include "fvpm/particles.hpp"
 #include "fvpm/solids.hpp"
@@ -23,8 +24,8 @@ struct Rates {
 
 // A stage as the terms read it: what Physics::prepare computed, the transport velocity, and the
 // pressure the fluxes see (with gravity add_gravity writes it, the first term, before any reader).
-// With a symmetry line every per-particle array has the extended size: the n_real real particles
-// first, then the mirror ghosts of ghost_src (mirror.hpp).
+// With symmetry lines every per-particle array has the extended size: the n_real real particles
+// first, then the mirror ghosts (mirror.hpp).
 struct StageView {
   const ParticleState& s;
   const NeighbourList& nbr;
@@ -35,7 +36,7 @@ struct StageView {
   const std::vector<double>& ty;
   const std::vector<double>& p_flux;  // the pressure the fluxes see: prim.p, or p - p_h with gravity
   int n_real;
-  const std::vector<int>& ghost_src;  // the ghosts' sources; empty without a symmetry line
+  const MirrorGhosts& ghosts;  // empty without a symmetry line
   int size() const { return s.size(); }
   // Whether the centres move with the fluid velocity (no shifting, no solids).
   bool lagrangian() const { return &tx == &prim.u; }
