@@ -34,6 +34,10 @@ expect theta_range 2 "theta_e.*180" -- "$fvpm" check "$here/bad_scenes/theta_out
 expect non_ascii 2 "non_ascii.toml:2:1: byte 0xcc" -- "$fvpm" check "$here/bad_scenes/non_ascii.toml"
 expect body_off_symmetry 2 "body_off_symmetry.toml: key 'body.centre_x' = 0.5: must equal symmetry.x = 0" -- "$fvpm" check "$here/bad_scenes/body_off_symmetry.toml"
 expect body_in_wall 2 "body_in_wall.toml: key 'body.centre' = .0, 0.1.: the body .radius 0.2. reaches wall.0" -- "$fvpm" check "$here/bad_scenes/body_in_wall.toml"
+# A quarter scene: an odd lattice puts a row on the line y = 0; gravity would point across it.
+quarter="--set symmetry.enabled=true --set symmetry.horizontal=true"
+expect quarter_odd_lattice 2 "laplace.toml: key 'drop.L_over_dx' = 25: a lattice row lies on the mirror line y = symmetry.y = 0.*even drop.L_over_dx" -- "$fvpm" check "$scene" $quarter
+expect quarter_gravity 2 "laplace.toml: key 'gravity.g_y' = -1: must be 0 with the horizontal symmetry line" -- "$fvpm" check "$scene" $quarter --set gravity.g_y=-1
 # Refused by `fvpm run` (the bad-input corpus, bad_scenes/): exit 2, one line naming the file, key
 # and value, and the output folder never created.
 bad=$here/bad_scenes
