@@ -8,7 +8,9 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+# Functions at 64 and loops at 32 bytes: without it the step's speed moves by up to 14% with where
+# the linker happens to place the hot loops (reference/cost.md 9.1); it changes no arithmetic.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -falign-functions=64 -falign-loops=32 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
 # OFF builds and installs only the solver library and `fvpm`: no GSL, Catch2 or Google Benchmark.
@@ -101,6 +103,7 @@ file(GLOB FVPM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/
 if(FVPM_BENCH_SOURCES)
   add_executable(fvpm_bench ${FVPM_BENCH_SOURCES})
   target_link_libraries(fvpm_bench PRIVATE fvpm_harness benchmark::benchmark)  # the impact scene
+  target_compile_definitions(fvpm_bench PRIVATE FVPM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")  # the case scenes
 endif()
 
 enable_testing()
