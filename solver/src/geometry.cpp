@@ -378,9 +378,8 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   for (int i = 0; i < n; ++i) geo.solid_face_offset[i + 1] += geo.solid_face_offset[i];
 
   // Sweep pass: slot (k -> j) receives gamma_jk and lambda_jk (arcs of circle k inside S_j).
-  static thread_local std::vector<Vec2> g;
+  // gamma_jk of slot (k -> j) is that slot's gamma_ji: the sweep writes it in place.
   static thread_local std::vector<double> l, Lam;
-  g.resize(slots);
   l.resize(slots);
   Lam.assign(n, 0.0);
   static thread_local std::vector<SlotCover> cover_table;
@@ -390,7 +389,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   for (int i = 0; i < n; ++i) pair_slot_covers(i, x, y, R, nbr, cover);
   const int nthreads = omp_get_max_threads();
   std::vector<std::vector<ExposedArc>> arcs_of_thread(nthreads);
-  std::vector<Vec2>& gr = g;
+  std::vector<Vec2>& gr = geo.gamma_ji;
   std::vector<double>& lr = l;
   std::vector<double>& Lr = Lam;
 #pragma omp parallel num_threads(nthreads) if (n >= parallel_min_particles)
@@ -411,7 +410,6 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
     for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) {
       const int j = nbr.index[s], r = nbr.rev[s];
       geo.gamma_ij[s] = gr[r];
-      geo.gamma_ji[s] = gr[s];
       geo.beta[s] = gr[r] - gr[s];
       V += 0.5 * (R[j] * lr[r] + (Vec2(x[j], y[j]) - xi).dot(gr[r]));
     }
