@@ -250,10 +250,13 @@ void check_initial_state(const Scene& scene, const ParticleState& s, const Solid
                                      s.y[i], solid_name(solids, b)));
 }
 
-// The mass centroid of the particles and their reported images (mirror.hpp reported_images).
+// The mass centroid of the whole mirrored scene: the particles and all their images (on a
+// vertical line too, whose diagnostics report the half: the ellipse map must keep the line).
 Vec2 whole_centroid(const ParticleState& s, const SymmetryLines& lines) {
   double M = 0, mx = 0, my = 0;
-  for (Reflection r : reported_images(lines))
+  std::vector<Reflection> whole = lines.images();
+  whole.insert(whole.begin(), 0);
+  for (Reflection r : whole)
     for (int i = 0; i < s.size(); ++i) {
       M += s.m[i];
       mx += s.m[i] * lines.reflect_x(r, s.x[i]);

@@ -333,6 +333,29 @@ TEST_CASE("quarter: the lattice laid is the whole lattice's quarter, jitter incl
   }
 }
 
+TEST_CASE("symmetry lines: the ellipse start is the whole ellipse's half and quarter", "[mirror]") {
+  // The map is centred on the whole mirrored drop, so it keeps the lines where they are.
+  Scene whole = square_drop(false), quarter = square_drop(true), half = square_drop(false);
+  for (Scene* s : {&whole, &quarter, &half}) {
+    s->initial.deform = "ellipse";
+    s->initial.e = 0.6;
+  }
+  half.symmetry.enabled = true;
+  const ParticleState w = make_initial_state(whole, Solids{}), q = make_initial_state(quarter, Solids{}),
+                      h = make_initial_state(half, Solids{});
+  REQUIRE(q.size() == 64);
+  REQUIRE(h.size() == 128);
+  for (int i = 0; i < q.size(); ++i) {
+    const int k = (i / 8 + 8) * 16 + i % 8 + 8;
+    CHECK(q.x[i] == Approx(w.x[k]).margin(1e-15));
+    CHECK(q.y[i] == Approx(w.y[k]).margin(1e-15));
+  }
+  for (int i = 0; i < h.size(); ++i) {
+    CHECK(h.x[i] == Approx(w.x[i + 128]).margin(1e-15));
+    CHECK(h.y[i] == Approx(w.y[i + 128]).margin(1e-15));
+  }
+}
+
 TEST_CASE("quarter: a particle that crosses the horizontal line carries on as its mirror partner", "[mirror]") {
   check_crossing(true);
 }
