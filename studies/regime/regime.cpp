@@ -11,8 +11,10 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -33,9 +35,9 @@ using namespace fvpm::verify::vella;
 
 namespace {
 
-// The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.7 sqrt(l_c/g),
-// when long waves have had time to reach the side walls and return): the enlarged bath starts
-// from that weight's bracket (bisect_enlarged_bath).
+// The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.75 sqrt(l_c/g),
+// the impact that lasts longest against the bath's walls and floor): the enlarged bath starts from
+// that weight's bracket (bisect_enlarged_bath).
 constexpr double bath_check_W = 1.0;
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
 // The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
@@ -80,18 +82,30 @@ struct Boundaries {
 // than `width` (2%) of its mid-point. The runs of a round are separate `fvpm run` processes, side
 // by side. F_max = 12 keeps a run at R = 0.2 under ~7 min (c0 = 12 F sets the time step).
 constexpr double F_max = 12.0;
-// The regime boundary's weights and first brackets, as multiples of the model's F_c at R = 0.03,
-// each a bracket by measurement (reference/vella_impact_regime_runs.csv): at W = 0.2, 1.05 x floats
-// and 1.15 x sinks; at W = 0.6, 1.15 x floats and 1.3 x sinks; at W = 1.0, 1.4 x floats and 2 x
-// sinks. W = 0.36 starts from the paper's pair at R = 0.03 instead (3.075, 3.342 = 1.077, 1.171 x).
-// bisect() moves an end that is on the wrong side.
+// The regime boundary's weights and baths. A bisection starts from its stored bracket
+// (stored_bracket); without one, from these brackets by measurement
+// (reference/vella_impact_regime_runs.csv), as multiples of the model's F_c at R = 0.03: at W = 0.2, 1.05 x floats and 1.15 x sinks; at W = 0.6, 1.15 x and 1.3 x; at W = 1.0,
+// 1.4 x and 2 x. W = 0.36 then starts from the paper's pair at R = 0.03 (3.075, 3.342 = 1.077,
+// 1.171 x). bisect() moves an end that is on the wrong side.
 struct RegimeStart {
   double W, lo, hi;
+  double width = 4.0, depth = 2.5;  // the bath [l_c]
 };
 constexpr RegimeStart regime_start[] = {{0.2, 1.05, 1.15}, {0.36, 1.0, 1.3}, {0.6, 1.15, 1.3}, {1.0, 1.4, 2.0}};
+
+// A bisection's first bracket: the stored one of its tag (reference/vella_impact_regime.csv), else
+// [lo, hi]. Outcomes are monotone in F, so the stored bracket's two ends confirm it in two runs,
+// where a bisection from a bracket around the model takes 6-10; an end that no longer holds moves
+// (bisect()) and the bisection goes on from there, so a changed boundary is still found, and
+// Fc_vs_reference measures how far it moved.
+std::optional<std::pair<double, double>> stored_bracket(const CaseContext& ctx, const std::string& tag) {
+  for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime.csv"))
+    if (r.at("bisection") == tag) return std::pair{std::stod(r.at("lo")), std::stod(r.at("hi"))};
+  return std::nullopt;
+}
 Trial as_trial(const ImpactRun& r) { return {r.in.F, r.error.empty() ? r.outcome : "error", r.wall_seconds}; }
-// `ends`: runs already made at lo and hi (the paper's pair); when they bracket F_c, the bisection
-// starts from them and does not run its ends again.
+// `ends`: runs already made at lo and hi (the paper's pair); when no bracket is stored and they
+// bracket F_c, the bisection starts from them and does not run its ends again.
 BisectOptions regime_bisect_options() {
   BisectOptions opt;
   opt.width = 0.02;
@@ -104,8 +118,13 @@ Bisection bisect(CaseContext& ctx, const Impact& base, double lo, double hi, con
   Bisection b;
   b.tag = tag;
   b.W = base.W;
+  b.bath_width = base.width;
+  b.bath_depth = base.depth;
   std::vector<Trial> given;
-  if (ends.first && ends.second) given = {as_trial(*ends.first), as_trial(*ends.second)};
+  if (const auto stored = stored_bracket(ctx, tag))
+    std::tie(lo, hi) = *stored;
+  else if (ends.first && ends.second)
+    given = {as_trial(*ends.first), as_trial(*ends.second)};
   if (ends_bracket(given)) b.runs = {*ends.first, *ends.second};
   const RunTrials run = [&](const std::vector<double>& F) {
     std::vector<ImpactRun> batch;
@@ -163,6 +182,8 @@ void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& o
   Bisection& e = out.enlarged;
   e.tag = fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W);
   e.W = small_R.W;
+  e.bath_width = big.width;
+  e.bath_depth = big.depth;
   const RunTrialPairs run = [&](const std::vector<double>& Fa, const std::vector<double>& Fb) {
     std::vector<ImpactRun> ra, rb;
     for (double f : Fa) ra.push_back(make_run(small_R, f, base_bath.tag));
@@ -298,7 +319,9 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
   for (std::size_t k = 0; k < out.at_R003.size(); ++k)
     bisections.push_back([&, k] {
       const RegimeStart& p = regime_start[k];
-      const Impact in = small_R_impact(base, p.W);
+      Impact in = small_R_impact(base, p.W);
+      in.width = p.width;
+      in.depth = p.depth;
       const double Fm = critical_froude_fixed_angle(p.W, in.R, theta);
       std::pair<const ImpactRun*, const ImpactRun*> ends{};
       if (p.W == t.small_float.in.W) {
@@ -357,17 +380,17 @@ void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, co
   }
   write_blocks(ctx.data_dir() / "bisection.dat", {"wall_s_cumulative", "lo", "hi"}, blocks,
                {fmt::format("R = {}: one row per round of runs that narrowed the bracket [lo, hi] of F_c; a round "
-                            "costs its longest run (W = {}: the paper's pair is the first row)",
-                            paper_small_R, small_R_W)},
+                            "costs its longest run (a stored bracket that holds: one round, its two ends)",
+                            paper_small_R)},
                names);
   if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
     const Bisection& b1 = bounds.enlarged;
-    const Impact& small = t.small_float.in;
     auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
     write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-                {{small.width, small.depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
-                 {1.5 * small.width, 1.4 * small.depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
-                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W, scene_note(small))});
+                {{b0->bath_width, b0->bath_depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
+                 {b1.bath_width, b1.bath_depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
+                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W,
+                             b0->runs.empty() ? scene_note(t.small_float.in) : scene_note(b0->runs.front().in))});
   }
 }
 
@@ -444,8 +467,9 @@ void print_boundaries(const Impact& base, const Boundaries& bounds) {
   }
   if (bounds.bath_base)
     std::printf("  regime: R = %g: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", paper_small_R,
-                base.width, base.depth, bath_check_W, bounds.bath_base->lo, bounds.bath_base->hi, 1.5 * base.width,
-                1.4 * base.depth, bounds.enlarged.lo, bounds.enlarged.hi);
+                bounds.bath_base->bath_width, bounds.bath_base->bath_depth, bath_check_W, bounds.bath_base->lo,
+                bounds.bath_base->hi, bounds.enlarged.bath_width, bounds.enlarged.bath_depth, bounds.enlarged.lo,
+                bounds.enlarged.hi);
 }
 
 // ---- gates (studies/regime/gates.toml) ----

@@ -103,7 +103,7 @@ brackets() {
   [ "$n" -gt 0 ]
 }
 d=$out/regime
-check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 4
+check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 '$11'
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
 check bath_size -- brackets "$d/bath_size.dat" 3 4 0.02 1 0.03 '$1'

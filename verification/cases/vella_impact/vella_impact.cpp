@@ -80,10 +80,16 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
   Rows table;
   for (const ImpactRun* r : runs)
     table.push_back({r->in.W, r->in.F, outcome_is(*r, "floats"), outcome_is(*r, "sinks"), r->max_depth, r->t_decided,
-                     r->wall_seconds, double(r->particles), double(r->steps)});
-  const std::vector<std::string> note{scene_note(at)};
+                     r->wall_seconds, double(r->particles), double(r->steps), r->in.width, r->in.depth});
+  std::string scene = scene_note(at);
+  for (const Bracket& b : boundary)  // a weight bisected in another bath than `at`'s says so
+    if (b.bath_width != at.width || b.bath_depth != at.depth)
+      scene += fmt::format("; W = {}: bath {} x {} l_c", b.W, b.bath_width, b.bath_depth);
+  const std::vector<std::string> note{scene};
   write_table(ctx.data_dir() / fmt::format("runs{}.dat", suffix),
-              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps"}, table, note);
+              {"W", "F", "floats", "sinks", "max_depth", "t_decided", "wall_s", "particles", "steps", "bath_width",
+               "bath_depth"},
+              table, note);
   // The barrier FVPM's boundary implies beyond the model's, W (F_c^2 - F_c,model^2) / 2 [sigma l_c], at
   // both ends of the bracket: 0.34-0.70 at R = 0.03, of the same order at every W.
   Rows bound;
@@ -91,12 +97,12 @@ void write_regime_tables(CaseContext& ctx, const std::string& suffix, const Impa
     const double Fm = critical_froude_fixed_angle(b.W, at.R, theta);
     auto excess = [&](double F) { return 0.5 * b.W * (F * F - Fm * Fm); };
     bound.push_back({b.W, b.Fc(), b.lo, b.hi, Fm, critical_froude_point_load(b.W), excess(b.lo), excess(b.hi),
-                     full_pull_froude_bound(b.W, theta), dynamic_line_load_froude(b.W, at)});
+                     full_pull_froude_bound(b.W, theta), dynamic_line_load_froude(b.W, at), b.bath_width, b.bath_depth});
   }
-  if (bound.empty()) bound.push_back(std::vector<double>(10, NAN));
+  if (bound.empty()) bound.push_back(std::vector<double>(12, NAN));
   write_table(ctx.data_dir() / fmt::format("boundary{}.dat", suffix),
               {"W", "Fc", "lo", "hi", "Fc_model", "Fc_point_load", "barrier_excess_lo", "barrier_excess_hi",
-               "Fc_full_pull_bound", "Fc_line_load"},
+               "Fc_full_pull_bound", "Fc_line_load", "bath_width", "bath_depth"},
               bound, note);
 }
 

@@ -30,6 +30,7 @@ struct DiagramRuns {
 // A bracket of the critical Froude number at weight W: floats at lo, sinks at hi (NaN: none).
 struct Bracket {
   double W = 0, lo = NAN, hi = NAN;
+  double bath_width = NAN, bath_depth = NAN;  // the bath it was bisected in [l_c]
   double Fc() const { return 0.5 * (lo + hi); }
 };
 
