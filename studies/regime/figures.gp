@@ -46,7 +46,8 @@ do for [ext in FIG_FORMATS] {
 # The paper's pair at R = 0.03 and the bisections at four weights, gated above GATE_LOWER x the
 # model at this R (Fc_above_model_R0.03_*); shaded up to the full-pull bound (docs/method.md 10.3).
 if (file_ok(dat('runs_R0.03.dat'))) {
-  params_small = system("awk '/^# R = / { sub(/^# /, \"\"); print; exit }' '".dat('runs_R0.03.dat')."'")
+  # the scene note is longer than the page: the bath and each weight's own bath on lines of their own
+  params_small = system("awk '/^# R = / { sub(/^# /, \"\"); sub(/, bath /, \"\\nbath \"); print; exit }' '".dat('runs_R0.03.dat')."'")
   dyn = file_ok(dat('model_dynamic.dat')) ? dat('model_dynamic.dat') : '/dev/null'
   fig = 'R0.03'
   do for [ext in FIG_FORMATS] {
@@ -116,7 +117,7 @@ if (file_ok(dat('boundary_R0.03.dat'))) {
 # ---------------------------------------------------------------- 3. bath-size sensitivity
 if (file_ok(dat('bath_size.dat'))) {
   # the scene note is longer than the page: one line per clause
-  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); print; exit }' '".dat('bath_size.dat')."'")
+  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); sub(/, bath /, \"\\nbath \"); print; exit }' '".dat('bath_size.dat')."'")
   fig = 'bath_size'
   do for [ext in FIG_FORMATS] {
     reset
