@@ -2,7 +2,7 @@
 # impact (Moghimi & Quinlan 2018, section IV.D, Fig. 16; Vella & Metcalfe 2007) by bisection. Data:
 # studies/regime/regime.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m, sqrt(l_c/g) = 1 s. Gates drawn
 # (thresholds: the gate_<name> variables from studies/regime/gates.toml, the paper's pair from its
-# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_change_R0.03_W1.
+# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_fall_R0.03_W1.
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
@@ -115,26 +115,29 @@ if (file_ok(dat('boundary_R0.03.dat'))) {
 }
 
 # ---------------------------------------------------------------- 3. bath-size sensitivity
-if (file_ok(dat('bath_size.dat'))) {
+if (file_ok(dat('bath_size.dat')) && file_ok(dat('bath_runs.dat'))) {
   # the scene note is longer than the page: one line per clause
-  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); sub(/, bath /, \"\\nbath \"); print; exit }' '".dat('bath_size.dat')."'")
+  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); sub(/, bath /, \"\\nbase bath \"); print; exit }' '".dat('bath_size.dat')."'")
   fig = 'bath_size'
   do for [ext in FIG_FORMATS] {
     reset
     load 'begin_fig.gp'
-    GATE_BATH_FC = gate_bath_Fc_change_R0_03_W1
-    set title sprintf("Bath-size sensitivity of the critical Froude number at R = 0.03, W = 1 (gate: change < %g%%)\n", 100 * GATE_BATH_FC).bath_note noenhanced font ',10'  # not a gate: W = 1 is the body's weight
-    set xlabel 'bath width / l_c [-]'
-    set ylabel 'critical F = U / (g l_c)^{1/2} [-]'
-    set xrange [*:*]
-    set offsets graph 0.25, graph 0.25, graph 0.3, graph 0.3
-    set key top left
-    Fc0 = real(system("awk '!/^#/ && NF && $1 + 0 == $1 { print $5; exit }' '".dat('bath_size.dat')."'"))
-    plot dat('bath_size.dat') using 1:5:3:4 with yerrorbars pt 7 ps psz(1.5) lw 2 lc rgb '#009E73' title 'bisected bracket [lo, hi] and midpoint', \
-         Fc0 * (1 + GATE_BATH_FC) with lines ls GATE title sprintf('±%g%% of the smaller bath', 100 * GATE_BATH_FC), \
-         Fc0 * (1 - GATE_BATH_FC) with lines ls GATE notitle, \
-         Fc0 with lines ls REF notitle, \
-         dat('bath_size.dat') using 1:4:(sprintf('%g x %g l_c, %d particles', $1, $2, $6)) with labels offset 0,1 font ',9' notitle
+    GATE_BATH_FALL = gate_bath_Fc_fall_R0_03_W1
+    set title sprintf("Critical Froude number against bath size, R = 0.03, W = 1 (gate: it falls < %g%%)\n", 100 * GATE_BATH_FALL).bath_note noenhanced font ',10'  # not a gate: W = 1 is the body's weight
+    set xlabel 'bath width / l_c [-] (depths 2.5, 3.5, 4.9 l_c)'
+    set ylabel 'impact F = U / (g l_c)^{1/2} [-]'
+    set xrange [3:10]
+    set offsets 0, 0, graph 0.15, graph 0.15
+    set key outside below center vertical maxrows 3 font ',9'
+    hi_base = real(system("awk '!/^#/ && NF { print $4; exit }' '".dat('bath_size.dat')."'"))
+    w_big = real(system("awk '!/^#/ && NF { n++; if (n == 2) { print $1; exit } }' '".dat('bath_size.dat')."'"))
+    edge = hi_base * (1 - GATE_BATH_FALL)
+    plot dat('bath_runs.dat') using ($7 == 1 && $4 > 0 ? $1 - 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lc rgb '#0072B2' title 'stored runs: floats', \
+         dat('bath_runs.dat') using ($7 == 1 && $5 > 0 ? $1 - 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#D55E00' title 'stored runs: sinks', \
+         dat('bath_size.dat') using ($0 == 0 ? $1 + 0.3 : 1/0):5:3:4 with yerrorbars pt 7 ps psz(1.0) lw 2 lc rgb '#009E73' title "this tier's base bracket of F_c", \
+         dat('bath_runs.dat') using ($7 == 0 && $4 > 0 ? $1 + 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lw 3 lc rgb '#56B4E9' title "this tier's runs: floats", \
+         dat('bath_runs.dat') using ($7 == 0 && $5 > 0 ? $1 + 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#E69F00' title "this tier's runs: sinks", \
+         (abs(x - w_big) < 0.6 ? edge : 1/0) with lines ls GATE title sprintf("gate: F_c there >= %g x base hi", 1 - GATE_BATH_FALL)
     load 'end_fig.gp'
   }
 }

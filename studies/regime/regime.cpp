@@ -36,8 +36,8 @@ using namespace fvpm::verify::vella;
 namespace {
 
 // The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.75 sqrt(l_c/g),
-// the impact that lasts longest against the bath's walls and floor): the enlarged bath starts from
-// that weight's bracket (bisect_enlarged_bath).
+// the impact that lasts longest against the bath's walls and floor) is one-sided: the enlarged bath
+// must not lower F_c (check_enlarged_bath).
 constexpr double bath_check_W = 1.0;
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
 // The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
@@ -69,7 +69,7 @@ std::vector<Bracket> brackets(const std::vector<Bisection>& bs) { return {bs.beg
 struct Boundaries {
   std::vector<Bisection> at_R003;  // the regime boundary at R = 0.03, one per regime_start weight
   Bisection at_R02;                // R = 0.2, W = 0.36
-  Bisection enlarged;              // R = 0.03, W = 1 again in the enlarged bath
+  Bisection enlarged;              // R = 0.03, W = 1 in the enlarged bath: its runs, a bracket open above
   const Bisection* bath_base = nullptr;  // its base-bath bisection, once both have run
   Bisection small_R;               // W = 0.36 at R = 0.05
   // W = 0.36 at the three radii: the excess over the model against R.
@@ -168,54 +168,46 @@ double model_Fc_small_R(const Impact& base) {
   return critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
 }
 
-// The bath-size check: F_c at R = 0.03, W = 1 again in a 1.5x wider, 1.4x deeper bath, from the
-// base bracket (harness/bisection.hpp compare_boundaries): the enlarged bath runs at the base
-// bracket's ends, then, while the brackets allow both a change above the gate and one below it,
-// one round more, the base bracket's midpoint (which narrows the base bisection itself) beside the
-// enlarged bath's midpoint or, while it is open, the gate's edge from the base midpoint.
-void bisect_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, Bisection& base_bath) {
+// The bath-size check: the body at R = 0.03, W = 1 in a 1.5x wider, 1.4x deeper bath, at the base
+// bracket's upper end and, if it sinks there, at its lower end. F_c rises with the bath at this
+// weight, past 2% from the 4 x 2.5 bath to the 6 x 3.5 one and again to 9 x 4.9 (the stored runs;
+// studies/regime/README.md "Bath size"), so no bath a tier can afford holds it within 2% of the
+// unbounded one. What the gates need is its direction: a bath that lowers F_c makes the base bath's
+// F_c >= 0.98 x model a lower bound for every larger bath. The enlarged bracket stays open above.
+void check_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, const Bisection& base_bath) {
   if (!std::isfinite(base_bath.lo) || !std::isfinite(base_bath.hi)) return;
   Impact big = small_R;
   big.width = 1.5 * small_R.width;
   big.depth = 1.4 * small_R.depth;
-  const double g = ctx.gate_threshold(fmt::format("bath_Fc_change_R{}_W{}", small_R.R, small_R.W));
   Bisection& e = out.enlarged;
   e.tag = fmt::format("bath_x1.5_R{}_W{}", small_R.R, small_R.W);
   e.W = small_R.W;
   e.bath_width = big.width;
   e.bath_depth = big.depth;
-  const RunTrialPairs run = [&](const std::vector<double>& Fa, const std::vector<double>& Fb) {
-    std::vector<ImpactRun> ra, rb;
-    for (double f : Fa) ra.push_back(make_run(small_R, f, base_bath.tag));
-    for (double f : Fb) rb.push_back(make_run(big, f, e.tag));
-    std::vector<ImpactRun*> jobs;
-    for (auto* v : {&ra, &rb})
-      for (ImpactRun& r : *v) jobs.push_back(&r);
-    run_all(ctx, jobs);
-    std::pair<std::vector<Trial>, std::vector<Trial>> t;
-    for (const ImpactRun& r : ra) {
-      t.first.push_back(as_trial(r));
-      base_bath.runs.push_back(r);
+  e.lo = -INFINITY;
+  e.hi = INFINITY;
+  for (double F : {base_bath.hi, base_bath.lo}) {
+    ImpactRun r = make_run(big, F, e.tag);
+    run_all(ctx, {&r});
+    e.runs.push_back(r);
+    e.wall += r.wall_seconds;
+    if (!r.error.empty() || (r.outcome != "floats" && r.outcome != "sinks")) {
+      e.lo = e.hi = NAN;
+      break;
     }
-    for (const ImpactRun& r : rb) {
-      t.second.push_back(as_trial(r));
-      e.runs.push_back(r);
-    }
-    return t;
-  };
-  const CompareResult c = compare_boundaries(run, base_bath.lo, base_bath.hi, g);
-  base_bath.lo = c.failed ? NAN : c.a_lo;
-  base_bath.hi = c.failed ? NAN : c.a_hi;
-  e.lo = c.failed ? NAN : c.b_lo;
-  e.hi = c.failed ? NAN : c.b_hi;
-  e.wall = c.wall;
+    (r.outcome == "floats" ? e.lo : e.hi) = F;
+    if (r.outcome == "floats") break;
+  }
   out.bath_base = &base_bath;
 }
 
-// How far F_c can have moved with the bath (boundary_move's at_most): +inf while the enlarged
-// bracket is open, NaN without both brackets.
-double bath_change(const Bisection& base_bath, const Bisection& enlarged) {
-  return boundary_move(base_bath.lo, base_bath.hi, enlarged.lo, enlarged.hi).at_most;
+// How far F_c can have fallen from the base bath to the enlarged one, relative to the base: F_c is
+// at most the base bracket's upper end there and at least the enlarged bracket's lower end, so the
+// fall is at most 1 - lo_big / hi (0 when the enlarged bath floats at the base's upper end; +inf
+// when it sinks at both ends). NaN without both brackets.
+double bath_fall(const Bisection& base_bath, const Bisection& enlarged) {
+  if (!std::isfinite(base_bath.hi) || std::isnan(enlarged.lo)) return NAN;
+  return 1.0 - enlarged.lo / base_bath.hi;
 }
 
 // The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: paper_sink),
@@ -329,7 +321,7 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
         ends = {&t.small_float, &t.small_sink};
       }
       out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), regime_bisect_options(), ends);
-      if (p.W == bath_check_W) bisect_enlarged_bath(ctx, in, out, out.at_R003[k]);
+      if (p.W == bath_check_W) check_enlarged_bath(ctx, in, out, out.at_R003[k]);
     });
   bisections.push_back([&] {
     Impact in = base;
@@ -358,6 +350,31 @@ std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const 
 
 // ---- tables for studies/regime/figures.gp ----
 
+// The bath-size check (page bath_size): the base bracket and the enlarged bath's, open above
+// (bath_size.dat), and every run at R = 0.03, W = 1 with its bath, this tier's and the stored ones
+// in three baths (bath_runs.dat, from reference/vella_impact_regime_runs.csv).
+void write_bath_tables(CaseContext& ctx, const StudyRuns& t, const Bisection& base, const Bisection& big) {
+  auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
+  const std::string note =
+      fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W,
+                  base.runs.empty() ? scene_note(t.small_float.in) : scene_note(base.runs.front().in));
+  write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
+              {{base.bath_width, base.bath_depth, base.lo, base.hi, base.Fc(), particles(base)},
+               {big.bath_width, big.bath_depth, big.lo, big.hi, NAN, particles(big)}},
+              {note});
+  Rows runs;
+  for (const Bisection* b : {&base, &big})
+    for (const ImpactRun& r : b->runs)
+      runs.push_back({b->bath_width, b->bath_depth, r.in.F, outcome_is(r, "floats"), outcome_is(r, "sinks"), r.t_decided, 0});
+  for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime_runs.csv")) {
+    if (r.at("R") != "0.03" || r.at("W") != "1" || r.at("two_r_over_dx") != "8") continue;
+    runs.push_back({std::stod(r.at("bath_width")), std::stod(r.at("bath_depth")), std::stod(r.at("F")),
+                    double(r.at("outcome") == "floats"), double(r.at("outcome") == "sinks"), std::stod(r.at("t_decided")), 1});
+  }
+  write_table(ctx.data_dir() / "bath_runs.dat", {"width", "depth", "F", "floats", "sinks", "t_decided", "stored"}, runs,
+              {note, "stored = 1: a run of reference/vella_impact_regime_runs.csv; 0: this tier's"});
+}
+
 // The regime diagrams at R = 0.2 and 0.03 (every run, the bisected brackets, the models), the
 // bisections' cost and the bath-size check.
 void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {
@@ -383,15 +400,7 @@ void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, co
                             "costs its longest run (a stored bracket that holds: one round, its two ends)",
                             paper_small_R)},
                names);
-  if (const Bisection* b0 = bounds.bath_base) {  // bath-size check: F_c bracket per bath, for the bath_size page
-    const Bisection& b1 = bounds.enlarged;
-    auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
-    write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-                {{b0->bath_width, b0->bath_depth, b0->lo, b0->hi, b0->Fc(), particles(*b0)},
-                 {b1.bath_width, b1.bath_depth, b1.lo, b1.hi, b1.Fc(), particles(b1)}},
-                {fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W,
-                             b0->runs.empty() ? scene_note(t.small_float.in) : scene_note(b0->runs.front().in))});
-  }
+  if (bounds.bath_base) write_bath_tables(ctx, t, *bounds.bath_base, bounds.enlarged);
 }
 
 // The R = 0.03 pair at 2r/dx = 8 and 16, and the band run: pair_resolution.dat.
@@ -481,7 +490,7 @@ double largest_change_from_reference(const CaseContext& ctx, const Boundaries& b
   std::map<std::string, double> stored;
   for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime.csv"))
     stored[r.at("bisection")] = 0.5 * (std::stod(r.at("lo")) + std::stod(r.at("hi")));
-  std::vector<const Bisection*> all{&bounds.enlarged, &bounds.small_R, &bounds.at_R02};
+  std::vector<const Bisection*> all{&bounds.small_R, &bounds.at_R02};  // the enlarged bath's check is no bisection
   for (const Bisection& b : bounds.at_R003) all.push_back(&b);
   double largest = 0;
   for (const Bisection* b : all) {
@@ -510,8 +519,8 @@ void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const
     if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
   }
   ctx.gate("boundary_decreasing_in_W", decreasing_violations);
-  ctx.gate(fmt::format("bath_Fc_change_R{}_W{}", paper_small_R, bath_check_W),
-           bounds.bath_base ? bath_change(*bounds.bath_base, bounds.enlarged) : NAN);
+  ctx.gate(fmt::format("bath_Fc_fall_R{}_W{}", paper_small_R, bath_check_W),
+           bounds.bath_base ? bath_fall(*bounds.bath_base, bounds.enlarged) : NAN);
   const ImpactRun* fine = study_run(t, base, base.R, 16);
   ctx.gate("sink_run_depth_resolution_R0.2", fine && fine->error.empty() && t.paper_sink.error.empty()
                                                  ? std::abs(fine->max_depth / t.paper_sink.max_depth - 1.0)

@@ -106,7 +106,14 @@ d=$out/regime
 check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 '$11'
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
-check bath_size -- brackets "$d/bath_size.dat" 3 4 0.02 1 0.03 '$1'
+# The bath-size check bisects only the base bath. The enlarged bath runs at the base bracket's
+# ends, upper first, so its bracket holds F_syn there and starts at one of them, open above when
+# the body floats at the upper end.
+awk '!/^#/ && NF' "$d/bath_size.dat" | head -1 > "$tmp/bath_base.dat"
+check bath_size_base -- brackets "$tmp/bath_base.dat" 3 4 0.02 1 0.03 '$1'
+check bath_size_enlarged -- awk -v Fs="$("$stand_in" synthetic-Fc 1 0.03 3)" '!/^#/ && NF { n++; lo[n] = $3; hi[n] = $4 }
+  END { exit !(n == 2 && (lo[2] == lo[1] || lo[2] == hi[1]) && lo[2] <= Fs * (1 + 1e-4) &&
+               (hi[2] == "inf" || hi[2] >= Fs * (1 - 1e-4))) }' "$d/bath_size.dat"
 check four_weights -- test "$(awk '!/^#/ && NF' "$d/boundary_R0.03.dat" | wc -l)" -eq 4
 
 # Never more than --jobs in flight (local: exactly that many at the busiest; Slurm may hold fewer);
@@ -192,7 +199,7 @@ check study_refused_outside_tier -- test $? -eq 2
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
 for g in Fc_above_model_R0.03_W0.2 Fc_above_model_R0.03_W0.36 Fc_above_model_R0.03_W0.6 Fc_above_model_R0.03_W1 \
-         boundary_decreasing_in_W bath_Fc_change_R0.03_W1 model_excess_falls_with_R paper_floats_R0.03_res16 \
+         boundary_decreasing_in_W bath_Fc_fall_R0.03_W1 model_excess_falls_with_R paper_floats_R0.03_res16 \
          paper_sinks_R0.03_res16 sink_run_depth_resolution_R0.2 \
          sink_run_depth_grows_as_R_falls Fc_vs_reference; do
   check "gate_$g" -- grep -qw -- "$g" <<< "$gates"

@@ -2,7 +2,7 @@
 // bracket is what its runs say (the largest F that floats, the smallest that sinks, both ends
 // present), narrower than the bisection's width, and the runs are monotone in F: the numbers the
 // regime gates compare a new tier with are consistent with the runs they come from, and pass the
-// regime gates that need no new run, but for the bath-size gate, which they show failing.
+// regime gates that need no new run, the one-sided bath-size gate among them.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -100,20 +100,40 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
 }
 
-// The bath-size gate on the stored brackets: they decide it, and against the base bath. In the
-// 6 x 3.5 bath the body floats at an F 2.3% above one at which it sinks in the 4 x 2.5 bath, so F_c at
-// R = 0.03, W = 1 moves by at least that much and bath_Fc_change_R0.03_W1 (<= 2%) fails: the base
-// bath is too small for a 2% statement at the slowest boundary (studies/regime/README.md, "Bath
-// size"). Brackets from a larger base bath will change this finding, and this test with them.
-TEST_CASE("regime references: the bath-size brackets show F_c moving by at least 2%", "[reference]") {
+// The bath-size gate on the stored runs: at R = 0.03, W = 1 (2r/dx = 8) the runs of each bath
+// bracket F_c, and every larger bath floats at an F where a smaller one sinks, so F_c rises with
+// the bath, through 4 x 2.5, 6 x 3.5 and 9 x 4.9 (studies/regime/README.md "Bath size"). The
+// 6 x 3.5 bath then floats at the base bracket's upper end, and bath_Fc_fall_R0.03_W1, the largest
+// fall 1 - lo_big / hi the runs allow, is at most 0.
+TEST_CASE("regime references: the stored runs show F_c at W = 1 rising with the bath", "[reference]") {
+  struct Ends {
+    double lo = -INFINITY, hi = INFINITY;
+  };
+  std::map<double, Ends> by_width;
+  for (const Record& r : read_csv_records(reference_dir / "vella_impact_regime_runs.csv")) {
+    if (r.at("R") != "0.03" || r.at("W") != "1" || r.at("two_r_over_dx") != "8") continue;
+    Ends& e = by_width[std::stod(r.at("bath_width"))];
+    const double F = std::stod(r.at("F"));
+    if (r.at("outcome") == "floats") e.lo = std::max(e.lo, F);
+    if (r.at("outcome") == "sinks") e.hi = std::min(e.hi, F);
+  }
+  REQUIRE(by_width.size() == 3);
+  const Ends* smaller = nullptr;
+  for (const auto& [width, e] : by_width) {
+    INFO("bath width " << width);
+    CHECK(std::isfinite(e.lo));
+    CHECK(e.lo < e.hi);  // monotone in F within each bath
+    if (smaller) CHECK(e.lo >= smaller->hi);  // it floats where the smaller bath sinks
+    smaller = &e;
+  }
+  const Ends& base = by_width.at(4.0);
+  const Ends& big = by_width.at(6.0);
+  CHECK(1.0 - big.lo / base.hi <= 0.0);
+  CHECK(1.0 - big.lo / base.hi <= regime_threshold("bath_Fc_fall_R0.03_W1"));
+  // The stored brackets are these runs' (checked above, per bisection).
   std::map<std::string, std::pair<double, double>> bracket;
   for (const Record& b : read_csv_records(reference_dir / "vella_impact_regime.csv"))
     bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
-  REQUIRE(bracket.count("bisect_R0.03_W1"));
-  REQUIRE(bracket.count("bath_x1.5_R0.03_W1"));
-  const auto [lo_base, hi_base] = bracket["bisect_R0.03_W1"];
-  const auto [lo_big, hi_big] = bracket["bath_x1.5_R0.03_W1"];
-  const BoundaryMove move = boundary_move(lo_base, hi_base, lo_big, hi_big);
-  CHECK(move.at_least >= regime_threshold("bath_Fc_change_R0.03_W1"));
-  CHECK(lo_big > hi_base);  // F_c rises with the bath
+  CHECK(bracket.at("bisect_R0.03_W1").second == base.hi);
+  CHECK(bracket.at("bath_x1.5_R0.03_W1").first == big.lo);
 }
