@@ -132,12 +132,13 @@ if (file_ok(dat('bath_size.dat')) && file_ok(dat('bath_runs.dat'))) {
     hi_base = real(system("awk '!/^#/ && NF { print $4; exit }' '".dat('bath_size.dat')."'"))
     w_big = real(system("awk '!/^#/ && NF { n++; if (n == 2) { print $1; exit } }' '".dat('bath_size.dat')."'"))
     edge = hi_base * (1 - GATE_BATH_FALL)
+    edge_line(x) = abs(x - w_big) < 0.6 ? edge : 1/0  # drawn across the enlarged bath only
     plot dat('bath_runs.dat') using ($7 == 1 && $4 > 0 ? $1 - 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lc rgb '#0072B2' title 'stored runs: floats', \
          dat('bath_runs.dat') using ($7 == 1 && $5 > 0 ? $1 - 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#D55E00' title 'stored runs: sinks', \
          dat('bath_size.dat') using ($0 == 0 ? $1 + 0.3 : 1/0):5:3:4 with yerrorbars pt 7 ps psz(1.0) lw 2 lc rgb '#009E73' title "this tier's base bracket of F_c", \
          dat('bath_runs.dat') using ($7 == 0 && $4 > 0 ? $1 + 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lw 3 lc rgb '#56B4E9' title "this tier's runs: floats", \
          dat('bath_runs.dat') using ($7 == 0 && $5 > 0 ? $1 + 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#E69F00' title "this tier's runs: sinks", \
-         (abs(x - w_big) < 0.6 ? edge : 1/0) with lines ls GATE title sprintf("gate: F_c there >= %g x base hi", 1 - GATE_BATH_FALL)
+         edge_line(x) with lines ls GATE title sprintf("gate: F_c there >= %g x base hi", 1 - GATE_BATH_FALL)
     load 'end_fig.gp'
   }
 }

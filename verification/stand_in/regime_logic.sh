@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The regime tier's logic in seconds (`make regime` takes ~16 h on 2 cores): fvpm_verify --tier
+# The regime tier's logic in seconds (`make regime` takes ~11 h on 2 cores): fvpm_verify --tier
 # regime --case regime (the regime study) with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose float/sink
 # boundary F_syn(W, R, bath) is known, through one executor:
 #   local  this machine, --jobs 2;
