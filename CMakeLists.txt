@@ -122,7 +122,7 @@ add_test(NAME report_quick COMMAND bash ${CMAKE_SOURCE_DIR}/reports/make-report
          ${CMAKE_BINARY_DIR}/verification-quick ${CMAKE_BINARY_DIR}/reports-quick)
 set_tests_properties(report_quick PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED quick_data)
 # The regime tier's bisections, tables, gates and pages on a stand-in solver with a known boundary
-# (verification/stand_in/), in minutes: the tier itself takes ~11 h on 2 cores. Once through the
+# (verification/stand_in/), in minutes: the tier itself takes ~12 h on 2 cores. Once through the
 # local executor and once through Slurm, on a single-node cluster the test starts on localhost.
 add_test(NAME regime_local COMMAND bash ${CMAKE_SOURCE_DIR}/verification/stand_in/regime_logic.sh
          $<TARGET_FILE:fvpm_verify> ${CMAKE_SOURCE_DIR} local)

@@ -2,7 +2,7 @@
 # impact (Moghimi & Quinlan 2018, section IV.D, Fig. 16; Vella & Metcalfe 2007) by bisection. Data:
 # studies/regime/regime.cpp. Units: l_c = sqrt(sigma/(rho g)) = 1 m, sqrt(l_c/g) = 1 s. Gates drawn
 # (thresholds: the gate_<name> variables from studies/regime/gates.toml, the paper's pair from its
-# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_fall_R0.03_W1.
+# [reference] table): the lower bound of Fc_above_model_R0.03_*, bath_Fc_fall_R0.03_W0.6 and _W1.
 
 file_ok(f) = system("test -f '".f."' && echo 1 || echo 0") eq "1"
 psz(x) = x * (ext eq 'pdf' ? FIG_PDF_POINTSIZE : FIG_PNG_POINTSIZE) / FIG_PNG_POINTSIZE
@@ -115,31 +115,37 @@ if (file_ok(dat('boundary_R0.03.dat'))) {
 }
 
 # ---------------------------------------------------------------- 3. bath-size sensitivity
+# One page per checked weight (W = 0.6 and 1) that has its brackets: every run at that weight by bath, the base bracket, the gate's edge.
 if (file_ok(dat('bath_size.dat')) && file_ok(dat('bath_runs.dat'))) {
   # the scene note is longer than the page: one line per clause
-  bath_note = system("awk '/^# W = / { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); sub(/, bath /, \"\\nbase bath \"); print; exit }' '".dat('bath_size.dat')."'")
-  fig = 'bath_size'
-  do for [ext in FIG_FORMATS] {
-    reset
-    load 'begin_fig.gp'
-    GATE_BATH_FALL = gate_bath_Fc_fall_R0_03_W1
-    set title sprintf("Critical Froude number against bath size, R = 0.03, W = 1 (gate: it falls < %g%%)\n", 100 * GATE_BATH_FALL).bath_note noenhanced font ',10'  # not a gate: W = 1 is the body's weight
-    set xlabel 'bath width / l_c [-] (depths 2.5, 3.5, 4.9 l_c)'
-    set ylabel 'impact F = U / (g l_c)^{1/2} [-]'
-    set xrange [3:10]
-    set offsets 0, 0, graph 0.15, graph 0.15
-    set key outside below center vertical maxrows 3 font ',9'
-    hi_base = real(system("awk '!/^#/ && NF { print $4; exit }' '".dat('bath_size.dat')."'"))
-    w_big = real(system("awk '!/^#/ && NF { n++; if (n == 2) { print $1; exit } }' '".dat('bath_size.dat')."'"))
-    edge = hi_base * (1 - GATE_BATH_FALL)
-    edge_line(x) = abs(x - w_big) < 0.6 ? edge : 1/0  # drawn across the enlarged bath only
-    plot dat('bath_runs.dat') using ($7 == 1 && $4 > 0 ? $1 - 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lc rgb '#0072B2' title 'stored runs: floats', \
-         dat('bath_runs.dat') using ($7 == 1 && $5 > 0 ? $1 - 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#D55E00' title 'stored runs: sinks', \
-         dat('bath_size.dat') using ($0 == 0 ? $1 + 0.3 : 1/0):5:3:4 with yerrorbars pt 7 ps psz(1.0) lw 2 lc rgb '#009E73' title "this tier's base bracket of F_c", \
-         dat('bath_runs.dat') using ($7 == 0 && $4 > 0 ? $1 + 0.12 : 1/0):3 with points pt 6 ps psz(1.4) lw 3 lc rgb '#56B4E9' title "this tier's runs: floats", \
-         dat('bath_runs.dat') using ($7 == 0 && $5 > 0 ? $1 + 0.12 : 1/0):3 with points pt 9 ps psz(1.4) lc rgb '#E69F00' title "this tier's runs: sinks", \
-         edge_line(x) with lines ls GATE title sprintf("gate: F_c there >= %g x base hi", 1 - GATE_BATH_FALL)
-    load 'end_fig.gp'
+  bath_note = system("awk '/^# symmetry line/ { sub(/^# /, \"\"); gsub(/; /, \"\\n\"); sub(/, bath /, \"\\nbase bath \"); print; exit }' '".dat('bath_size.dat')."'")
+  bath_weights = system("awk '!/^#/ && NF { printf \"%g\\n\", $1 }' '".dat('bath_size.dat')."' | sort -u")
+  do for [Wb in bath_weights] {
+    fig = 'bath_size_W'.Wb
+    do for [ext in FIG_FORMATS] {
+      reset
+      load 'begin_fig.gp'
+      GATE_BATH_FALL = Wb eq '1' ? gate_bath_Fc_fall_R0_03_W1 : gate_bath_Fc_fall_R0_03_W0_6
+      Wn = real(Wb)
+      set title sprintf("Critical Froude number against bath size, R = 0.03, W = %s (gate: it falls < %g%%)\n", Wb, 100 * GATE_BATH_FALL).bath_note noenhanced font ',10'  # not a gate: W is the body's weight
+      set xlabel 'bath width / l_c [-] (depths 2.5, 3.5, 4.9 l_c)'
+      set ylabel 'impact F = U / (g l_c)^{1/2} [-]'
+      set xrange [3:10]
+      set key outside below center vertical maxrows 3 font ',9'
+      hi_base = real(system("awk -v W=".Wb." '!/^#/ && NF && $1 == W { print $5; exit }' '".dat('bath_size.dat')."'"))
+      Fc_base = real(system("awk -v W=".Wb." '!/^#/ && NF && $1 == W { print $6; exit }' '".dat('bath_size.dat')."'"))
+      set yrange [0.93 * Fc_base : 1.1 * Fc_base]  # the runs near the boundary; a bisection's first, far ends fall outside
+      w_big = real(system("awk -v W=".Wb." '!/^#/ && NF && $1 == W { n++; if (n == 2) { print $2; exit } }' '".dat('bath_size.dat')."'"))
+      edge = hi_base * (1 - GATE_BATH_FALL)
+      edge_line(x) = abs(x - w_big) < 0.6 ? edge : 1/0  # drawn across the enlarged bath only
+      plot dat('bath_runs.dat') using ($1 == Wn && $8 == 1 && $5 > 0 ? $2 - 0.12 : 1/0):4 with points pt 6 ps psz(1.4) lc rgb '#0072B2' title 'stored runs: floats', \
+           dat('bath_runs.dat') using ($1 == Wn && $8 == 1 && $6 > 0 ? $2 - 0.12 : 1/0):4 with points pt 9 ps psz(1.4) lc rgb '#D55E00' title 'stored runs: sinks', \
+           dat('bath_size.dat') using ($1 == Wn && $6 == $6 ? $2 + 0.3 : 1/0):6:4:5 with yerrorbars pt 7 ps psz(1.0) lw 2 lc rgb '#009E73' title "this tier's base bracket of F_c", \
+           dat('bath_runs.dat') using ($1 == Wn && $8 == 0 && $5 > 0 ? $2 + 0.12 : 1/0):4 with points pt 6 ps psz(1.4) lw 3 lc rgb '#56B4E9' title "this tier's runs: floats", \
+           dat('bath_runs.dat') using ($1 == Wn && $8 == 0 && $6 > 0 ? $2 + 0.12 : 1/0):4 with points pt 9 ps psz(1.4) lc rgb '#E69F00' title "this tier's runs: sinks", \
+           edge_line(x) with lines ls GATE title sprintf("gate: F_c there >= %g x base hi", 1 - GATE_BATH_FALL)
+      load 'end_fig.gp'
+    }
   }
 }
 

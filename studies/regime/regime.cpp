@@ -35,10 +35,10 @@ using namespace fvpm::verify::vella;
 
 namespace {
 
-// The bath-size check at the slowest boundary (R = 0.03, W = 1: decided at t = 1.3-1.75 sqrt(l_c/g),
-// the impact that lasts longest against the bath's walls and floor) is one-sided: the enlarged bath
-// must not lower F_c (check_enlarged_bath).
-constexpr double bath_check_W = 1.0;
+// The bath-size checks at the slow boundaries (R = 0.03; W = 0.6 and 1, decided at t = 0.9-1.1 and
+// 1.3-1.8 sqrt(l_c/g), the impacts that last longest against the bath's walls and floor) are
+// one-sided: the enlarged bath must not lower F_c (check_enlarged_bath).
+constexpr double bath_check_W[] = {0.6, 1.0};
 constexpr double small_R_radius = 0.05, small_R_W = 0.36;  // the small-R bisection
 // The 2r/dx = 16 probe between the paper's pair, at this multiple of the model's F_c (3.2823, just
 // below the 2r/dx = 8 bracket [3.2827, 3.3123]): with the sinking run (3.342) it brackets F_c at
@@ -65,12 +65,18 @@ struct Bisection : Bracket {
 
 std::vector<Bracket> brackets(const std::vector<Bisection>& bs) { return {bs.begin(), bs.end()}; }
 
+// A bath-size check: the enlarged bath's runs and bracket, open above when the body floats at the
+// base bracket's upper end, and the base-bath bisection it is made against.
+struct BathCheck {
+  Bisection enlarged;
+  const Bisection* base = nullptr;  // once both have run
+};
+
 // The boundaries the study bisects.
 struct Boundaries {
   std::vector<Bisection> at_R003;  // the regime boundary at R = 0.03, one per regime_start weight
   Bisection at_R02;                // R = 0.2, W = 0.36
-  Bisection enlarged;              // R = 0.03, W = 1 in the enlarged bath: its runs, a bracket open above
-  const Bisection* bath_base = nullptr;  // its base-bath bisection, once both have run
+  std::vector<BathCheck> bath;     // one per bath_check_W
   Bisection small_R;               // W = 0.36 at R = 0.05
   // W = 0.36 at the three radii: the excess over the model against R.
   std::vector<std::pair<const Bisection*, double>> excess_chain(const Impact& base) const;
@@ -168,13 +174,13 @@ double model_Fc_small_R(const Impact& base) {
   return critical_froude_fixed_angle(base.W, paper_small_R, base.theta_deg * pi / 180.0);
 }
 
-// The bath-size check: the body at R = 0.03, W = 1 in a 1.5x wider, 1.4x deeper bath, at the base
-// bracket's upper end and, if it sinks there, at its lower end. F_c rises with the bath at this
-// weight, past 2% from the 4 x 2.5 bath to the 6 x 3.5 one and again to 9 x 4.9 (the stored runs;
-// studies/regime/README.md "Bath size"), so no bath a tier can afford holds it within 2% of the
-// unbounded one. What the gates need is its direction: a bath that lowers F_c makes the base bath's
-// F_c >= 0.98 x model a lower bound for every larger bath. The enlarged bracket stays open above.
-void check_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& out, const Bisection& base_bath) {
+// The bath-size check: the body at R = 0.03 and W in a 1.5x wider, 1.4x deeper bath, at the base
+// bracket's upper end and, if it sinks there, at its lower end. F_c rises with the bath at W = 0.6
+// and 1: at W = 1 past 2% from the 4 x 2.5 bath to the 6 x 3.5 one and again to 9 x 4.9 (the stored
+// runs; studies/regime/README.md "Bath size"), so no bath a tier can afford holds it within 2% of
+// the unbounded one. What the gates need is its direction: a bath that does not lower F_c makes the
+// base bath's F_c >= 0.98 x model a lower bound for every larger bath.
+void check_enlarged_bath(CaseContext& ctx, const Impact& small_R, BathCheck& out, const Bisection& base_bath) {
   if (!std::isfinite(base_bath.lo) || !std::isfinite(base_bath.hi)) return;
   Impact big = small_R;
   big.width = 1.5 * small_R.width;
@@ -198,16 +204,16 @@ void check_enlarged_bath(CaseContext& ctx, const Impact& small_R, Boundaries& ou
     (r.outcome == "floats" ? e.lo : e.hi) = F;
     if (r.outcome == "floats") break;
   }
-  out.bath_base = &base_bath;
+  out.base = &base_bath;
 }
 
 // How far F_c can have fallen from the base bath to the enlarged one, relative to the base: F_c is
 // at most the base bracket's upper end there and at least the enlarged bracket's lower end, so the
 // fall is at most 1 - lo_big / hi (0 when the enlarged bath floats at the base's upper end; +inf
 // when it sinks at both ends). NaN without both brackets.
-double bath_fall(const Bisection& base_bath, const Bisection& enlarged) {
-  if (!std::isfinite(base_bath.hi) || std::isnan(enlarged.lo)) return NAN;
-  return 1.0 - enlarged.lo / base_bath.hi;
+double bath_fall(const BathCheck& c) {
+  if (!c.base || !std::isfinite(c.base->hi) || std::isnan(c.enlarged.lo)) return NAN;
+  return 1.0 - c.enlarged.lo / c.base->hi;
 }
 
 // The paper's sinking run of the study's radius and resolution (R = 0.2, 2r/dx = 8: paper_sink),
@@ -308,6 +314,7 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
   std::vector<std::function<void()>> bisections;
   bisections.push_back([&ctx, &beside] { run_all(ctx, beside); });
   out.at_R003.resize(std::size(regime_start));
+  out.bath.resize(std::size(bath_check_W));
   for (std::size_t k = 0; k < out.at_R003.size(); ++k)
     bisections.push_back([&, k] {
       const RegimeStart& p = regime_start[k];
@@ -321,7 +328,8 @@ void bisect_boundaries(CaseContext& ctx, const Impact& base, StudyRuns& t, Bound
         ends = {&t.small_float, &t.small_sink};
       }
       out.at_R003[k] = bisect(ctx, in, p.lo * Fm, p.hi * Fm, fmt::format("bisect_R{}_W{}", in.R, p.W), regime_bisect_options(), ends);
-      if (p.W == bath_check_W) check_enlarged_bath(ctx, in, out, out.at_R003[k]);
+      for (std::size_t j = 0; j < out.bath.size(); ++j)
+        if (p.W == bath_check_W[j]) check_enlarged_bath(ctx, in, out.bath[j], out.at_R003[k]);
     });
   bisections.push_back([&] {
     Impact in = base;
@@ -350,28 +358,35 @@ std::vector<std::pair<const Bisection*, double>> Boundaries::excess_chain(const 
 
 // ---- tables for studies/regime/figures.gp ----
 
-// The bath-size check (page bath_size): the base bracket and the enlarged bath's, open above
-// (bath_size.dat), and every run at R = 0.03, W = 1 with its bath, this tier's and the stored ones
-// in three baths (bath_runs.dat, from reference/vella_impact_regime_runs.csv).
-void write_bath_tables(CaseContext& ctx, const StudyRuns& t, const Bisection& base, const Bisection& big) {
+// The bath-size checks (pages bath_size_W*): per weight, the base bracket and the enlarged bath's,
+// open above when the body floats at the base's upper end (bath_size.dat), and every run at R = 0.03
+// and that weight with its bath, this tier's and the stored ones (bath_runs.dat, from
+// reference/vella_impact_regime_runs.csv).
+void write_bath_tables(CaseContext& ctx, const StudyRuns& t, const std::vector<BathCheck>& checks) {
   auto particles = [](const Bisection& b) { return b.runs.empty() ? NAN : double(b.runs.front().particles); };
-  const std::string note =
-      fmt::format("W = {}, symmetry line (particles of the modelled half); {}", bath_check_W,
-                  base.runs.empty() ? scene_note(t.small_float.in) : scene_note(base.runs.front().in));
-  write_table(ctx.data_dir() / "bath_size.dat", {"width", "depth", "lo", "hi", "Fc", "particles"},
-              {{base.bath_width, base.bath_depth, base.lo, base.hi, base.Fc(), particles(base)},
-               {big.bath_width, big.bath_depth, big.lo, big.hi, NAN, particles(big)}},
-              {note});
-  Rows runs;
-  for (const Bisection* b : {&base, &big})
-    for (const ImpactRun& r : b->runs)
-      runs.push_back({b->bath_width, b->bath_depth, r.in.F, outcome_is(r, "floats"), outcome_is(r, "sinks"), r.t_decided, 0});
+  Rows brackets, runs;
+  std::string note = scene_note(t.small_float.in);
+  for (const BathCheck& c : checks) {
+    if (!c.base) continue;
+    const Bisection &base = *c.base, &big = c.enlarged;
+    if (!base.runs.empty()) note = scene_note(base.runs.front().in);
+    brackets.push_back({base.W, base.bath_width, base.bath_depth, base.lo, base.hi, base.Fc(), particles(base)});
+    brackets.push_back({big.W, big.bath_width, big.bath_depth, big.lo, big.hi, NAN, particles(big)});
+    for (const Bisection* b : {&base, &big})
+      for (const ImpactRun& r : b->runs)
+        runs.push_back({b->W, b->bath_width, b->bath_depth, r.in.F, outcome_is(r, "floats"), outcome_is(r, "sinks"), r.t_decided, 0});
+  }
   for (const Record& r : read_csv_records(ctx.reference_dir() / "vella_impact_regime_runs.csv")) {
-    if (r.at("R") != "0.03" || r.at("W") != "1" || r.at("two_r_over_dx") != "8") continue;
-    runs.push_back({std::stod(r.at("bath_width")), std::stod(r.at("bath_depth")), std::stod(r.at("F")),
+    const double W = std::stod(r.at("W"));
+    const bool checked = std::find(std::begin(bath_check_W), std::end(bath_check_W), W) != std::end(bath_check_W);
+    if (r.at("R") != "0.03" || !checked || r.at("two_r_over_dx") != "8") continue;
+    runs.push_back({W, std::stod(r.at("bath_width")), std::stod(r.at("bath_depth")), std::stod(r.at("F")),
                     double(r.at("outcome") == "floats"), double(r.at("outcome") == "sinks"), std::stod(r.at("t_decided")), 1});
   }
-  write_table(ctx.data_dir() / "bath_runs.dat", {"width", "depth", "F", "floats", "sinks", "t_decided", "stored"}, runs,
+  note = "symmetry line (particles of the modelled half); " + note;
+  write_table(ctx.data_dir() / "bath_size.dat", {"W", "width", "depth", "lo", "hi", "Fc", "particles"}, brackets,
+              {note, "per weight: the base bracket, then the enlarged bath's, whose Fc is not given (open above when the body floats at the base's hi)"});
+  write_table(ctx.data_dir() / "bath_runs.dat", {"W", "width", "depth", "F", "floats", "sinks", "t_decided", "stored"}, runs,
               {note, "stored = 1: a run of reference/vella_impact_regime_runs.csv; 0: this tier's"});
 }
 
@@ -400,7 +415,7 @@ void write_diagrams(CaseContext& ctx, const Impact& base, const StudyRuns& t, co
                             "costs its longest run (a stored bracket that holds: one round, its two ends)",
                             paper_small_R)},
                names);
-  if (bounds.bath_base) write_bath_tables(ctx, t, *bounds.bath_base, bounds.enlarged);
+  write_bath_tables(ctx, t, bounds.bath);
 }
 
 // The R = 0.03 pair at 2r/dx = 8 and 16, and the band run: pair_resolution.dat.
@@ -474,11 +489,11 @@ void print_boundaries(const Impact& base, const Boundaries& bounds) {
                 b.W, b.lo, b.hi, R, base.theta_deg, Fm, critical_froude_point_load(b.W), 0.5 * b.W * (b.lo * b.lo - Fm * Fm),
                 0.5 * b.W * (b.hi * b.hi - Fm * Fm));
   }
-  if (bounds.bath_base)
-    std::printf("  regime: R = %g: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", paper_small_R,
-                bounds.bath_base->bath_width, bounds.bath_base->bath_depth, bath_check_W, bounds.bath_base->lo,
-                bounds.bath_base->hi, bounds.enlarged.bath_width, bounds.enlarged.bath_depth, bounds.enlarged.lo,
-                bounds.enlarged.hi);
+  for (const BathCheck& c : bounds.bath)
+    if (c.base)
+      std::printf("  regime: R = %g: bath %g x %g l_c: F_c(W = %g) in [%.4f, %.4f]; %g x %g: [%.4f, %.4f]\n", paper_small_R,
+                  c.base->bath_width, c.base->bath_depth, c.base->W, c.base->lo, c.base->hi, c.enlarged.bath_width,
+                  c.enlarged.bath_depth, c.enlarged.lo, c.enlarged.hi);
 }
 
 // ---- gates (studies/regime/gates.toml) ----
@@ -519,8 +534,8 @@ void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const
     if (k > 0 && !(b.Fc() < bounds.at_R003[k - 1].Fc())) ++decreasing_violations;
   }
   ctx.gate("boundary_decreasing_in_W", decreasing_violations);
-  ctx.gate(fmt::format("bath_Fc_fall_R{}_W{}", paper_small_R, bath_check_W),
-           bounds.bath_base ? bath_fall(*bounds.bath_base, bounds.enlarged) : NAN);
+  for (std::size_t j = 0; j < bounds.bath.size(); ++j)
+    ctx.gate(fmt::format("bath_Fc_fall_R{}_W{}", paper_small_R, bath_check_W[j]), bath_fall(bounds.bath[j]));
   const ImpactRun* fine = study_run(t, base, base.R, 16);
   ctx.gate("sink_run_depth_resolution_R0.2", fine && fine->error.empty() && t.paper_sink.error.empty()
                                                  ? std::abs(fine->max_depth / t.paper_sink.max_depth - 1.0)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The regime tier's logic in seconds (`make regime` takes ~11 h on 2 cores): fvpm_verify --tier
+# The regime tier's logic in seconds (`make regime` takes ~12 h on 2 cores): fvpm_verify --tier
 # regime --case regime (the regime study) with the stand-in solver ./fvpm (FVPM_VERIFY_SOLVER), whose float/sink
 # boundary F_syn(W, R, bath) is known, through one executor:
 #   local  this machine, --jobs 2;
@@ -106,14 +106,18 @@ d=$out/regime
 check boundary_R0.03 -- brackets "$d/boundary_R0.03.dat" 3 4 0.02 '$1' 0.03 '$11'
 check boundary_R0.2 -- brackets "$d/boundary.dat" 3 4 0.02 '$1' 0.2 4
 check small_R -- brackets "$d/small_R.dat" 3 4 0.02 '$2' '$1' 4
-# The bath-size check bisects only the base bath. The enlarged bath runs at the base bracket's
-# ends, upper first, so its bracket holds F_syn there and starts at one of them, open above when
-# the body floats at the upper end.
-awk '!/^#/ && NF' "$d/bath_size.dat" | head -1 > "$tmp/bath_base.dat"
-check bath_size_base -- brackets "$tmp/bath_base.dat" 3 4 0.02 1 0.03 '$1'
-check bath_size_enlarged -- awk -v Fs="$("$stand_in" synthetic-Fc 1 0.03 3)" '!/^#/ && NF { n++; lo[n] = $3; hi[n] = $4 }
-  END { exit !(n == 2 && (lo[2] == lo[1] || lo[2] == hi[1]) && lo[2] <= Fs * (1 + 1e-4) &&
-               (hi[2] == "inf" || hi[2] >= Fs * (1 - 1e-4))) }' "$d/bath_size.dat"
+# The bath-size checks bisect only the base bath (bath_size.dat: per weight, the base row, then
+# the enlarged bath's). The enlarged bath runs at the base bracket's ends, upper first, so its
+# bracket holds F_syn there and starts at one of them, open above when the body floats at the
+# upper end.
+for W in 0.6 1; do
+  awk -v W=$W '!/^#/ && NF && $1 == W' "$d/bath_size.dat" > "$tmp/bath_$W.dat"
+  head -1 "$tmp/bath_$W.dat" > "$tmp/bath_base_$W.dat"
+  check "bath_size_base_W$W" -- brackets "$tmp/bath_base_$W.dat" 4 5 0.02 "$W" 0.03 '$2'
+  check "bath_size_enlarged_W$W" -- awk -v Fs="$("$stand_in" synthetic-Fc "$W" 0.03 3)" '{ n++; lo[n] = $4; hi[n] = $5 }
+    END { exit !(n == 2 && (lo[2] == lo[1] || lo[2] == hi[1]) && lo[2] <= Fs * (1 + 1e-4) &&
+                 (hi[2] == "inf" || hi[2] >= Fs * (1 - 1e-4))) }' "$tmp/bath_$W.dat"
+done
 check four_weights -- test "$(awk '!/^#/ && NF' "$d/boundary_R0.03.dat" | wc -l)" -eq 4
 
 # Never more than --jobs in flight (local: exactly that many at the busiest; Slurm may hold fewer);
@@ -199,7 +203,7 @@ check study_refused_outside_tier -- test $? -eq 2
 # Every regime gate is in results.json with a number.
 gates=$(perl -MJSON::PP -e 'local $/; my $j = decode_json(<STDIN>); print join(" ", map { $_->{gate} } grep { defined $_->{value} } @$j)' < "$out/results.json")
 for g in Fc_above_model_R0.03_W0.2 Fc_above_model_R0.03_W0.36 Fc_above_model_R0.03_W0.6 Fc_above_model_R0.03_W1 \
-         boundary_decreasing_in_W bath_Fc_fall_R0.03_W1 model_excess_falls_with_R paper_floats_R0.03_res16 \
+         boundary_decreasing_in_W bath_Fc_fall_R0.03_W0.6 bath_Fc_fall_R0.03_W1 model_excess_falls_with_R paper_floats_R0.03_res16 \
          paper_sinks_R0.03_res16 sink_run_depth_resolution_R0.2 \
          sink_run_depth_grows_as_R_falls Fc_vs_reference; do
   check "gate_$g" -- grep -qw -- "$g" <<< "$gates"
@@ -244,7 +248,7 @@ echo 0 > "$held/exit_status"
 # The study's report pages.
 bash "$src/reports/make-report" "$out" "$tmp/report" > "$tmp/report.log" 2>&1
 check report_ok -- test $? -eq 0
-for page in regime_R0.2 regime_R0.03 regime_R0.03_over_models regime_bath_size regime_small_R regime_radius_study regime_bisection_cost; do
+for page in regime_R0.2 regime_R0.03 regime_R0.03_over_models regime_bath_size_W0.6 regime_bath_size_W1 regime_small_R regime_radius_study regime_bisection_cost; do
   check "page_$page" -- test -s "$tmp/report/$page.pdf" -a -s "$tmp/report/$page.png"
 done
 

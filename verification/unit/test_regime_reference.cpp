@@ -100,40 +100,45 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
 }
 
-// The bath-size gate on the stored runs: at R = 0.03, W = 1 (2r/dx = 8) the runs of each bath
-// bracket F_c, and every larger bath floats at an F where a smaller one sinks, so F_c rises with
-// the bath, through 4 x 2.5, 6 x 3.5 and 9 x 4.9 (studies/regime/README.md "Bath size"). The
-// 6 x 3.5 bath then floats at the base bracket's upper end, and bath_Fc_fall_R0.03_W1, the largest
-// fall 1 - lo_big / hi the runs allow, is at most 0.
-TEST_CASE("regime references: the stored runs show F_c at W = 1 rising with the bath", "[reference]") {
+// The bath-size gates on the stored runs: at R = 0.03 and W = 0.6 and 1 (2r/dx = 8) each bath's
+// runs are monotone in F, and every larger bath floats at an F where a smaller one sinks, so F_c
+// rises with the bath: at W = 1 through 4 x 2.5, 6 x 3.5 and 9 x 4.9, at W = 0.6 from 4 x 2.5 to
+// 6 x 3.5 (studies/regime/README.md "Bath size"). The 6 x 3.5 bath then floats at the base
+// bracket's upper end, and bath_Fc_fall_R0.03_W*, the largest fall 1 - lo_big / hi the runs allow,
+// is at most 0.
+TEST_CASE("regime references: the stored runs show F_c at W = 0.6 and 1 rising with the bath", "[reference]") {
   struct Ends {
     double lo = -INFINITY, hi = INFINITY;
   };
-  std::map<double, Ends> by_width;
+  const std::map<std::string, std::size_t> baths{{"0.6", 2}, {"1", 3}};
+  std::map<std::string, std::map<double, Ends>> by_width;  // per weight
   for (const Record& r : read_csv_records(reference_dir / "vella_impact_regime_runs.csv")) {
-    if (r.at("R") != "0.03" || r.at("W") != "1" || r.at("two_r_over_dx") != "8") continue;
-    Ends& e = by_width[std::stod(r.at("bath_width"))];
+    if (r.at("R") != "0.03" || !baths.count(r.at("W")) || r.at("two_r_over_dx") != "8") continue;
+    Ends& e = by_width[r.at("W")][std::stod(r.at("bath_width"))];
     const double F = std::stod(r.at("F"));
     if (r.at("outcome") == "floats") e.lo = std::max(e.lo, F);
     if (r.at("outcome") == "sinks") e.hi = std::min(e.hi, F);
   }
-  REQUIRE(by_width.size() == 3);
-  const Ends* smaller = nullptr;
-  for (const auto& [width, e] : by_width) {
-    INFO("bath width " << width);
-    CHECK(std::isfinite(e.lo));
-    CHECK(e.lo < e.hi);  // monotone in F within each bath
-    if (smaller) CHECK(e.lo >= smaller->hi);  // it floats where the smaller bath sinks
-    smaller = &e;
-  }
-  const Ends& base = by_width.at(4.0);
-  const Ends& big = by_width.at(6.0);
-  CHECK(1.0 - big.lo / base.hi <= 0.0);
-  CHECK(1.0 - big.lo / base.hi <= regime_threshold("bath_Fc_fall_R0.03_W1"));
-  // The stored brackets are these runs' (checked above, per bisection).
   std::map<std::string, std::pair<double, double>> bracket;
   for (const Record& b : read_csv_records(reference_dir / "vella_impact_regime.csv"))
     bracket[b.at("bisection")] = {std::stod(b.at("lo")), std::stod(b.at("hi"))};
-  CHECK(bracket.at("bisect_R0.03_W1").second == base.hi);
-  CHECK(bracket.at("bath_x1.5_R0.03_W1").first == big.lo);
+  for (const auto& [W, count] : baths) {
+    INFO("W = " << W);
+    const auto& widths = by_width[W];
+    REQUIRE(widths.size() == count);
+    const Ends* smaller = nullptr;
+    for (const auto& [width, e] : widths) {
+      INFO("bath width " << width);
+      CHECK(std::isfinite(e.lo));
+      CHECK(e.lo < e.hi);  // monotone in F within each bath
+      if (smaller) CHECK(e.lo >= smaller->hi);  // it floats where the smaller bath sinks
+      smaller = &e;
+    }
+    const Ends& base = widths.at(4.0);
+    const Ends& big = widths.at(6.0);
+    CHECK(1.0 - big.lo / base.hi <= 0.0);
+    CHECK(1.0 - big.lo / base.hi <= regime_threshold("bath_Fc_fall_R0.03_W" + W));
+    CHECK(bracket.at("bisect_R0.03_W" + W).second == base.hi);  // the stored base bracket is these runs'
+  }
+  CHECK(bracket.at("bath_x1.5_R0.03_W1").first == by_width["1"].at(6.0).lo);
 }
