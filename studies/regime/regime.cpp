@@ -236,7 +236,7 @@ double resolution_change(const StudyRuns& t, const Bisection& at_8) {
   }
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi) || !std::isfinite(at_8.lo) || !std::isfinite(at_8.hi))
     return NAN;
-  return std::max(hi / at_8.lo - 1.0, 1.0 - lo / at_8.hi);
+  return boundary_move(at_8.lo, at_8.hi, lo, hi).at_most;
 }
 
 void gate_resolution_at_res16(CaseContext& ctx, const Impact& base, const StudyRuns& t, const Boundaries& bounds) {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "harness/table.hpp"
@@ -63,26 +62,5 @@ struct BoundaryMove {
   double at_most = NAN, at_least = NAN;
 };
 BoundaryMove boundary_move(double a_lo, double a_hi, double b_lo, double b_hi);
-
-// Runs trials at the F of set-up a and of set-up b side by side; returns each set-up's in order.
-using RunTrialPairs = std::function<std::pair<std::vector<Trial>, std::vector<Trial>>(
-    const std::vector<double>& Fa, const std::vector<double>& Fb)>;
-
-struct CompareResult {
-  double a_lo = NAN, a_hi = NAN;  // a's bracket, narrowed by its midpoint trials
-  double b_lo = NAN, b_hi = NAN;  // b's, open (-inf / +inf) while b floats (sinks) at every F run
-  std::vector<Trial> a_trials, b_trials;
-  double wall = 0;  // each batch costs its longest trial
-  bool failed = false;  // an undecided trial, or outcomes not monotone in F
-  BoundaryMove move() const { return failed ? BoundaryMove{} : boundary_move(a_lo, a_hi, b_lo, b_hi); }
-};
-
-// Decides whether F_c moves by less than g from a (bracket [a_lo, a_hi], floats at a_lo, sinks at
-// a_hi) to b. b is run at a_lo and a_hi first; then, while neither at_most < g nor at_least >= g,
-// one round of two trials: a at its bracket's midpoint m, and b at its own midpoint, or, with b
-// open above, at the gate's edge from m, (1 + 0.99 g) m (below: m / (1 + 0.99 g)), which lets the
-// next round pass if a floats at m and b sinks there; if that edge lies on b's decided side, one
-// such step beyond b's decided end instead. At most max_rounds rounds after the first batch.
-CompareResult compare_boundaries(const RunTrialPairs& run, double a_lo, double a_hi, double g, int max_rounds = 2);
 
 }  // namespace fvpm::verify

@@ -146,23 +146,6 @@ TEST_CASE("bisection: no boundary is reported as NaN, not as a bracket", "[bisec
   }
 }
 
-namespace {
-
-// Two synthetic boundaries, a and b, run side by side; every pair of batches asked for is kept.
-struct SyntheticPair {
-  SyntheticPair(double Fc_a, double Fc_b) : a(Fc_a), b(Fc_b) {}
-  Synthetic a, b;
-  std::vector<std::pair<std::vector<double>, std::vector<double>>> rounds;
-  RunTrialPairs runner() {
-    return [this](const std::vector<double>& Fa, const std::vector<double>& Fb) {
-      rounds.push_back({Fa, Fb});
-      return std::make_pair(a.runner()(Fa), b.runner()(Fb));
-    };
-  }
-};
-
-}  // namespace
-
 TEST_CASE("boundary move: the largest and smallest change two brackets allow", "[bisection]") {
   const BoundaryMove inside = boundary_move(1.0, 1.02, 1.005, 1.015);
   CHECK(inside.at_most == Approx(0.015));
@@ -171,56 +154,4 @@ TEST_CASE("boundary move: the largest and smallest change two brackets allow", "
   CHECK(above.at_most == Approx(0.06));
   CHECK(above.at_least == Approx(1.05 / 1.02 - 1.0));
   CHECK(std::isinf(boundary_move(1.0, 1.02, 1.02, INFINITY).at_most));
-}
-
-TEST_CASE("compare boundaries: a boundary inside the reference bracket passes in one batch", "[bisection]") {
-  SyntheticPair s(1.50, 1.505);
-  const CompareResult c = compare_boundaries(s.runner(), 1.4926, 1.5136, 0.02);
-  REQUIRE_FALSE(c.failed);
-  CHECK(s.rounds.size() == 1);
-  CHECK(s.rounds[0].first.empty());
-  CHECK(c.b_lo == 1.4926);
-  CHECK(c.b_hi == 1.5136);
-  CHECK(c.move().at_most < 0.02);
-}
-
-TEST_CASE("compare boundaries: a boundary just above the reference bracket is narrowed to a pass", "[bisection]") {
-  // b floats at both of a's ends: b is open above; a's midpoint floats and b sinks at the gate's edge.
-  SyntheticPair s(1.51, 1.525);
-  const CompareResult c = compare_boundaries(s.runner(), 1.4926, 1.5136, 0.02);
-  REQUIRE_FALSE(c.failed);
-  REQUIRE(s.rounds.size() == 2);
-  CHECK(s.rounds[1].first == std::vector<double>{0.5 * (1.4926 + 1.5136)});
-  CHECK(s.rounds[1].second[0] == Approx(1.0198 * 0.5 * (1.4926 + 1.5136)));
-  CHECK(c.a_lo == 0.5 * (1.4926 + 1.5136));
-  CHECK(c.b_lo == 1.5136);
-  CHECK(c.b_hi == s.rounds[1].second[0]);
-  CHECK(c.move().at_most < 0.02);
-  CHECK(c.a_lo < 1.51);
-  CHECK(c.a_hi >= 1.51);
-  CHECK(c.b_lo < 1.525);
-  CHECK(c.b_hi >= 1.525);
-}
-
-TEST_CASE("compare boundaries: a boundary that moved by more than the gate fails", "[bisection]") {
-  SyntheticPair s(1.50, 1.60);
-  const CompareResult c = compare_boundaries(s.runner(), 1.4926, 1.5136, 0.02);
-  REQUIRE_FALSE(c.failed);
-  CHECK(c.move().at_most >= 0.02);
-  CHECK(s.rounds.size() <= 3);  // the ends, then at most max_rounds = 2 rounds
-  CHECK((c.move().at_least >= 0.02 || s.rounds.size() == 3));
-  CHECK(c.b_lo < 1.60);
-  CHECK(c.b_hi >= 1.60);
-}
-
-TEST_CASE("compare boundaries: an undecided trial ends it without a result", "[bisection]") {
-  const RunTrialPairs run = [](const std::vector<double>& Fa, const std::vector<double>& Fb) {
-    std::pair<std::vector<Trial>, std::vector<Trial>> t;
-    for (double f : Fa) t.first.push_back({f, "floats", 1});
-    for (double f : Fb) t.second.push_back({f, "open", 1});
-    return t;
-  };
-  const CompareResult c = compare_boundaries(run, 1.0, 1.02, 0.02);
-  CHECK(c.failed);
-  CHECK(std::isnan(c.move().at_most));
 }

@@ -97,7 +97,7 @@ TEST_CASE("regime references: the stored brackets pass the one-sided regime gate
   }
   REQUIRE(std::isfinite(lo_16));
   REQUIRE(std::isfinite(hi_16));
-  CHECK(std::max(hi_16 / lo_8 - 1.0, 1.0 - lo_16 / hi_8) <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
+  CHECK(boundary_move(lo_8, hi_8, lo_16, hi_16).at_most <= regime_threshold("Fc_resolution_change_R0.03_W0.36"));
 }
 
 // The bath-size gates on the stored runs: at R = 0.03 and W = 0.6 and 1 (2r/dx = 8) each bath's
