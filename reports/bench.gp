@@ -133,10 +133,10 @@ if (file_ok(f_rest)) {
     set xtics scale 0 font ',9'
     set yrange [0:*]
     set key inside top right opaque box font ',9'
-    label(L, c, m) = sprintf("%s, L/Δx = %d\nc_0 = %g m/s", m == 2 ? 'quarter' : 'whole drop', L, c)
+    label(L, c, m, cfl) = sprintf("%s\nL/Δx = %d\nc_0 = %g m/s\nCFL %g", m == 2 ? 'quarter' : 'whole drop', L, c, cfl)
     set xrange [-0.6:*]
-    set bmargin 4
-    plot f_rest using 5:xtic(label($1, $2, $3)) lt 1 title 'KE* ≤ 10^{-10}', \
+    set bmargin 6
+    plot f_rest using 5:xtic(label($1, $2, $3, $9)) lt 1 title 'KE* ≤ 10^{-10}', \
          '' using 6 lt 2 title 'KE* ≤ 10^{-12}', \
          5.5 with lines ls GUIDE title 'goal: 5.5 s to 10^{-10}', \
          10 with lines ls REF title 'goal: 10 s to 10^{-12}'

@@ -1,10 +1,10 @@
 // The square drop to rest: the time one core needs before the drop's kinetic energy stays below a
 // floor for good, the work-precision measure of the laplace case (reference/cost.md, "The square
 // drop to rest").
-//   BM_DropToRest: args L/dx, 10 c0 [m/s] and the mirror lines (0: the whole drop; 2: the quarter
+//   BM_DropToRest: args L/dx, 10 c0 [m/s], the mirror lines (0: the whole drop; 2: the quarter
 //                  x > x_c, y > y_c, which needs an even L/dx: an odd lattice has a row and a column
-//                  on the lines). The scene is verification/cases/laplace/laplace.toml at
-//                  Oh = 0.0166, run to t* = 20 on 1 thread.
+//                  on the lines) and 100 CFL. The scene is verification/cases/laplace/laplace.toml
+//                  at Oh = 0.0166, run to t* = 20 on 1 thread.
 // Counters: the wall seconds at which KE* falls below 1e-10 and 1e-12 for good (from the
 // history's rows, every 20 steps), KE* and eps_p at t* = 20, the steps and particles. The timed
 // iteration is the whole run.
@@ -35,8 +35,9 @@ double wall_below_for_good(const RunResult& r, double floor) {
   return wall;
 }
 
-Scene drop_scene(int L_over_dx, double c0, int mirror_lines) {
+Scene drop_scene(int L_over_dx, double c0, int mirror_lines, double cfl) {
   std::vector<std::string> set = {"drop.L_over_dx=" + std::to_string(L_over_dx), "fluid.c0=" + std::to_string(c0),
+                                  "run.cfl=" + std::to_string(cfl),
                                   "ausm.M_inf=" + std::to_string(0.5 / c0), "run.threads=1",
                                   "run.t_end=" + std::to_string(20.0 * tau)};
   if (mirror_lines == 2)
@@ -46,7 +47,7 @@ Scene drop_scene(int L_over_dx, double c0, int mirror_lines) {
 
 void BM_DropToRest(benchmark::State& state) {
   const Scene scene = drop_scene(static_cast<int>(state.range(0)), 0.1 * static_cast<double>(state.range(1)),
-                                 static_cast<int>(state.range(2)));
+                                 static_cast<int>(state.range(2)), 0.01 * static_cast<double>(state.range(3)));
   RunOptions opt;
   opt.quiet = true;
   RunResult r;
@@ -66,14 +67,16 @@ void BM_DropToRest(benchmark::State& state) {
 
 }  // namespace
 
-// The laplace case's drop (L/dx = 25, c0 = 10); the quarter of the nearest even lattice at the
-// case's c0 and at c0 = 5. Three repetitions whatever --benchmark_repetitions says: a repetition
-// of all three takes ~2.5 min.
+// The laplace case's drop (L/dx = 25, c0 = 10, CFL 0.4); the quarter of the nearest even lattice
+// at the case's c0 and at c0 = 5, and at the case's c0 with CFL 0.5 and 0.6. Three repetitions
+// whatever --benchmark_repetitions says: a repetition of all five takes ~3 min.
 BENCHMARK(BM_DropToRest)
-    ->ArgNames({"L_over_dx", "c0x10", "mirrors"})
-    ->Args({25, 100, 0})
-    ->Args({26, 100, 2})
-    ->Args({26, 50, 2})
+    ->ArgNames({"L_over_dx", "c0x10", "mirrors", "cflx100"})
+    ->Args({25, 100, 0, 40})
+    ->Args({26, 100, 2, 40})
+    ->Args({26, 50, 2, 40})
+    ->Args({26, 100, 2, 50})
+    ->Args({26, 100, 2, 60})
     ->Unit(benchmark::kSecond)
     ->UseManualTime()
     ->Iterations(1)

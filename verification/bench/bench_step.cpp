@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "fvpm/integrator.hpp"
+#include "drop_steps.hpp"
 #include "fvpm/setup.hpp"
 #include "thread_count.hpp"
 
@@ -27,28 +27,12 @@ PhysicsConfig config_with(Term t) {
   return cfg;
 }
 
-// Times steps of a drop with L/dx = n_side; warm-up steps leave the initial transient's first
-// steps and fill every capacity, so the timed steps allocate nothing.
+// Times steps of a drop with L/dx = n_side (drop_steps.hpp).
 void time_steps(benchmark::State& state, int n_side, double R_over_dx, const PhysicsConfig& cfg) {
   Scene scene;
   scene.drop.L_over_dx = n_side;
   scene.kernel.R_over_dx = R_over_dx;
-  Physics ph(cfg, Solids{});
-  ParticleState s = make_drop_lattice(scene);
-  initialise_at_rest(s, Solids{}, 1.0);
-  Integrator integ(2);
-  StageWork w;
-  PhaseTimers t;
-  auto step = [&] {
-    integ.begin_step(s, ph, w, t);
-    DtLimiter lim;
-    integ.finish_step(s, ph.stable_dt(s, w, lim), ph, w, t);
-  };
-  for (int k = 0; k < 5; ++k) step();
-  for (auto _ : state) step();
-  state.counters["particles"] = s.size();
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(s.size()), benchmark::Counter::kIsIterationInvariantRate);
+  fvpm::bench::time_drop_steps(state, make_drop_lattice(scene), cfg);
 }
 
 // Args: L/dx (N = (L/dx)^2), threads, viscous (0/1), 10 R/dx.
