@@ -67,16 +67,17 @@ void BM_DropToRest(benchmark::State& state) {
 
 }  // namespace
 
-// The laplace case's drop (L/dx = 25, c0 = 10, CFL 0.4); the quarter of the nearest even lattice
-// at the case's c0 and at c0 = 5, and at the case's c0 with CFL 0.5 and 0.6. Three repetitions
-// whatever --benchmark_repetitions says: a repetition of all five takes ~3 min.
+// The laplace case's drop (L/dx = 25, c0 = 10, CFL 0.45); the quarter of the nearest even lattice
+// at the case's settings, at CFL 0.4, 0.5 and 0.6 (0.6: the drop is held off rest), and at c0 = 5.
+// Three repetitions whatever --benchmark_repetitions says: a repetition of all six takes ~3 min.
 BENCHMARK(BM_DropToRest)
     ->ArgNames({"L_over_dx", "c0x10", "mirrors", "cflx100"})
-    ->Args({25, 100, 0, 40})
+    ->Args({25, 100, 0, 45})
+    ->Args({26, 100, 2, 45})
     ->Args({26, 100, 2, 40})
-    ->Args({26, 50, 2, 40})
     ->Args({26, 100, 2, 50})
     ->Args({26, 100, 2, 60})
+    ->Args({26, 50, 2, 40})
     ->Unit(benchmark::kSecond)
     ->UseManualTime()
     ->Iterations(1)

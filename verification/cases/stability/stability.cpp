@@ -2,7 +2,8 @@
 //   energy    inviscid square drop run long: mechanical energy never rises, KE floor kept
 //   nonuniform  jittered lattice (30% of dx) and a two-size drop relax like the plain lattice
 //   impact    cylinder at F = 10 into the vella_impact bath: sinks, no particle lost or leaked
-//   cfl       where the free drop, the drop on a wall and the impact go unstable as the CFL grows
+//   cfl       where the free drop, the drop on a wall and the impact go unstable as the CFL grows,
+//             and whether the viscous drop still comes to rest at 1.2 x the default
 //   hires     square drop at L/dx = 100 (regime tier only: ~25 min on one shared core)
 // Every run is one thread, in process, one at a time. Gates: verification/cases/stability/gates.toml; where each
 // number comes from: verification/cases/stability/README.md. Extreme wetting (15 and 165 deg) runs in the
@@ -280,6 +281,26 @@ void write_cfl(CaseContext& ctx, const std::vector<CflScan>& scans, const std::v
                "the default and 1.2 x default ran)"});
 }
 
+// CFL at rest: the scans stop at t* = 2, but a drop on its way to rest meets a slower instability
+// (the drop relaxes, then a mode grows back to KE* ~ 1e-5 and p_spread ~ 0.1: README.md, "CFL
+// limit"). So the viscous drops of the laplace case, at L/dx = 10 where that edge is lowest, run to
+// the laplace end times at margin x default and must reach the viscous floor. Returns max KE* at the end.
+double rest_at_margin(CaseContext& ctx, double margin) {
+  Rows rows;
+  double worst = 0;
+  for (const double Oh : {0.0166, 0.166}) {
+    Scene s = drop_scene(laplace_toml, 10, Oh, Oh > 0.1 ? 32.0 : 10.0);
+    s.run.cfl *= margin;
+    const Run r = run(ctx, s, fmt::format("rest_Oh{}", Oh));
+    const double KE = r.ok() ? r.r.final_value("KE_star") : NaN;
+    worst = std::isnan(KE) || std::isnan(worst) ? NaN : std::max(worst, KE);
+    rows.push_back({Oh, s.run.cfl, r.ok() ? 1.0 : 0.0, KE, r.ok() ? r.r.final_value("p_spread") : NaN});
+  }
+  write_table(ctx.data_dir() / "cfl_rest.dat", {"Oh", "cfl", "stable", "KE_star_end", "p_spread_end"}, rows,
+              {fmt::format("square drop, L/dx = 10, at {} x the default CFL, to t* = 10 (Oh = 0.0166) and 32 (0.166)", margin)});
+  return worst;
+}
+
 // Impact (full tier): W = 0.36, F = 10 in the vella_impact bath (4 x 2.5 l_c, 2r/dx = 8, the half
 // x > 0 on a symmetry line: 2,000 particles). At 2r/dx = 6 in a 3 x 2.2 bath F = 10 only just
 // sinks, and whether depends on the lattice's alignment with the axis (README.md, "Violent
@@ -339,6 +360,7 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
   ImpactCheck imp;
   if (!quick) imp = impact_with_cfl_scan(ctx, margin, scans, cfl_resolution);
   write_cfl(ctx, scans, cfl_resolution);
+  const double rest_KE = rest_at_margin(ctx, margin);
 
   Run hires;
   if (ctx.regime()) hires = hires_run(ctx);
@@ -357,6 +379,7 @@ FVPM_CASE(stability, "hard cases: long inviscid run, non-uniform particles, viol
   for (const Run& r : nu) mass = std::max(mass, mass_drift(r));
   ctx.gate(q + "mass", mass);
   for (const CflScan& sc : scans) ctx.gate(q + "cfl_margin_" + sc.name, sc.stable_max() / sc.cfl_default);
+  ctx.gate(q + "cfl_margin_rest_KE_star", rest_KE);
   if (!quick) {
     ctx.gate("impact_sinks", imp.sinks);
     ctx.gate("impact_particles_lost", imp.lost);
