@@ -560,6 +560,11 @@ void gate_regime(CaseContext& ctx, const Impact& base, const StudyRuns& t, const
   ctx.gate("model_excess_falls_with_R", excess_violations);
 }
 
+// The CFL number of reference/vella_impact_regime_runs.csv. Each bisection confirms its stored
+// bracket by rerunning the two ends, so they must be the stored scenes; the verification cases'
+// impacts run vella_impact.toml's CFL (reference/cost.md 9.8).
+constexpr double stored_runs_cfl = 0.4;
+
 }  // namespace
 
 FVPM_STUDY(regime, Tier::regime, FVPM_SOURCE_DIR "/studies/regime",
@@ -567,7 +572,8 @@ FVPM_STUDY(regime, Tier::regime, FVPM_SOURCE_DIR "/studies/regime",
   if (solver().stand_in)
     std::printf("  regime: the runs use the stand-in %s (FVPM_VERIFY_SOLVER), not fvpm: its gates verify nothing\n",
                 solver().path.c_str());
-  const Impact base;
+  Impact base;
+  base.cfl = stored_runs_cfl;
   StudyRuns t;
   plan_study(t, ctx, base);
   Boundaries bounds;

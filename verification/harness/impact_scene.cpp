@@ -83,6 +83,7 @@ Scene impact_scene(const Impact& c) {
   lay_bath(s, c, dx);
   set_impact(s, c, dx);
   set_variant(s, c);
+  if (c.cfl > 0) s.run.cfl = c.cfl;
   validate_scene(s);
   return s;
 }

@@ -22,6 +22,9 @@ struct Impact {
   double coarsen_beyond_r = 3.0;
   double width = 4.0, depth = 2.5;  // bath [l_c]
   double t_end = 4.0;
+  // > 0: this run.cfl instead of vella_impact.toml's (the regime study keeps the CFL of its stored
+  // runs, whose brackets it confirms by rerunning their ends).
+  double cfl = 0;
   int snapshots = 0;  // CSV snapshots over t_end (for the report's snapshot page)
   bool body = true;  // false: the bath alone, at rest, with c0 = 20 sqrt(g l_c) (the well-balance check)
   // > 0: the body is pushed down at this constant speed [sqrt(g l_c)] from above the surface instead
