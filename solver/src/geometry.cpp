@@ -385,26 +385,22 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   static thread_local std::vector<SlotCover> cover_table;
   cover_table.resize(slots);
   std::vector<SlotCover>& cover = cover_table;  // the caller's table in every thread, not their own thread_local
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) pair_slot_covers(i, x, y, R, nbr, cover);
-  const int nthreads = omp_get_max_threads();
-  std::vector<std::vector<ExposedArc>> arcs_of_thread(nthreads);
+  parallel_for(n, [&](int i) { pair_slot_covers(i, x, y, R, nbr, cover); });
+  std::vector<std::vector<ExposedArc>> arcs_of_thread(loop_threads(n));
   std::vector<Vec2>& gr = geo.gamma_ji;
   std::vector<double>& lr = l;
   std::vector<double>& Lr = Lam;
-#pragma omp parallel num_threads(nthreads) if (n >= parallel_min_particles)
-  {
+  parallel_team(n, [&] {
     CircleSweep sw;
     auto& arcs = arcs_of_thread[omp_get_thread_num()];
 #pragma omp for schedule(static)
     for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, cover, sw, gr, lr, Lr, geo, arcs, opt);
-  }
+  });
   // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());
 
   // Gather pass: beta_ij = gamma_ij - gamma_ji and V_i (docs/method.md 3.5); each i writes only its own slots.
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 xi(x[i], y[i]);
     double V = 0.5 * R[i] * Lr[i] + sc.V[i];
     for (int s = nbr.offset[i]; s < nbr.offset[i + 1]; ++s) {
@@ -414,7 +410,7 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
       V += 0.5 * (R[j] * lr[r] + (Vec2(x[j], y[j]) - xi).dot(gr[r]));
     }
     geo.V[i] = V;
-  }
+  });
 }
 
 }  // namespace fvpm

@@ -17,15 +17,14 @@ void add_gravity(const StageView& v, const GravityParams& prm, const TaitEOS& eo
   const ParticleState& s = v.s;
   const int n = v.size();
   p_flux.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 xi(s.x[i], s.y[i]);
     const double ph = h.pressure(xi);
     p_flux[i] = v.prim.p[i] - ph;
     const double excess = s.m[i] - eos.density(ph) * v.geo.V[i];
     r.px[i] += excess * g.x();
     r.py[i] += excess * g.y();
-  }
+  });
   for (const ExposedArc& a : v.geo.arcs) {
     const Vec2 f = h.arc_force(Vec2(s.x[a.i], s.y[a.i]), s.R[a.i], a.theta_a, a.theta_b);
     r.px[a.i] += f.x();

@@ -16,15 +16,14 @@ double now() {
 void combine(ParticleState& out, double a, const ParticleState& y0, double b, const ParticleState& y,
              double dt, const Rates& r) {
   const int n = y.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     out.x[i] = a * y0.x[i] + b * (y.x[i] + dt * r.x[i]);
     out.y[i] = a * y0.y[i] + b * (y.y[i] + dt * r.y[i]);
     out.m[i] = a * y0.m[i] + b * (y.m[i] + dt * r.m[i]);
     out.px[i] = a * y0.px[i] + b * (y.px[i] + dt * r.px[i]);
     out.py[i] = a * y0.py[i] + b * (y.py[i] + dt * r.py[i]);
     out.V_evolved[i] = a * y0.V_evolved[i] + b * (y.V_evolved[i] + dt * r.V[i]);
-  }
+  });
   for (std::size_t k = 0; k < y.body.size(); ++k) out.body[k] = a * y0.body[k] + b * (y.body[k] + dt * r.body[k]);
 }
 
@@ -32,8 +31,7 @@ void combine(ParticleState& out, double a, const ParticleState& y0, double b, co
 void copy_state(ParticleState& out, const ParticleState& y) {
   const int n = y.size();
   out.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) out.copy_particle(i, y, i);
+  parallel_for(n, [&](int i) { out.copy_particle(i, y, i); });
   out.body = y.body;
 }
 

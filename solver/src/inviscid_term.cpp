@@ -24,8 +24,7 @@ void pair_fluxes(const StageView& v, const AusmParams& prm, InviscidWork& work) 
   std::vector<InviscidWork::PairFlux>& flux = work.pair_flux;
   const int n = v.size();
   flux.resize(nbr.index.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 ui(P.u[i], P.v[i]), xi_dot(tx[i], ty[i]);
     const FaceState Li{P.rho[i], ui, pf[i], P.c[i]};
     for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
@@ -40,7 +39,7 @@ void pair_fluxes(const StageView& v, const AusmParams& prm, InviscidWork& work) 
       const InterfaceFlux f = ausm_plus_up_flux(Li, Rj, nij, 0.5 * (xi_dot + Vec2(tx[j], ty[j])).dot(nij), prm);
       out = {A * f.mass, A * f.momentum.x(), A * f.momentum.y()};
     }
-  }
+  });
 }
 
 }  // namespace
@@ -57,8 +56,7 @@ void add_inviscid(const StageView& v, const AusmParams& prm, InviscidWork& work,
   const std::vector<double>& ty = v.ty;
   const std::vector<InviscidWork::PairFlux>& flux = work.pair_flux;
   const int n = v.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 xi_dot(tx[i], ty[i]);
     double dm = 0, dpx = 0, dpy = 0, dV = 0;
     for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
@@ -86,7 +84,7 @@ void add_inviscid(const StageView& v, const AusmParams& prm, InviscidWork& work,
     r.px[i] += dpx;
     r.py[i] += dpy;
     r.V[i] = dV;
-  }
+  });
 }
 
 double acoustic_dt(const StageView& v, double cfl) {

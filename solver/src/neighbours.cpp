@@ -22,10 +22,8 @@ namespace {
 template <class ForEachCandidate>
 void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   out.offset.assign(n + 1, 0);
-  const int nthreads = n >= parallel_min_particles ? omp_get_max_threads() : 1;
-  std::vector<std::vector<std::int32_t>> rows_of_thread(nthreads);
-#pragma omp parallel num_threads(nthreads) if (nthreads > 1)
-  {
+  std::vector<std::vector<std::int32_t>> rows_of_thread(loop_threads(n));
+  parallel_team(n, [&] {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long long>(n) * t / nt);
     const int hi = static_cast<int>(static_cast<long long>(n) * (t + 1) / nt);
@@ -46,16 +44,15 @@ void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
     std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[lo]);
     for (int i = lo; i < hi; ++i)
       std::sort(out.index.begin() + out.offset[i], out.index.begin() + out.offset[i + 1]);
-  }
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  });
+  parallel_for(n, [&](int i) {
     for (int s = out.offset[i]; s < out.offset[i + 1]; ++s) {
       const int j = out.index[s];
       const auto first = out.index.begin() + out.offset[j];
       const auto last = out.index.begin() + out.offset[j + 1];
       out.rev[s] = static_cast<std::int32_t>(std::lower_bound(first, last, i) - out.index.begin());
     }
-  }
+  });
 }
 
 inline bool near(const std::vector<double>& x, const std::vector<double>& y,

@@ -6,14 +6,13 @@ namespace fvpm {
 void Primitives::compute(const ParticleState& s, const Geometry& g, const TaitEOS& eos) {
   const int n = s.size();
   rho.resize(n); u.resize(n); v.resize(n); p.resize(n); c.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     rho[i] = s.m[i] / g.V[i];
     u[i] = s.px[i] / s.m[i];
     v[i] = s.py[i] / s.m[i];
     p[i] = eos.pressure(rho[i]);
     c[i] = eos.sound_speed(rho[i]);
-  }
+  });
 }
 
 }  // namespace fvpm

@@ -79,27 +79,19 @@ struct RadiusRange {
 };
 RadiusRange radius_range(const ParticleState& s) {
   const int n = s.size();
-  double rmin = std::numeric_limits<double>::infinity(), rmax = 0;
-#pragma omp parallel for schedule(static) reduction(min : rmin) reduction(max : rmax) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    rmin = std::min(rmin, s.R[i]);
-    rmax = std::max(rmax, s.R[i]);
-  }
-  return {rmin, rmax};
+  const auto R = [&](int i) { return s.R[i]; };
+  return {parallel_min(n, R), parallel_max(n, 0.0, R)};
 }
 
 // Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
 // last neighbour-list build (&& is exact and order-free).
 bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, const std::vector<double>& yb, int n,
                       double skin) {
-  bool valid = true;
   const double limit2 = 0.25 * skin * skin;
-#pragma omp parallel for schedule(static) reduction(&& : valid) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
-    const double dx = s.x[i] - xb[i], dy = s.y[i] - yb[i];
-    valid = valid && dx * dx + dy * dy <= limit2;
-  }
-  return valid;
+  return parallel_first(n, [&](int i) {
+           const double dx = s.x[i] - xb[i], dy = s.y[i] - yb[i];
+           return !(dx * dx + dy * dy <= limit2);
+         }) == n;
 }
 
 }  // namespace
@@ -195,14 +187,13 @@ namespace {
 // The centres move with the transport velocity; every other rate starts at 0 (V: add_inviscid).
 void start_rates(const StageView& v, Rates& r) {
   const int n = v.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     r.x[i] = v.tx[i];
     r.y[i] = v.ty[i];
     r.m[i] = 0.0;
     r.px[i] = 0.0;
     r.py[i] = 0.0;
-  }
+  });
 }
 
 // Back to the frame of each particle that crossed a line (Physics::with_ghosts): its rates of

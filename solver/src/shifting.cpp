@@ -84,8 +84,7 @@ Vec2 without_solid_approach(const ShiftInputs& in, int i, Vec2 du) {
 
 void add_shifting_velocity(const ShiftInputs& in, double U_s, std::vector<double>& ux, std::vector<double>& uy) {
   const int n = static_cast<int>(in.x.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     Vec2 du = (-U_s * in.R[i]) * concentration_gradient(in, i);
     const Vec2 nrm = surface_normal(in, i);
     const double nn = nrm.dot(nrm);
@@ -93,7 +92,7 @@ void add_shifting_velocity(const ShiftInputs& in, double U_s, std::vector<double
     if (!in.solids.empty()) du = without_solid_approach(in, i, du);
     ux[i] += du.x();
     uy[i] += du.y();
-  }
+  });
 }
 
 }  // namespace fvpm

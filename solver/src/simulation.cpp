@@ -36,11 +36,7 @@ void check_state(const ParticleState& s, const StageWork& w, long step, double t
     return !std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !(w.geo.V[i] > 0.0) || !(w.prim.rho[i] > 0.0) ||
            !std::isfinite(w.prim.rho[i]) || !std::isfinite(w.prim.u[i]) || !std::isfinite(w.prim.v[i]);
   };
-  int first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i)
-    if (bad(i)) first = std::min(first, i);
-  for (int i = first; i < n; ++i) {
+  for (int i = parallel_first(n, bad); i < n; ++i) {
     const char* what = nullptr;
     double value = 0;
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) { what = "position"; value = s.x[i] + s.y[i]; }
@@ -340,9 +336,8 @@ void Run::record(double dt, DtLimiter lim, bool last) {
 void Run::check_mach() {
   if (mach_warned_) return;
   const int n = rs_.s.size();  // the real particles
-  double speed2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) speed2 = std::max(speed2, w_.prim.u[i] * w_.prim.u[i] + w_.prim.v[i] * w_.prim.v[i]);
+  const double speed2 =
+      parallel_max(n, 0.0, [&](int i) { return w_.prim.u[i] * w_.prim.u[i] + w_.prim.v[i] * w_.prim.v[i]; });
   const double mach = std::sqrt(speed2) / cfg_.eos.c0;
   if (!(mach > detail::mach_bound)) {
     mach_above_since_ = -1.0;

@@ -42,10 +42,7 @@ double solid_theta_e(const Solids& solids, int b) {
 CentreInSolid first_centre_in_solid(const Solids& solids, const std::vector<double>& x, const std::vector<double>& y) {
   const int n = static_cast<int>(x.size());
   for (int b = 0; b < solids.count(); ++b) {
-    int first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_min_particles)
-    for (int i = 0; i < n; ++i)
-      if (!(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0)) first = std::min(first, i);
+    const int first = parallel_first(n, [&](int i) { return !(fluid_distance(solids, b, Vec2(x[i], y[i])) > 0.0); });
     if (first < n) return CentreInSolid{b, first};
   }
   return CentreInSolid{};

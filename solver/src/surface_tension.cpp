@@ -109,11 +109,10 @@ void add_surface_tension(const StageView& v, const SurfaceTensionParams& prm, Su
   work.fx.assign(n, 0.0);
   work.fy.assign(n, 0.0);
   add_surface_tension(v.s.x, v.s.y, v.s.R, v.geo, v.solids, prm.sigma, work, work.fx, work.fy);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     r.px[i] += work.fx[i];
     r.py[i] += work.fy[i];
-  }
+  });
 }
 
 double dt_capillary(double rho, double dx, double sigma) {

@@ -27,12 +27,11 @@ Vec2 wall_corrected(const StageView& v, const TransportParams& prm, const std::v
 void correct_near_walls(const StageView& v, const TransportParams& prm, std::vector<double>& xdot,
                         std::vector<double>& ydot) {
   const int n = v.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 x_dot = wall_corrected(v, prm, xdot, ydot, i);
     xdot[i] = x_dot.x();
     ydot[i] = x_dot.y();
-  }
+  });
 }
 
 }  // namespace

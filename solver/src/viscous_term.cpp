@@ -85,15 +85,13 @@ Vec2 face_tractions(const StageView& v, const std::vector<Mat2>& grad, double mu
 void add_viscous(const StageView& v, const ViscousParams& prm, ViscousWork& work, Rates& r) {
   const int n = v.size();
   work.grad.resize(n);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) work.grad[i] = velocity_gradient(v, prm, i);
+  parallel_for(n, [&](int i) { work.grad[i] = velocity_gradient(v, prm, i); });
   mirror_ghost_gradients(v, work.grad);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const Vec2 f = face_tractions(v, work.grad, prm.mu, i);
     r.px[i] += f.x();
     r.py[i] += f.y();
-  }
+  });
 }
 
 double dt_viscous(double rho, double dx, double mu, double C_v) {

@@ -17,10 +17,9 @@ void add_walls(const StageView& v, const AusmParams& ausm, const ViscousParams& 
   const std::vector<double>& R = v.s.R;
   const int n = v.size();
   work.face_force.assign(G.solid_faces.size(), Vec2(0, 0));
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(n, [&](int i) {
     const int f0 = G.solid_face_offset[i], f1 = G.solid_face_offset[i + 1];
-    if (f0 == f1) continue;
+    if (f0 == f1) return;
     const Vec2 ui(P.u[i], P.v[i]);
     const FaceState Li{P.rho[i], ui, v.p_flux[i], P.c[i]};
     Vec2 f(0, 0);
@@ -42,7 +41,7 @@ void add_walls(const StageView& v, const AusmParams& ausm, const ViscousParams& 
     r.px[i] += f.x();
     r.py[i] += f.y();
     r.V[i] += dV;
-  }
+  });
 }
 
 // The capillary part is F_c - F_i, what the contact particle does not keep (surface_tension.hpp);
