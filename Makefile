@@ -20,7 +20,7 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure
 
-# Full verification tier (~60 min on 2 cores, ~28 of them the R = 0.03 paper pair): gates into
+# Full verification tier (~77 min on 2 cores; contact_angle and vella_impact ~31 min each): gates into
 # build/verification/results.json, then the reports.
 verify: build
 	@status=0; $(BUILD)/fvpm_verify --tier full --out $(BUILD)/verification || status=$$?; \

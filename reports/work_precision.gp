@@ -110,6 +110,13 @@ wp_share = "{/=10 two runs share the 2 cores, so a wall time is indicative to a 
 wp_subtitle = "{/=10 point labels: L/Δx}\n".wp_share
 wp_start = "reset; load 'begin_fig.gp'; eval panel; set xlabel 'wall time of the run [s]'; ".\
     "set format x '10^{%L}'; set offsets graph 0.05, graph 0.2, graph 0.1, graph 0.1"
+# The baseline: the same runs made by the solver and scenes that the speed levers of reference/cost.md
+# section 9 start from (reference/work_precision_baseline/README.md): grey markers, when the file is there.
+baseline_dat(f) = reports_dir.'/../reference/work_precision_baseline/'.f
+baseline_title = 'the same runs on the baseline revision 619ca48'
+# ", 'FILE' using COLS with points ..." for a plot command, or "" without the file.
+baseline_series(f, cols, pt) = file_ok(baseline_dat(f)) ? \
+    sprintf(", '%s' using %s with points lc rgb '#888888' pt %d ps psz(1.3) title '%s'", baseline_dat(f), cols, pt, baseline_title) : ""
 
 # (a) laplace: Laplace pressure error and the KE floor of the resolution sweep, on two y axes
 if (file_ok(f_lap)) {
@@ -127,9 +134,10 @@ if (file_ok(f_lap)) {
     set y2range [1e-22:1e-6]  # the KE* floors of the sweep
     unset my2tics             # sixteen decades: minor tics would only blur the axis
     set key below horizontal  # under the axes: the KE* points may sit anywhere in the frame
-    plot f_lap using 1:2 with linespoints lt 1 pt 7 ps psz(1.2) title '|ε_p| (left axis)', \
-         '' using 1:2:(sprintf('%d', int($4))) with labels left offset char 0.6, 0.6 font ',9' tc lt 1 notitle, \
-         '' using 1:3 axes x1y2 with linespoints lt 2 pt 5 ps psz(1.2) title 'KE^* at the end (right axis)'
+    eval "plot f_lap using 1:2 with linespoints lt 1 pt 7 ps psz(1.2) title '|ε_p| (left axis)', ".\
+         "'' using 1:2:(sprintf('%d', int($4))) with labels left offset char 0.6, 0.6 font ',9' tc lt 1 notitle, ".\
+         "'' using 1:3 axes x1y2 with linespoints lt 2 pt 5 ps psz(1.2) title 'KE^* at the end (right axis)'".\
+         baseline_series('laplace_cost.dat', '1:2', 6)
     load 'end_fig.gp'
   }
 }
@@ -143,8 +151,9 @@ if (ray_ok) {
     set ylabel '|T/τ - 1| [-]'
     set format y '10^{%L}'
     set key top right opaque box
-    plot f_ray using 7:(abs($3)) with linespoints lt 3 pt 9 ps psz(1.2) title '|T/τ - 1|', \
-         '' using 7:(abs($3)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.6 font ',9' notitle
+    eval "plot f_ray using 7:(abs($3)) with linespoints lt 3 pt 9 ps psz(1.2) title '|T/τ - 1|', ".\
+         "'' using 7:(abs($3)):(sprintf('%d', int($1))) with labels left offset char 0.6, 0.6 font ',9' notitle".\
+         baseline_series('rayleigh_period_convergence.dat', '7:(abs($3))', 8)
     load 'end_fig.gp'
   }
 }
@@ -158,10 +167,11 @@ if (file_ok(f_ca)) {
     set ylabel '|θ - θ_e| [deg]'
     set format y '10^{%L}'
     set key outside right top vertical opaque box
-    plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', \
-         '' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', \
-         '' using ($2 < 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle, \
-         '' using ($2 >= 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels right offset char -0.8, 0 font ',8' notitle
+    eval "plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', ".\
+         "'' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', ".\
+         "'' using ($2 < 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle, ".\
+         "'' using ($2 >= 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels right offset char -0.8, 0 font ',8' notitle".\
+         baseline_series('contact_angle_summary.dat', '10:(abs($4))', 12)
     load 'end_fig.gp'
   }
 }
