@@ -84,7 +84,7 @@ RadiusRange radius_range(const ParticleState& s) {
 }
 
 // Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
-// last neighbour-list build (&& is exact and order-free).
+// last neighbour-list build: none is the first to have moved further.
 bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, const std::vector<double>& yb, int n,
                       double skin) {
   const double limit2 = 0.25 * skin * skin;
