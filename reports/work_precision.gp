@@ -166,7 +166,7 @@ if (file_ok(f_ca)) {
     set title "contact\\_angle: drop on a wall, angle error against cost\n{/=10 point labels: L/Δx / θ_e}\n".wp_share
     set ylabel '|θ - θ_e| [deg]'
     set format y '10^{%L}'
-    set key outside right top vertical opaque box
+    set key below vertical  # under the axes: a key beside them squeezes the frame
     eval "plot f_ca using ($2 < 90 ? $10 : NaN):(abs($4)) with points lt 4 pt 13 ps psz(1.5) title 'θ_e < 90°', ".\
          "'' using ($2 >= 90 ? $10 : NaN):(abs($4)) with points lt 5 pt 11 ps psz(1.5) title 'θ_e ≥ 90°', ".\
          "'' using ($2 < 90 ? $10 : NaN):(abs($4)):(sprintf('%d/%d°', int($1), int($2))) with labels left offset char 0.6, 0.6 font ',8' notitle, ".\
