@@ -1,8 +1,10 @@
 // Angular momentum: the stage projection and the step balance (angular_momentum.hpp,
 // docs/method.md 2.6), then the stage's use of the projection.
 #include "fvpm/angular_momentum.hpp"
+#include "fvpm/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace fvpm {
@@ -13,32 +15,64 @@ double cross(double ax, double ay, double bx, double by) { return ax * by - ay *
 
 }  // namespace
 
-// Depth-first over the pair graph from each particle not yet reached, in index order: each
-// neighbour slot is looked at once (a union-find costs more here, in its root chains).
+namespace {
+
+// The root of i's tree: a chain of ever smaller indices (unite links a root to a smaller one).
+int root_of(std::vector<int>& parent, int i) {
+  for (;;) {
+    const int p = std::atomic_ref<int>(parent[i]).load(std::memory_order_relaxed);
+    if (p == i) return i;
+    i = p;
+  }
+}
+
+// Joins the trees of i and j: the larger root is linked to the smaller, so each tree's root is its
+// smallest index whatever order the threads link in. A failed link (another thread linked that
+// root first) starts again from the new roots.
+void unite(std::vector<int>& parent, int i, int j) {
+  for (;;) {
+    int a = root_of(parent, i), b = root_of(parent, j);
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    int expected = a;
+    if (std::atomic_ref<int>(parent[a]).compare_exchange_strong(expected, b, std::memory_order_relaxed)) return;
+  }
+}
+
+}  // namespace
+
+// The components of the overlap graph by a concurrent union-find over the pairs j > i (the pair
+// tests are the work, and they run on every thread), then numbered in one serial pass in index
+// order: region c is the c-th smallest of the components' lowest indices, the same labels for any
+// thread count and any linking order.
 void find_regions(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
                   const NeighbourList& nbr, int n_real, Regions& g) {
   const int n = nbr.size();
-  g.label.assign(n, -1);
-  g.closed.clear();
-  g.count = 0;
-  std::vector<int>& stack = g.stack;
-  for (int seed = 0; seed < n; ++seed) {
-    if (g.label[seed] >= 0) continue;
-    const int c = g.count++;
-    g.closed.push_back(1);
-    g.label[seed] = c;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      if (i >= n_real) g.closed[c] = 0;
+  std::vector<int>& parent = g.parent;
+  parent.resize(n);
+  parallel_for(n, [&](int i) { parent[i] = i; });
+  parallel_team(n, [&] {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
       for (int q = nbr.offset[i]; q < nbr.offset[i + 1]; ++q) {
         const int j = nbr.index[q];
-        if (g.label[j] >= 0 || !supports_overlap(x[j] - x[i], y[j] - y[i], R[i], R[j])) continue;
-        g.label[j] = c;
-        stack.push_back(j);
+        if (j > i && supports_overlap(x[j] - x[i], y[j] - y[i], R[i], R[j])) unite(parent, i, j);
       }
+  });
+  g.label.resize(n);
+  g.closed.clear();
+  g.count = 0;
+  for (int i = 0; i < n; ++i) {
+    // parent[i] < i is already its region's root or points straight at it (set below).
+    const int r = parent[i] == i ? i : parent[parent[i]];
+    parent[i] = r;
+    if (r == i) {
+      g.label[i] = g.count++;
+      g.closed.push_back(1);
+    } else {
+      g.label[i] = g.label[r];
     }
+    if (i >= n_real) g.closed[g.label[i]] = 0;
   }
 }
 
@@ -86,12 +120,12 @@ double remove_internal_torque(const Regions& g, const std::vector<double>& x, co
     largest = std::max(largest, std::abs(mom.T[c]));
     a[c] = -mom.T[c] / mom.I[c];
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(static_cast<int>(n), [&](int i) {
     const int c = g.label[i];
-    if (a[c] == 0) continue;
+    if (a[c] == 0) return;
     px_rate[i] -= m[i] * a[c] * (y[i] - mom.yc[c]);  // m alpha z x r = m alpha (-r_y, r_x)
     py_rate[i] += m[i] * a[c] * (x[i] - mom.xc[c]);
-  }
+  });
   return largest;
 }
 
@@ -139,12 +173,12 @@ void StepTorque::finish(double dt, const std::vector<double>& x, const std::vect
   // The rotation increment -dw z x (x_i - x_c,end) changes L about x_ref by -dw I_end.
   for (int c = 0; c < count; ++c)
     L_[c] = closed_[c] && end_.I[c] > 0 ? (L_[c] - L0_[c] - dt * T_[c]) / end_.I[c] : 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(static_cast<int>(n), [&](int i) {
     const int c = label_[i];
-    if (L_[c] == 0) continue;
+    if (L_[c] == 0) return;
     px[i] += m[i] * L_[c] * (y[i] - end_.yc[c]);
     py[i] -= m[i] * L_[c] * (x[i] - end_.xc[c]);
-  }
+  });
 }
 
 void begin_internal_forces(const Rates& r, AngularMomentumWork& work) {
@@ -153,10 +187,10 @@ void begin_internal_forces(const Rates& r, AngularMomentumWork& work) {
 }
 
 void end_internal_forces(const Rates& r, AngularMomentumWork& work) {
-  for (std::size_t i = 0; i < r.px.size(); ++i) {
+  parallel_for(static_cast<int>(r.px.size()), [&](int i) {
     work.f_int_x[i] = r.px[i] - work.f_int_x[i];
     work.f_int_y[i] = r.py[i] - work.f_int_y[i];
-  }
+  });
 }
 
 void remove_internal_torque(const StageView& v, const SurfaceTensionWork* surface_tension, AngularMomentumWork& work,
@@ -168,15 +202,16 @@ void remove_internal_torque(const StageView& v, const SurfaceTensionWork* surfac
   for (int i = 0; i < v.n_real; ++i)
     if (faces[i + 1] > faces[i]) work.regions.closed[work.regions.label[i]] = 0;
   if (surface_tension)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(n, [&](int i) {
       work.f_int_x[i] += surface_tension->fx[i];
       work.f_int_y[i] += surface_tension->fy[i];
-    }
+    });
   const std::vector<double>* tau = nullptr;
   if (!v.lagrangian()) {
     work.tau_transport.resize(n);
-    for (int i = 0; i < n; ++i)
+    parallel_for(n, [&](int i) {
       work.tau_transport[i] = (v.tx[i] - v.prim.u[i]) * s.py[i] - (v.ty[i] - v.prim.v[i]) * s.px[i];
+    });
     tau = &work.tau_transport;
   }
   remove_internal_torque(work.regions, s.x, s.y, s.m, work.f_int_x, work.f_int_y, tau, r.px, r.py,

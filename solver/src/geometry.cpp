@@ -283,24 +283,45 @@ struct SweepWeights {
 };
 const SweepWeights sweep_weights;
 
+// What the sweeps write, per slot and per particle, as bare arrays, passed by value: each thread
+// writes only its own particles' entries and reads no memory that another thread writes. Reading
+// the calling thread's thread_local vector headers on every slot, while that thread rewrote its
+// own thread_local scratch in the same cache line, cost a third of the sweep on 2 threads
+// (reference/cost.md 9.11).
+struct SweepOutput {
+  Vec2* gamma_ji;               // per slot: gamma_jk of slot (k -> j), docs/method.md 3.2
+  double* lambda;               // per slot: lambda_jk, docs/method.md 3.5
+  std::uint8_t* rank;           // per slot, two each: Geometry::sweep_rank
+  double* Lambda;               // per particle
+  Vec2* E;                      // per particle
+  std::uint8_t* free_surface;   // per particle
+};
+
+// One thread's scratch of the sweeps: the sweep itself, interval -> slot, the exposed arcs found.
+struct SweepScratch {
+  CircleSweep sw;
+  std::vector<int> slot_of;
+  std::vector<ExposedArc> arcs;
+};
+
 // Sweep of particle circle k: per-slot gamma_jk and lambda_jk, Lambda_k, E_k and exposed arcs.
 void sweep_particle(int k, const std::vector<double>& x, const std::vector<double>& y,
                     const std::vector<double>& R, const Solids& solids, const NeighbourList& nbr,
-                    const std::vector<SlotCover>& cover, CircleSweep& sw, std::vector<Vec2>& g,
-                    std::vector<double>& l, std::vector<double>& Lam, Geometry& geo,
-                    std::vector<ExposedArc>& arcs, const GeometryOptions& opt) {
+                    const SlotCover* cover, SweepScratch& scratch, SweepOutput out,
+                    const GeometryOptions& opt) {
   const Vec2 c(x[k], y[k]);
   const double Rk = R[k];
+  CircleSweep& sw = scratch.sw;
   sw.clear();
   const int s0 = nbr.offset[k], s1 = nbr.offset[k + 1];
   // Interval index -> neighbour slot (or solid) through `slot_of`.
-  static thread_local std::vector<int> slot_of;
+  std::vector<int>& slot_of = scratch.slot_of;
   slot_of.clear();
   for (int s = s0; s < s1; ++s) {
-    g[s] = Vec2(0, 0);
-    l[s] = 0;
-    const int rank_a = geo.sweep_rank[2 * s], rank_b = geo.sweep_rank[2 * s + 1];
-    geo.sweep_rank[2 * s] = geo.sweep_rank[2 * s + 1] = Interval::none_rank;
+    out.gamma_ji[s] = Vec2(0, 0);
+    out.lambda[s] = 0;
+    const int rank_a = out.rank[2 * s], rank_b = out.rank[2 * s + 1];
+    out.rank[2 * s] = out.rank[2 * s + 1] = Interval::none_rank;
     const SlotCover& sc = cover[s];
     if (sc.kind == SlotCover::none) continue;
     Interval& I = sw.iv.emplace_back();
@@ -318,15 +339,15 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   sw.run(Rk, [](int n) { return n < SweepWeights::size ? sweep_weights.cover[n] : 1.0 / (n * (n + 1.0)); },
          [](int n) { return n < SweepWeights::size ? sweep_weights.own[n] : 1.0 / (n + 1.0); }, true);
   for (size_t q = 0; q < n_cover; ++q) {
-    g[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, docs/method.md 3.2
-    l[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, docs/method.md 3.5
+    out.gamma_ji[slot_of[q]] = -sw.iv[q].dN;  // gamma_jk, docs/method.md 3.2
+    out.lambda[slot_of[q]] = -sw.iv[q].dL;  // lambda_jk, docs/method.md 3.5
     if (sw.iv[q].full) continue;
     const auto rank = [](int r) { return static_cast<std::uint8_t>(std::min(r, int(Interval::none_rank))); };
-    geo.sweep_rank[2 * slot_of[q]] = rank(sw.iv[q].rank_a);
-    geo.sweep_rank[2 * slot_of[q] + 1] = rank(sw.iv[q].rank_b);
+    out.rank[2 * slot_of[q]] = rank(sw.iv[q].rank_a);
+    out.rank[2 * slot_of[q] + 1] = rank(sw.iv[q].rank_b);
   }
-  Lam[k] = sw.Lambda;
-  geo.E[k] = sw.E;
+  out.Lambda[k] = sw.Lambda;
+  out.E[k] = sw.E;
   bool exposed = false;
   auto arc_end = [&](int owner) {
     ArcEnd e;
@@ -338,9 +359,9 @@ void sweep_particle(int k, const std::vector<double>& x, const std::vector<doubl
   for (const auto& r : sw.runs) {
     if (!(r.tb - r.ta > opt.min_arc_angle)) continue;
     exposed = true;
-    arcs.push_back({k, r.ta, r.tb, arc_end(r.owner_a), arc_end(r.owner_b), c + Rk * r.ua, c + Rk * r.ub});
+    scratch.arcs.push_back({k, r.ta, r.tb, arc_end(r.owner_a), arc_end(r.owner_b), c + Rk * r.ua, c + Rk * r.ub});
   }
-  geo.free_surface[k] = exposed ? 1 : 0;
+  out.free_surface[k] = exposed ? 1 : 0;
 }
 
 }  // namespace
@@ -386,15 +407,17 @@ void compute_geometry(const std::vector<double>& x, const std::vector<double>& y
   cover_table.resize(slots);
   std::vector<SlotCover>& cover = cover_table;  // the caller's table in every thread, not their own thread_local
   parallel_for(n, [&](int i) { pair_slot_covers(i, x, y, R, nbr, cover); });
-  std::vector<std::vector<ExposedArc>> arcs_of_thread(loop_threads(n));
   std::vector<Vec2>& gr = geo.gamma_ji;
   std::vector<double>& lr = l;
   std::vector<double>& Lr = Lam;
+  const SweepOutput out{gr.data(), lr.data(), geo.sweep_rank.data(), Lr.data(), geo.E.data(), geo.free_surface.data()};
+  const SlotCover* covers = cover.data();
+  std::vector<std::vector<ExposedArc>> arcs_of_thread(loop_threads(n));
   parallel_team(n, [&] {
-    CircleSweep sw;
-    auto& arcs = arcs_of_thread[omp_get_thread_num()];
+    SweepScratch scratch;  // on this thread's own stack
 #pragma omp for schedule(static)
-    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, cover, sw, gr, lr, Lr, geo, arcs, opt);
+    for (int k = 0; k < n; ++k) sweep_particle(k, x, y, R, solids, nbr, covers, scratch, out, opt);
+    arcs_of_thread[omp_get_thread_num()] = std::move(scratch.arcs);
   });
   // Static schedule: thread t holds a contiguous, increasing block, so this keeps particle order.
   for (auto& a : arcs_of_thread) geo.arcs.insert(geo.arcs.end(), a.begin(), a.end());

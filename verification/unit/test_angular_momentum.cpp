@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <omp.h>
+
 #include "fvpm/angular_momentum.hpp"
 #include "fvpm/integrator.hpp"
 #include "fvpm/setup.hpp"
@@ -72,7 +74,64 @@ void run_steps(ParticleState& s, const Physics& ph, int rk_stages, int steps, bo
   }
 }
 
+// The regions by breadth-first search over the overlapping pairs, numbered by their lowest index:
+// the definition find_regions must meet.
+std::vector<int> regions_by_search(const std::vector<double>& x, const std::vector<double>& y,
+                                   const std::vector<double>& R, const NeighbourList& nbr) {
+  const int n = nbr.size();
+  std::vector<int> label(n, -1), queue;
+  int count = 0;
+  for (int seed = 0; seed < n; ++seed) {
+    if (label[seed] >= 0) continue;
+    label[seed] = count;
+    queue.assign(1, seed);
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      for (int q = nbr.offset[queue[k]]; q < nbr.offset[queue[k] + 1]; ++q) {
+        const int i = queue[k], j = nbr.index[q];
+        if (label[j] < 0 && supports_overlap(x[j] - x[i], y[j] - y[i], R[i], R[j])) {
+          label[j] = count;
+          queue.push_back(j);
+        }
+      }
+    ++count;
+  }
+  return label;
+}
+
 }  // namespace
+
+TEST_CASE("angular momentum: the regions are the overlap graph's components on any thread count", "[angular_momentum]") {
+  // 6,000 particles scattered so sparsely that they form hundreds of regions, chains and lone
+  // particles among them, in random index order: the concurrent links meet in every order. The
+  // last 500 stand for mirror ghosts.
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const int n = 6000, n_real = 5500;
+  std::vector<double> x(n), y(n), R(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = 40.0 * U(gen);
+    y[i] = 40.0 * U(gen);
+    R[i] = 0.2 + 0.1 * U(gen);
+  }
+  NeighbourList nbr;
+  build_neighbours(x, y, R, nbr, 0.05);
+  const std::vector<int> expected = regions_by_search(x, y, R, nbr);
+  const int count = *std::max_element(expected.begin(), expected.end()) + 1;
+  REQUIRE(count > 200);
+  REQUIRE(count < n / 2);  // many regions of more than one particle
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Regions g;
+    find_regions(x, y, R, nbr, n_real, g);
+    CHECK(g.count == count);
+    CHECK(g.label == expected);
+    std::vector<char> closed(count, 1);
+    for (int i = n_real; i < n; ++i) closed[expected[i]] = 0;
+    CHECK(g.closed == closed);
+  }
+  omp_set_num_threads(saved);
+}
 
 TEST_CASE("angular momentum: the removal is a rigid rotation per region with torque exactly -T", "[angular_momentum]") {
   // Two jittered clusters far apart, one lone particle, and one cluster with a ghost at its end

@@ -14,7 +14,8 @@
 //    real half are external to it;
 //  * one in contact with a wall or disc: a rigid rotation is not a motion the solid allows, and
 //    the solid's reaction to the field would leave a net force (docs/method.md 2.6).
-// Every sum runs serially in particle order: the same bits on any number of threads.
+// Every sum runs serially in particle order: the same bits on any number of threads. The regions
+// are found on every thread, and numbered so that they too do not depend on the thread count.
 // The stage's part (AngularMomentumWork and the functions after it) wraps the first.
 #include <vector>
 
@@ -29,12 +30,12 @@ struct Regions {
   std::vector<int> label;    // region of each particle, in [0, count), numbered by lowest index
   std::vector<char> closed;  // per region: 1 if its particles are all real (index < n_real)
   int count = 0;
-  std::vector<int> stack;    // scratch of find_regions
+  std::vector<int> parent;   // scratch of find_regions: the union-find forest
 };
 
 // Regions of the n = nbr.size() particles at (x, y) with supports R; particles n_real..n-1 are
 // mirror ghosts (n_real = n without a symmetry line). Pairs of the Verlet skin that do not
-// overlap are not connections.
+// overlap are not connections. Region c is the one with the c-th smallest lowest index.
 void find_regions(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& R,
                   const NeighbourList& nbr, int n_real, Regions& regions);
 
