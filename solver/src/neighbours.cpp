@@ -19,15 +19,16 @@ namespace {
 // One candidate scan: each thread emits the rows of its block of particles into its own buffer
 // and counts them, then (after the prefix sum) copies its rows into place and sorts them. A row
 // depends only on its particle, so the lists are the same for any thread count and blocking.
+// The buffer is on the thread's own stack: in a vector of per-thread buffers the threads' headers
+// share a cache line that every emitted candidate writes (reference/cost.md 9.11).
 template <class ForEachCandidate>
 void fill_csr(int n, ForEachCandidate&& candidates, NeighbourList& out) {
   out.offset.assign(n + 1, 0);
-  std::vector<std::vector<std::int32_t>> rows_of_thread(loop_threads(n));
   parallel_team(n, [&] {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long long>(n) * t / nt);
     const int hi = static_cast<int>(static_cast<long long>(n) * (t + 1) / nt);
-    std::vector<std::int32_t>& rows = rows_of_thread[t];
+    std::vector<std::int32_t> rows;
     rows.reserve(out.index.size() * (hi - lo) / std::max(n, 1) + 64);  // the old list's size: a guess
     for (int i = lo; i < hi; ++i) {
       const std::size_t before = rows.size();

@@ -65,12 +65,21 @@ void counters(benchmark::State& st, const Cloud& c, const fvpm::NeighbourList& n
   st.counters["closure_residual"] = closure(c, nb, g);
 }
 
+// One untimed pass: the first allocates every array and sorts every circle's events from scratch
+// (Geometry::sweep_rank is not yet a guess). At N = 1e6, or 1e5 on one thread, a repetition is only
+// one or two iterations, and that first pass doubled the time it reported.
+void warm_up(const Cloud& c, fvpm::NeighbourList& nb, fvpm::Geometry& g) {
+  fvpm::build_neighbours(c.x, c.y, c.R, nb);
+  fvpm::compute_geometry(c.x, c.y, c.R, fvpm::Solids{}, nb, g);
+}
+
 void BM_GeometryWithNeighbours(benchmark::State& st) {
   const Cloud& c = lattice(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
   const fvpm::bench::ThreadCount threads(static_cast<int>(st.range(2)));
   fvpm::NeighbourList nb;
   fvpm::Geometry g;
   const fvpm::Solids none;
+  warm_up(c, nb, g);
   for (auto _ : st) {
     fvpm::build_neighbours(c.x, c.y, c.R, nb);
     fvpm::compute_geometry(c.x, c.y, c.R, none, nb, g);
@@ -86,7 +95,7 @@ void BM_GeometryOnly(benchmark::State& st) {
   fvpm::NeighbourList nb;
   fvpm::Geometry g;
   const fvpm::Solids none;
-  fvpm::build_neighbours(c.x, c.y, c.R, nb);
+  warm_up(c, nb, g);
   for (auto _ : st) {
     fvpm::compute_geometry(c.x, c.y, c.R, none, nb, g);
     benchmark::DoNotOptimize(g.V.data());
