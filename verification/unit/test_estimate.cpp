@@ -66,13 +66,13 @@ TEST_CASE("estimate: threads and wall time from the measured cost per particle-s
 
 TEST_CASE("estimate: the line names particles, dt, limiter, steps, wall time and the cost's source", "[estimate]") {
   const std::string a = describe(estimate_from(625, 4.5e-4, DtLimiter::acoustic, 10.0, 100000000, 1));
-  CHECK(a == "estimate: 625 particles, dt = 0.00045 s (acoustic), 22,223 steps to t_end = 10 s, ~38 s on 1 thread "
-             "(2.7 us per particle-step, reference/cost.md section 5)");
+  CHECK(a == "estimate: 625 particles, dt = 0.00045 s (acoustic), 22,223 steps to t_end = 10 s, ~36 s on 1 thread "
+             "(2.6 us per particle-step, reference/cost.md section 5)");
   const std::string b = describe(estimate_from(100000, 1e-4, DtLimiter::capillary, 1.0, 500, 2));
   CHECK(b == "estimate: 100,000 particles, dt = 0.0001 s (capillary), 500 steps (run.max_steps; t_end = 1 s needs "
-             "10,000), ~80 s on 2 threads (1.6 us per particle-step, reference/cost.md section 5)");
+             "10,000), ~70 s on 2 threads (1.4 us per particle-step, reference/cost.md section 5)");
   CHECK_THAT(describe(estimate_from(625, 1e-3, DtLimiter::viscous, 1.0, 10, 2)),
-             Catch::Contains("on 1 thread (fewer than 2048 particles run serially; 2.7 us"));
+             Catch::Contains("on 1 thread (fewer than 2048 particles run serially; 2.6 us"));
 }
 
 TEST_CASE("estimate: dt and limiter are the solver's first step's", "[estimate]") {

@@ -10,11 +10,11 @@
 namespace fvpm {
 
 // Measured cost of a whole SSP-RK2 step of the square drop, R/dx = 1, inviscid, at N = 99 856:
-// 2.69 us per particle-step on 1 thread and 1.59 us on 2 threads (reference/cost.md section 5,
+// 2.56 us per particle-step on 1 thread and 1.41 us on 2 threads (reference/cost.md section 5,
 // `make bench` on a quiet 2-core machine). The viscous step costs ~10% more, R/dx = 1.5 2.5-3.3x
 // and a graded bath 1.5-2x (same file, sections 5 and 6): the estimate is a guide, not a bound.
-inline constexpr double cost_us_one_thread = 2.7;
-inline constexpr double cost_us_two_threads = 1.6;
+inline constexpr double cost_us_one_thread = 2.6;
+inline constexpr double cost_us_two_threads = 1.4;
 
 struct RunEstimate {
   int particles = 0;
@@ -42,7 +42,7 @@ RunEstimate estimate_from(int particles, double dt, DtLimiter limiter, double t_
 RunEstimate estimate_run(const Scene& scene);
 
 // One line, e.g. for verification/cases/laplace/laplace.toml: "estimate: 625 particles, dt = 0.000476 s
-// (acoustic), 21,012 steps to t_end = 10 s, ~35 s on 1 thread (2.7 us per particle-step,
+// (acoustic), 21,012 steps to t_end = 10 s, ~34 s on 1 thread (2.6 us per particle-step,
 // reference/cost.md section 5)".
 std::string describe(const RunEstimate& e);
 
