@@ -10,6 +10,10 @@
 
 namespace fvpm::verify {
 
+// The cores the tiers are budgeted for (make test and make verify on 2 cores): a case's in-memory
+// runs go to this many workers, one thread each.
+constexpr int tier_workers = 2;
+
 // Calls fn(*job) for every job on `workers` threads (at least one), each taking the next job in the
 // order given; returns when all are done. The first exception a job throws is rethrown then; no
 // job starts after it.

@@ -130,6 +130,7 @@ void run_angle(CaseContext& ctx, AngleRun& a) {
   a.tau = tau_nominal(s);
   s.run.t_end = a.t_end_star * a.tau;
   s.run.name = "contact_angle_" + run_tag(a);
+  s.run.threads = 1;  // one run per worker (run_all)
   s.transport.shift_speed = a.shift * std::sqrt(s.fluid.sigma / (s.fluid.rho0 * s.drop.L));
   if (a.to_rest) {
     s.probe.at_rest.enabled = true;
@@ -155,10 +156,10 @@ void run_angle(CaseContext& ctx, AngleRun& a) {
   print_run(a);
 }
 
-// Runs on two worker threads (each run is serial below parallel_min_particles particles; the
-// large runs go one at a time with OpenMP inside). Results do not depend on the scheduling.
-void run_all(CaseContext& ctx, std::vector<AngleRun*> runs, bool two_workers) {
-  run_on_workers(runs, two_workers ? 2 : 1, [&](AngleRun& a) { run_angle(ctx, a); });
+// Runs on the tiers' two cores, one thread each (results do not depend on the thread count or on
+// which worker takes a run), each worker taking the next run in the order given.
+void run_all(CaseContext& ctx, std::vector<AngleRun*> runs) {
+  run_on_workers(runs, tier_workers, [&](AngleRun& a) { run_angle(ctx, a); });
 }
 
 double angle_error(const AngleRun& a) {
@@ -269,17 +270,14 @@ AngleRuns plan(bool quick) {
   return r;
 }
 
-// The small runs two at a time, longest first so the two workers finish together; then the
-// L/dx = 50 runs, each with both cores.
+// Every run on the two workers, longest first (measured wall times, README.md "Tiers and cost"), so
+// that they finish together: one thread per run gives the L/dx = 50 runs 2 x 1 cores instead of
+// 1 x 2, which OpenMP at 2,500 particles turns into 1.7x (reference/cost.md, section 5).
 void run_plan(CaseContext& ctx, AngleRuns& r) {
-  std::vector<AngleRun*> small;
-  for (auto* set : {&r.rest, &r.extreme, &r.coarse, &r.disc, &r.sweep})
-    for (auto& a : *set) small.push_back(&a);
-  run_all(ctx, small, true);
-  std::vector<AngleRun*> big;
-  for (auto* set : {&r.fine, &r.disc_fine})
-    for (auto& a : *set) big.push_back(&a);
-  run_all(ctx, big, false);
+  std::vector<AngleRun*> runs;
+  for (auto* set : {&r.rest, &r.extreme, &r.disc_fine, &r.fine, &r.coarse, &r.disc, &r.sweep})
+    for (auto& a : *set) runs.push_back(&a);
+  run_all(ctx, runs);
 }
 
 // The main runs (fine, coarse) in the order the report reads them.

@@ -1,7 +1,9 @@
 // Square drop relaxing to a circle (paper section IV.A, Figs. 4-9): Laplace pressure p = sigma/R,
 // its first-order convergence, and the kinetic-energy floor. Gates: verification/cases/laplace/gates.toml;
 // set-up, choices and results: verification/cases/laplace/README.md.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "harness/metrics.hpp"
 #include "harness/oscillation_fit.hpp"
 #include "harness/table.hpp"
+#include "harness/workers.hpp"
 
 using namespace fvpm;
 using namespace fvpm::verify;
@@ -45,13 +48,27 @@ std::string tag(int L_over_dx, double Oh, const Start& start = {}) {
   return start.jitter == 0 && start.R_alt == 0 ? t : t + "_" + start.name();
 }
 
-DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
-                 const std::vector<double>& capture_stars = {}, const Start& start = {}) {
+// One run of the plan: its settings, then its result.
+struct DropJob {
+  int L_over_dx;
+  double Oh;
+  double t_end_star;
+  std::vector<double> capture_stars;
+  Start start;
+  DropRun d;
+  double cost() const { return std::pow(L_over_dx, 3) * t_end_star; }  // particles x steps
+};
+
+DropRun run_drop(CaseContext& ctx, const DropJob& job) {
+  const int L_over_dx = job.L_over_dx;
+  const double Oh = job.Oh;
+  const Start& start = job.start;
   Scene s = load_scene(FVPM_SOURCE_DIR "/verification/cases/laplace/laplace.toml");
   s.drop.L_over_dx = L_over_dx;
   s.fluid.mu = Oh * std::sqrt(s.fluid.rho0 * s.fluid.sigma * s.drop.L);  // Oh = mu / sqrt(rho sigma L)
-  s.run.t_end = t_end_star * tau_nominal(s);  // the lattice's tau for every start (same sum V_i to 1e-3)
+  s.run.t_end = job.t_end_star * tau_nominal(s);  // the lattice's tau for every start (same sum V_i to 1e-3)
   s.run.name = "laplace_" + tag(L_over_dx, Oh, start);
+  s.run.threads = 1;  // one run per worker; the numbers do not depend on the thread count
   s.drop.jitter = start.jitter;
   s.drop.seed = start.seed;
   if (start.R_alt > 0)  // starts at p = 0 like a lattice drop: m = rho0 V_i
@@ -61,11 +78,21 @@ DropRun run_drop(CaseContext& ctx, int L_over_dx, double Oh, double t_end_star,
   RunOptions opt;
   opt.out_dir = ctx.data_dir() / "runs" / tag(L_over_dx, Oh, start);
   opt.quiet = true;
-  for (double c : capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
+  for (double c : job.capture_stars) opt.capture_times.push_back(c * tau_nominal(s));
   DropRun d{L_over_dx, Oh, s, run_simulation(s, opt)};
   std::printf("  laplace: L/dx = %d, Oh = %g, %s: eps_p = %.4e, KE* = %.3e, %ld steps, %.1f s\n", L_over_dx, Oh,
               start.name().c_str(), d.r.final_value("eps_p"), d.r.final_value("KE_star"), d.r.steps, d.r.wall_seconds);
+  std::fflush(stdout);
   return d;
+}
+
+// Every run of the case on the tiers' two cores, one thread each, the costliest first so that the
+// two workers finish together; the runs are independent and deterministic.
+void run_jobs(CaseContext& ctx, std::vector<DropJob>& jobs) {
+  std::vector<DropJob*> order;
+  for (DropJob& j : jobs) order.push_back(&j);
+  std::stable_sort(order.begin(), order.end(), [](const DropJob* a, const DropJob* b) { return a->cost() > b->cost(); });
+  run_on_workers(order, tier_workers, [&ctx](DropJob& j) { j.d = run_drop(ctx, j); });
 }
 
 // Name of a gate for one Ohnesorge number: eps_p_Oh0_0166 for Oh = 0.0166.
@@ -226,31 +253,40 @@ FVPM_CASE(laplace, "square drop relaxing to a circle: Laplace pressure, converge
   auto t_floor = [&](double Oh) { return quick ? 8.0 : (Oh >= 0.1 ? 32.0 : 10.0); };
   const double t_sweep = quick ? 3.0 : 5.0;
 
-  std::vector<DropRun> oh_runs, coarse_runs, sweep;
+  // The plan: indices into `jobs` by role.
+  std::vector<DropJob> jobs;
+  auto add = [&](int n, double Oh, double t_end_star, std::vector<double> captures = {}, Start start = {}) {
+    jobs.push_back({n, Oh, t_end_star, std::move(captures), start, {}});
+    return jobs.size() - 1;
+  };
+  std::vector<size_t> oh_jobs, coarse_jobs, sweep_jobs, irregular_jobs;
   for (double Oh : ohs)
-    oh_runs.push_back(run_drop(ctx, res_main, Oh, t_floor(Oh),
-                               Oh == 0.0166 ? std::vector<double>{0.0, 0.1, 0.25, 0.5, 1.0, 2.0} : std::vector<double>{}));
+    oh_jobs.push_back(add(res_main, Oh, t_floor(Oh),
+                          Oh == 0.0166 ? std::vector<double>{0.0, 0.1, 0.25, 0.5, 1.0, 2.0} : std::vector<double>{}));
   if (!quick)
-    for (double Oh : ohs) coarse_runs.push_back(run_drop(ctx, 10, Oh, t_floor(Oh)));
+    for (double Oh : ohs) coarse_jobs.push_back(add(10, Oh, t_floor(Oh)));
   for (int n : sweep_res) {
-    // The Oh sweeps already ran Oh = 0.0166 at L/dx = 25 and 10 (longer): reuse them.
-    if (!quick && n == res_main) { sweep.push_back(oh_runs[2]); continue; }
-    if (!quick && n == 10) { sweep.push_back(coarse_runs[2]); continue; }
-    sweep.push_back(run_drop(ctx, n, 0.0166, t_sweep));
+    // The Oh sweeps already run Oh = 0.0166 at L/dx = 25 and 10 (longer): reuse them.
+    if (!quick && n == res_main) { sweep_jobs.push_back(oh_jobs[2]); continue; }
+    if (!quick && n == 10) { sweep_jobs.push_back(coarse_jobs[2]); continue; }
+    sweep_jobs.push_back(add(n, 0.0166, t_sweep));
   }
-
   // Irregular starts at the main resolution, Oh = 0.0166, to the KE-floor end time: the jittered
   // lattice (three seeds; one in the quick tier) and a jittered two-size cloud (full tier).
+  for (unsigned seed : quick ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2, 3})
+    irregular_jobs.push_back(add(res_main, 0.0166, t_floor(0.0166), {}, Start{0.2, seed, 0.0}));
+  if (!quick) irregular_jobs.push_back(add(res_main, 0.0166, t_floor(0.0166), {}, Start{0.2, 1, 1.25}));
+
+  run_jobs(ctx, jobs);
+  auto runs_of = [&](const std::vector<size_t>& idx) {
+    std::vector<DropRun> out;
+    for (size_t k : idx) out.push_back(jobs[k].d);
+    return out;
+  };
+  const std::vector<DropRun> oh_runs = runs_of(oh_jobs), coarse_runs = runs_of(coarse_jobs), sweep = runs_of(sweep_jobs);
   const DropRun& lattice = quick ? oh_runs[0] : oh_runs[2];
   std::vector<IrregularRun> irregular;
-  for (unsigned seed : quick ? std::vector<unsigned>{1} : std::vector<unsigned>{1, 2, 3}) {
-    const Start st{0.2, seed, 0.0};
-    irregular.push_back({st, run_drop(ctx, res_main, 0.0166, t_floor(0.0166), {}, st)});
-  }
-  if (!quick) {
-    const Start st{0.2, 1, 1.25};
-    irregular.push_back({st, run_drop(ctx, res_main, 0.0166, t_floor(0.0166), {}, st)});
-  }
+  for (size_t k : irregular_jobs) irregular.push_back({jobs[k].start, jobs[k].d});
   write_irregular_data(ctx, lattice, irregular);
 
   std::vector<double> h, e;
