@@ -82,7 +82,8 @@ double cap_angle_from_area(double area, double radius) {
 ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vector<double>& y,
                                    const std::vector<double>& R, const std::vector<double>& V,
                                    const Geometry& g, const Solids& solids, int wall,
-                                   const std::vector<ContactPoint>& contacts, double exclusion) {
+                                   const std::vector<ContactPoint>& contacts, double exclusion,
+                                   const SymmetryLines& mirror) {
   ContactAngle out;
   if (wall < 0 || wall >= static_cast<int>(solids.walls.size())) return out;
   const Wall& w = solids.walls[wall];
@@ -93,13 +94,20 @@ ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vect
   double h = -std::numeric_limits<double>::infinity();
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   auto height = [&](const Vec2& p) { return (p - P0).dot(N); };
-  auto take = [&](const Vec2& p) { if (height(p) >= exclusion) pts.push_back(p); };
+  // A point and, with a mirror line, its image: the whole drop's points.
+  auto with_image = [&](const Vec2& p, auto&& use) {
+    use(p);
+    if (mirror.enabled) use(Vec2(mirror.reflect_x(across_x, p.x()), p.y()));
+  };
+  auto take = [&](const Vec2& p) { with_image(p, [&](const Vec2& q) { if (height(q) >= exclusion) pts.push_back(q); }); };
   auto contact = [&](const ArcEnd& e, const Vec2& p) {
     if (!e.is_solid() || e.solid() != wall) return;
-    const double t = (p - P0).dot(T);
-    lo = std::min(lo, t);
-    hi = std::max(hi, t);
-    ++out.contact_points;
+    with_image(p, [&](const Vec2& q) {
+      const double t = (q - P0).dot(T);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+      ++out.contact_points;
+    });
   };
   const int n_real = static_cast<int>(x.size());  // the geometry may also hold mirror ghosts (mirror.hpp)
   for (const ExposedArc& a : g.arcs) {
@@ -119,6 +127,7 @@ ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vect
   }
   double area = 0;
   for (int i = 0; i < n_real; ++i) area += V[i];
+  if (mirror.enabled) area *= 2.0;
   const CircleFit fit = fit_circle(pts);
   out.fit_points = fit.points;
   if (!fit.ok || out.contact_points < 2) return out;

@@ -13,7 +13,10 @@ double free_perimeter(const Scene::Drop& drop) {
 
 }  // namespace
 
-double capillary_energy(const Scene& scene) { return scene.fluid.sigma * free_perimeter(scene.drop); }
+double capillary_energy(const Scene& scene) {
+  const bool reports_half = scene.symmetry.enabled && !scene.symmetry.horizontal;  // mirror.hpp reported_images
+  return scene.fluid.sigma * free_perimeter(scene.drop) * (reports_half ? 0.5 : 1.0);
+}
 
 CapillaryScaleProbe::CapillaryScaleProbe(const Scene& scene, const PhysicsConfig& cfg)
     : E_surface_(capillary_energy(scene)), sigma_(cfg.surface_tension.sigma), mu_(cfg.viscous.mu) {}

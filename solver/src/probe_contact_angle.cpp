@@ -9,7 +9,8 @@ namespace fvpm {
 ContactAngleProbe::ContactAngleProbe(const Scene& scene)
     : wall_(scene.drop.on_wall),
       theta_e_(scene.walls.at(scene.drop.on_wall).theta_e),
-      exclusion_(scene.probe.contact_angle.exclusion * lattice_spacing(scene)) {}
+      exclusion_(scene.probe.contact_angle.exclusion * lattice_spacing(scene)),
+      mirror_(symmetry_lines(scene)) {}
 
 std::vector<ProbeColumn> ContactAngleProbe::columns() const {
   return chained_columns("wall_time", {"theta", "theta_hb", "theta_area", "theta_d", "base_width", "base_mid",
@@ -24,7 +25,7 @@ std::vector<std::string> ContactAngleProbe::notes() const {
 
 void ContactAngleProbe::observe(const ProbeView& v, const Diagnostics& d, std::vector<double>& values) {
   last_ = measure_contact_angle(v.s.x, v.s.y, v.s.R, v.w.geo.V, v.w.geo, v.w.solids, wall_, v.w.surface_tension.contacts,
-                                exclusion_);
+                                exclusion_, mirror_);
   const ContactAngle& c = last_;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double x : {c.theta, c.theta_hb, c.theta_area, c.theta_d, c.base, c.base_mid, c.height, c.R_c, c.fit_rms})

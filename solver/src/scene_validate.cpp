@@ -156,6 +156,15 @@ void check_probes(const Scene& s, const std::string& source) {
   const auto& p = s.probe;
   if (p.contact_angle.enabled && s.drop.on_wall < 0)
     fail(source, "probe.contact_angle.enabled", "true", "needs a drop on a wall (drop.on_wall >= 0)", "");
+  // With a mirror line the probe measures the drop and its image as one: the drop is centred on it.
+  if (p.contact_angle.enabled && s.symmetry.enabled && s.drop.centre_x != s.symmetry.x)
+    fail(source, "drop.centre_x", shortest(s.drop.centre_x),
+         fmt::format("must equal symmetry.x = {} with [probe.contact_angle] (the drop is measured with its mirror "
+                     "image, centred on the line)", shortest(s.symmetry.x)), "m");
+  if (p.contact_angle.enabled && s.symmetry.enabled && s.drop.on_wall >= 0 &&
+      s.drop.on_wall < static_cast<int>(s.walls.size()) && s.walls[s.drop.on_wall].normal_x != 0.0)
+    fail(source, fmt::format("{}.{}.normal_x", wall_section, s.drop.on_wall), shortest(s.walls[s.drop.on_wall].normal_x),
+         "must be 0 with [probe.contact_angle] and a symmetry line: the drop sits on the floor across the line", "");
   if (p.at_rest.enabled && !(s.fluid.sigma > 0))
     fail(source, "probe.at_rest.enabled", "true", "needs surface tension (fluid.sigma > 0): KE_star is KE / (sigma P)", "");
   if (!p.body_watch.enabled) return;

@@ -97,6 +97,26 @@ struct LatticeContext {
   }
 };
 
+// A lattice point on a mirror line: refused, naming the key that puts a column (row) there.
+[[noreturn]] void refuse_on_line(const Scene& scene, char line, double at) {
+  const bool by_height = line == 'y' && scene.drop.shape == "rectangle" && scene.drop.height > 0;
+  const std::string key = by_height ? fmt::format("key 'drop.height' = {}", scene.drop.height)
+                                    : fmt::format("key 'drop.L_over_dx' = {}", scene.drop.L_over_dx);
+  throw SceneError(fmt::format("{}: {}: a lattice {} lies on the mirror line {} = symmetry.{} = {}, where a particle "
+                               "would coincide with its own ghost: centre the drop on the line with an even {}",
+                               scene.source, key, line == 'x' ? "column" : "row", line, line, at,
+                               by_height ? "number of rows (drop.height / dx)" : "drop.L_over_dx"));
+}
+
+// Whether the lattice point q (before its jitter) is in the modelled part of the scene.
+bool in_modelled_part(const LatticeContext& c, const Vec2& q) {
+  const SymmetryLines& m = c.lines;
+  if (!m.enabled) return true;
+  if (std::abs(q.x() - m.x) < 0.25 * c.dx) refuse_on_line(c.scene, 'x', m.x);
+  if (m.horizontal && std::abs(q.y() - m.y) < 0.25 * c.dx) refuse_on_line(c.scene, 'y', m.y);
+  return m.crossed(q.x(), q.y()) == 0;
+}
+
 // Drop resting on a wall, laid in the wall frame: normal N into the fluid, tangent T = (N_y, -N_x)
 // (T = +x for a floor). Offsets from the base centre are (a + 1/2 - n/2) dx along T, exact
 // mirror images of each other, and (b + 1/2) dx along N, so a lattice centred at x = 0 on a
@@ -118,34 +138,16 @@ void lay_on_wall(LatticeContext& c, ParticleState& s, std::vector<double>& R) {
       // where the finest particles' do: a flat free surface across the levels.
       double t = (a + 0.5 * B - 0.5 * c.n) * dx, h = (b + 0.5 + (B - 1) * (1.0 - rho)) * dx;
       if (c.circle && t * t + (h - 0.5 * L) * (h - 0.5 * L) > 0.25 * L * L) continue;
+      const Vec2 q = base + t * T + h * N;
       if (scene.drop.jitter > 0) {  // jitter <= 0.45 dx keeps every centre above the wall
         t += scene.drop.jitter * dx * c.uniform();
         h += scene.drop.jitter * dx * c.uniform();
       }
+      if (!in_modelled_part(c, q)) continue;  // a drop across a mirror line: its modelled part
       const Vec2 p = base + t * T + h * N;
       if (B == 1 ? c.in_body(p) : (p - c.body_c).norm() < scene.body.radius + 0.5 * B * dx) continue;
       c.add(s, R, p, rho * B * dx);
     }
-}
-
-// A lattice point on a mirror line: refused, naming the key that puts a column (row) there.
-[[noreturn]] void refuse_on_line(const Scene& scene, char line, double at) {
-  const bool by_height = line == 'y' && scene.drop.shape == "rectangle" && scene.drop.height > 0;
-  const std::string key = by_height ? fmt::format("key 'drop.height' = {}", scene.drop.height)
-                                    : fmt::format("key 'drop.L_over_dx' = {}", scene.drop.L_over_dx);
-  throw SceneError(fmt::format("{}: {}: a lattice {} lies on the mirror line {} = symmetry.{} = {}, where a particle "
-                               "would coincide with its own ghost: centre the drop on the line with an even {}",
-                               scene.source, key, line == 'x' ? "column" : "row", line, line, at,
-                               by_height ? "number of rows (drop.height / dx)" : "drop.L_over_dx"));
-}
-
-// Whether the lattice point q (before its jitter) is in the modelled part of the scene.
-bool in_modelled_part(const LatticeContext& c, const Vec2& q) {
-  const SymmetryLines& m = c.lines;
-  if (!m.enabled) return true;
-  if (std::abs(q.x() - m.x) < 0.25 * c.dx) refuse_on_line(c.scene, 'x', m.x);
-  if (m.horizontal && std::abs(q.y() - m.y) < 0.25 * c.dx) refuse_on_line(c.scene, 'y', m.y);
-  return m.crossed(q.x(), q.y()) == 0;
 }
 
 // A free drop (or bath) centred on drop.centre; with symmetry lines its modelled part.

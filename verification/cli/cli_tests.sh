@@ -63,8 +63,12 @@ refused empty_fluid "empty_fluid.toml: key 'body.radius' = 2: .*the fluid is emp
 refused empty_bath "empty_bath.toml: key 'drop.height' = 0.1: the bath has no lattice row" -- "$fvpm" run "$bad/empty_bath.toml"
 refused lattice_in_wall "lattice_in_wall.toml: key 'drop.centre' = \\(0, 0\\): particle 0 at .* starts inside wall.0" -- \
   "$fvpm" run "$bad/lattice_in_wall.toml"
-refused lattice_across_symmetry "lattice_across_symmetry.toml: key 'symmetry.x' = 0.5: particle 0 at .* is not on the modelled side x > 0.5" -- \
-  "$fvpm" run "$bad/lattice_across_symmetry.toml"
+refused lattice_on_symmetry_line "lattice_on_symmetry_line.toml: key 'drop.L_over_dx' = 9: a lattice column lies on the mirror line x = symmetry.x = 0.5" -- \
+  "$fvpm" run "$bad/lattice_on_symmetry_line.toml"
+refused cloud_across_symmetry "cloud_across_symmetry.toml: key 'symmetry.x' = 0: particle 0 at .* is not on the modelled side x > 0" -- \
+  env -C "$bad" "$fvpm" run cloud_across_symmetry.toml
+refused contact_angle_off_mirror "contact_angle.toml: key 'drop.centre_x' = 0: must equal symmetry.x = 0.2 with \\[probe.contact_angle\\]" -- \
+  "$fvpm" run "$src/verification/cases/contact_angle/contact_angle.toml" --set symmetry.enabled=true --set symmetry.x=0.2
 # The cloud file's path is relative to the working folder: run from bad_scenes/.
 refused initial_in_body "initial_in_body.toml: key 'initial.from' = 'initial_in_body.csv': particle 2 at \\(0.5, 0.5\\) starts inside the body" -- \
   env -C "$bad" "$fvpm" run initial_in_body.toml

@@ -302,3 +302,53 @@ TEST_CASE("contact angle: measured on a lattice cap of known angle", "[walls][co
     CHECK(ca.contact_points == 2);
   }
 }
+
+TEST_CASE("contact angle: a half cap with its mirror line measures as the whole cap", "[walls][contact_angle]") {
+  // The whole cap on a lattice with no column on x = 0, and its half x > 0 beside the mirror line
+  // x = 0 (ghosts from mirror.hpp): every measured quantity is the whole cap's. Without the line's
+  // images the half gives a different fit, one contact point and half the area.
+  const double dx = 0.05, Rs = dx;
+  for (double deg : {60.0, 135.0}) {
+    const double th = rad(deg), Rc = 0.8, yc = -Rc * std::cos(th);
+    ParticleState whole, half;
+    for (int a = -40; a < 40; ++a)
+      for (int b = 0; b < 40; ++b) {
+        const double x = (a + 0.5) * dx, y = (b + 0.5) * dx;
+        if (std::hypot(x, y - yc) > Rc - Rs) continue;
+        for (ParticleState* s : {&whole, &half}) {
+          if (s == &half && x < 0) continue;
+          s->x.push_back(x);
+          s->y.push_back(y);
+        }
+      }
+    for (ParticleState* s : {&whole, &half}) {
+      const int n = s->size();
+      s->m.assign(n, 1.0);
+      s->px.assign(n, 0.0);
+      s->py.assign(n, 0.0);
+      s->R.assign(n, Rs);
+      s->V_evolved.assign(n, 0.0);
+    }
+    const Solids solids = floor_wall(deg);
+    SymmetryLines line;
+    line.enabled = true;
+    Geometry gw, gh;
+    compute_geometry_with_ghosts(whole, solids, SymmetryLines{}, gw);
+    compute_geometry_with_ghosts(half, solids, line, gh);
+    const ContactAngle w = measure_contact_angle(whole.x, whole.y, whole.R, gw.V, gw, solids, 0, {}, 2 * dx);
+    const ContactAngle h = measure_contact_angle(half.x, half.y, half.R, gh.V, gh, solids, 0, {}, 2 * dx, line);
+    const ContactAngle bare = measure_contact_angle(half.x, half.y, half.R, gh.V, gh, solids, 0, {}, 2 * dx);
+    REQUIRE(w.ok);
+    REQUIRE(h.ok);
+    INFO("theta_e " << deg << ": whole " << w.theta << ", half with its images " << h.theta);
+    CHECK(h.fit_points == w.fit_points);
+    CHECK(h.contact_points == w.contact_points);
+    CHECK(h.theta == Approx(w.theta).margin(1e-9));
+    CHECK(h.R_c == Approx(w.R_c).epsilon(1e-12));
+    CHECK(h.theta_hb == Approx(w.theta_hb).epsilon(1e-12));
+    CHECK(h.theta_area == Approx(w.theta_area).epsilon(1e-12));
+    CHECK(h.base == Approx(w.base).epsilon(1e-12));
+    CHECK(h.base_mid == Approx(0.0).margin(1e-12));
+    CHECK(bare.contact_points == 1);  // what the half alone shows (not ok: one contact point)
+  }
+}

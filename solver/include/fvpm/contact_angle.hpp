@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fvpm/geometry.hpp"
+#include "fvpm/mirror.hpp"
 #include "fvpm/solids.hpp"
 #include "fvpm/surface_tension.hpp"
 
@@ -58,9 +59,13 @@ struct ContactAngle {
 // (the +x axis for a floor with N = +y), as in setup.cpp. x, y, R: particle centres and radii;
 // V: particle volumes (A = sum V); contacts: from the same stage's surface-tension pass (may be
 // empty: theta_d is then 0). exclusion: fit points closer than this to the wall are left out [m].
+// mirror: a vertical line the scene models one side of (mirror.hpp), the wall perpendicular to it;
+// the measurement is of the whole drop: each fit point and contact point with its image, twice the
+// area (theta_d, a mean over contact points, is the same over their images).
 ContactAngle measure_contact_angle(const std::vector<double>& x, const std::vector<double>& y,
                                    const std::vector<double>& R, const std::vector<double>& V,
                                    const Geometry& g, const Solids& solids, int wall,
-                                   const std::vector<ContactPoint>& contacts, double exclusion);
+                                   const std::vector<ContactPoint>& contacts, double exclusion,
+                                   const SymmetryLines& mirror = {});
 
 }  // namespace fvpm

@@ -2,13 +2,15 @@
 // [probe.capillary_scale]: the flow in capillary units, as history columns:
 //   KE_star = KE / (sigma P), P the initial free perimeter (Moghimi & Quinlan 2018, Fig. 15): 4 L
 //             for the square (3 L resting on a wall), pi L for the circle; a rectangle takes the
-//             square's;
+//             square's. With a vertical mirror line alone the KE reported is the modelled half's
+//             (mirror.hpp reported_images) and P is halved with it (the line is no free surface),
+//             so KE_star is the whole drop's in every scene;
 //   u_star  = max speed / (sigma / mu), 0 without viscosity.
 #include "fvpm/probe.hpp"
 
 namespace fvpm {
 
-// sigma P, the energy scale of KE_star [J/m].
+// sigma P of the part of the drop the diagnostics report, the energy scale of KE_star [J/m].
 double capillary_energy(const Scene& scene);
 
 class CapillaryScaleProbe : public Probe {

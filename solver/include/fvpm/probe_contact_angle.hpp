@@ -3,6 +3,7 @@
 // liquid (contact_angle.hpp, docs/method.md 9.3), as history columns theta, theta_hb, theta_area,
 // theta_d (NaN in a row where the measurement fails), the cap's base_width, base_mid, cap_height,
 // the fit's R_c and fit_rms, and min_wall_distance; the last measurement whole in summary.json.
+// With a vertical mirror line the angle, base and area are the whole drop's (contact_angle.hpp).
 #include "fvpm/contact_angle.hpp"
 #include "fvpm/probe.hpp"
 
@@ -21,6 +22,7 @@ class ContactAngleProbe : public Probe {
  private:
   int wall_;
   double theta_e_, exclusion_;  // [deg]; [m]
+  SymmetryLines mirror_;        // a vertical line alone: the whole drop is measured
   ContactAngle last_;
 };
 
