@@ -1,6 +1,7 @@
 #include "fvpm/mirror.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -27,12 +28,26 @@ std::vector<Reflection> reported_images(const SymmetryLines& lines) {
   return out;
 }
 
-void select_ghost_sources(const ParticleState& s, const SymmetryLines& lines, double band, MirrorGhosts& ghosts) {
+namespace {
+
+// skin - min_i (c_i - c0 - R_i): how far from the line a support may start and still meet a real
+// one (c the coordinate across the line, c0 the line's).
+double ghost_reach(const std::vector<double>& c, double c0, const std::vector<double>& R, double skin) {
+  double gap_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.size(); ++i) gap_min = std::min(gap_min, c[i] - c0 - R[i]);
+  return skin - gap_min;
+}
+
+}  // namespace
+
+void select_ghost_sources(const ParticleState& s, const SymmetryLines& lines, double skin, MirrorGhosts& ghosts) {
   ghosts.src.clear();
   ghosts.across.clear();
+  const double reach_x = ghost_reach(s.x, lines.x, s.R, skin);
+  const double reach_y = lines.horizontal ? ghost_reach(s.y, lines.y, s.R, skin) : 0.0;
   for (Reflection r : lines.images())
     for (int i = 0; i < s.size(); ++i) {
-      const bool near_x = s.x[i] - lines.x < band, near_y = s.y[i] - lines.y < band;
+      const bool near_x = s.x[i] - lines.x - s.R[i] < reach_x, near_y = s.y[i] - lines.y - s.R[i] < reach_y;
       if ((r & across_x) && !near_x) continue;
       if ((r & across_y) && !near_y) continue;
       ghosts.src.push_back(i);
@@ -94,6 +109,13 @@ void check_modelled_side(const ParticleState& s, const SymmetryLines& lines) {
   }
 }
 
+// A one-off geometry moves nothing, but a lattice has pairs exactly tangent to the line's images,
+// so the sources take a margin of a fifth of the smallest radius (a step's Verlet skin) lest
+// round-off decide them.
+double one_off_ghost_margin(const ParticleState& s) {
+  return s.R.empty() ? 0.0 : 0.2 * *std::min_element(s.R.begin(), s.R.end());
+}
+
 }  // namespace
 
 void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, const SymmetryLines& lines,
@@ -105,10 +127,9 @@ void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, 
     return;
   }
   check_modelled_side(s, lines);
-  const double rmax = s.R.empty() ? 0.0 : *std::max_element(s.R.begin(), s.R.end());
   MirrorGhosts ghosts;
   ParticleState ext;
-  select_ghost_sources(s, lines, 2.0 * rmax, ghosts);
+  select_ghost_sources(s, lines, one_off_ghost_margin(s), ghosts);
   extend_with_ghosts(s, lines, ghosts, ext);
   build_neighbours(ext.x, ext.y, ext.R, nbr);
   compute_geometry(ext.x, ext.y, ext.R, solids, nbr, geo);

@@ -70,17 +70,12 @@ void Physics::check_centres(const ParticleState& s, const Solids& solids) const 
 
 namespace {
 
-// The smallest and largest support radii (min and max are exact and order-free: the same for any
-// thread count). The largest sets the ghost band; the smallest the Verlet skin, because on a graded
-// lattice a skin of the largest radius would fill each fine particle's list with ~85 candidates
-// instead of ~13 (4 levels: R_max = 16 R_min), and geometry and fluxes scan every candidate.
-struct RadiusRange {
-  double min, max;
-};
-RadiusRange radius_range(const ParticleState& s) {
-  const int n = s.size();
-  const auto R = [&](int i) { return s.R[i]; };
-  return {parallel_min(n, R), parallel_max(n, 0.0, R)};
+// The smallest support radius (a minimum is exact and order-free: the same for any thread count)
+// sets the Verlet skin, because on a graded lattice a skin of the largest radius would fill each
+// fine particle's list with ~85 candidates instead of ~13 (4 levels: R_max = 16 R_min), and
+// geometry and fluxes scan every candidate.
+double smallest_radius(const ParticleState& s) {
+  return parallel_min(s.size(), [&](int i) { return s.R[i]; });
 }
 
 // Whether particles 0..n-1 of s moved at most half the skin since (xb, yb), the positions at the
@@ -98,8 +93,8 @@ bool within_half_skin(const ParticleState& s, const std::vector<double>& xb, con
 
 // The real particles plus their mirror ghosts (mirror.hpp). The ghost sources are chosen anew
 // only when the neighbour list has to be rebuilt anyway (a real particle moved more than half the
-// skin), so the ghost count and order stay fixed between builds and the list stays valid. A
-// source within band = 2 R_max + skin of a line covers every pair that can form before then.
+// skin), so the ghost count and order stay fixed between builds and the list stays valid: the
+// sources are those whose images can meet a real support before then (select_ghost_sources).
 const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& w) const {
   // A particle that crossed a line within the step is, in the whole scene, its mirror partner
   // coming the other way (FVPM supports pass through each other): the stage uses its mirror
@@ -120,12 +115,11 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
   }
   const ParticleState& s = *src;
   const int n = s.size();
-  const RadiusRange radii = radius_range(s);
-  const double rmax = radii.max, skin = cfg_.skin_over_R * radii.min;
+  const double skin = cfg_.skin_over_R * smallest_radius(s);
   const bool valid = w.n_real == n && w.x_built.size() == static_cast<std::size_t>(n) + w.ghosts.size() &&
                      within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (!valid) {
-    select_ghost_sources(s, lines, 2.0 * rmax + skin, w.ghosts);
+    select_ghost_sources(s, lines, skin, w.ghosts);
     w.x_built.clear();  // forces the rebuild in update_neighbours
   }
   w.n_real = n;
@@ -135,7 +129,7 @@ const ParticleState& Physics::with_ghosts(const ParticleState& real, StageWork& 
 
 void Physics::update_neighbours(const ParticleState& s, StageWork& w) const {
   const int n = s.size();
-  const double skin = cfg_.skin_over_R * radius_range(s).min;
+  const double skin = cfg_.skin_over_R * smallest_radius(s);
   const bool built_near = static_cast<int>(w.x_built.size()) == n && within_half_skin(s, w.x_built, w.y_built, n, skin);
   if (built_near && w.nbr.size() == n) return;
   if (built_near) {

@@ -259,7 +259,7 @@ TEST_CASE("quarter: the geometry with ghosts on two lines is the mirrored whole 
   compute_geometry_with_ghosts(c.quarter, Solids{}, c.lines, gq);
   compute_geometry_with_ghosts(c.whole, Solids{}, SymmetryLines{}, gw);
   MirrorGhosts ghosts;
-  select_ghost_sources(c.quarter, c.lines, 2.0 * c.quarter.R[0], ghosts);
+  select_ghost_sources(c.quarter, c.lines, 0.2 * c.quarter.R[0], ghosts);  // the one-off margin
   ParticleState ext;
   extend_with_ghosts(c.quarter, c.lines, ghosts, ext);
   const int n = c.quarter.size();
@@ -279,6 +279,59 @@ TEST_CASE("quarter: the geometry with ghosts on two lines is the mirrored whole 
   // Ghosts across x, across y and across both (the corner near (x0, y0)) all take part.
   for (Reflection r : {across_x, across_y, across_x | across_y})
     CHECK(std::count(ghosts.across.begin(), ghosts.across.end(), r) > 0);
+}
+
+// A half cloud graded as the impact baths are: four fine columns (spacing dx, R = 1.2 dx) along the
+// line x = 0, then coarse ones (spacing 2 dx, R = 2.4 dx), jittered; and its mirrored whole.
+std::pair<ParticleState, ParticleState> graded_half_and_whole() {
+  const double dx = 0.1;
+  std::mt19937_64 rng(11);
+  auto jitter = [&] { return 0.2 * dx * (2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0); };
+  ParticleState half;
+  auto add = [&](double x, double y, double R) {
+    half.resize(half.size() + 1);
+    half.x.back() = x + jitter();
+    half.y.back() = y + jitter();
+    half.R.back() = R;
+  };
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 8; ++b) add((a + 0.5) * dx, (b + 0.5) * dx, 1.2 * dx);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 4; ++b) add(4.0 * dx + (2 * a + 1) * dx, (2 * b + 1) * dx, 2.4 * dx);
+  ParticleState whole = half;
+  whole.resize(2 * half.size());
+  for (int i = 0; i < half.size(); ++i) {
+    whole.x[half.size() + i] = -half.x[i];
+    whole.y[half.size() + i] = half.y[i];
+    whole.R[half.size() + i] = half.R[i];
+  }
+  return {half, whole};
+}
+
+TEST_CASE("symmetry line: on a graded cloud the ghosts near the line alone give the whole's geometry", "[mirror]") {
+  const auto [half, whole] = graded_half_and_whole();
+  const SymmetryLines line{true, 0.0, false, 0.0};
+  Geometry gh, gw;
+  compute_geometry_with_ghosts(half, Solids{}, line, gh);
+  compute_geometry_with_ghosts(whole, Solids{}, SymmetryLines{}, gw);
+  MirrorGhosts ghosts;
+  select_ghost_sources(half, line, 0.2 * 1.2 * 0.1, ghosts);  // the one-off margin: R_min / 5
+  ParticleState ext;
+  extend_with_ghosts(half, line, ghosts, ext);
+  for (int i = 0; i < half.size(); ++i) {
+    CHECK(relative(gh.V[i], gw.V[i]) < 1e-13);
+    CHECK((gh.E[i] - gw.E[i]).norm() < 1e-14);
+    CHECK(gh.free_surface[i] == gw.free_surface[i]);
+    const auto [sh, ah] = beta_sums(ext, gh, i);
+    const auto [sw, aw] = beta_sums(whole, gw, i);
+    CHECK((sh - sw).norm() < 1e-14);
+    CHECK(relative(ah, aw) < 1e-13);
+  }
+  // Only the fine columns whose images reach a real support (within ~2.3 dx of the line) are
+  // ghosted; a band of 2 R_max (4.8 dx) would take all 32 fine particles.
+  REQUIRE(!ghosts.src.empty());
+  for (int k : ghosts.src) CHECK(half.x[k] < 2.5 * 0.1);
+  CHECK(ghosts.size() < 32);
 }
 
 TEST_CASE("quarter: a quarter drop on two lines tracks the whole drop and reports the whole", "[mirror]") {

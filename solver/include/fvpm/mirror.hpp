@@ -2,15 +2,16 @@
 // Symmetry lines by mirror ghost particles (scene [symmetry]): the vertical line x = x0 and, for
 // a doubly symmetric scene, also the horizontal line y = y0. The scene models the side x > x0
 // (the quarter x > x0, y > y0 with both lines); each stage appends to the particles the mirror
-// images of those within `band` of a line (across x, across y, and across both, the corner
-// images, of those within band of both), and the whole FVPM system is evaluated on the extended
+// images of the particles whose images can reach a real support (across x, across y, and across
+// both, the corner images), and the whole FVPM system is evaluated on the extended
 // cloud. A real particle then sees exactly the neighbours (positions, supports, states) it would
 // have in the whole, mirrored scene: the same exact geometry, free surface and fluxes. The
 // ghosts' own values are their sources' (copy_to_ghosts). A wall in place of the line is not the
 // same: it clips the supports, so the thin strip that the mirrored supports cover next to the line
 // is left uncovered when particles recede from it, and shows up as spurious free surface
 // (measured: beneath an impacting cylinder, verification/cases/vella_impact/README.md).
-// band = 2 R_max + the Verlet skin: any real particle within reach of a real one's support.
+// Only the images that can reach a real support are made (select_ghost_sources): on a graded
+// lattice a band of 2 R_max would ghost every fine particle within 32 spacings of the line.
 #include <vector>
 
 #include "fvpm/geometry.hpp"
@@ -58,9 +59,14 @@ struct MirrorGhosts {
   bool operator==(const MirrorGhosts&) const = default;
 };
 
-// The ghosts of the particles of s within band of the lines: the images across x of those within
-// band of x = x0 (ascending), then across y, then across both, each in ascending order.
-void select_ghost_sources(const ParticleState& s, const SymmetryLines& lines, double band, MirrorGhosts& ghosts);
+// The ghosts of the particles of s whose images can overlap a real support while no particle
+// moves more than skin / 2: the images across x (ascending), then across y, then across both,
+// each in ascending order. With gap_i = x_i - x0 - R_i the distance of support i from the line,
+// an image across x lies at least (x_i - x0) + (x_j - x0) from any real j, so it can meet j only
+// if gap_i + gap_j < skin: i is a source if gap_i < skin - min_j gap_j (per line; a corner image
+// needs both). That set is closed for every value a real particle reads: a ghost k covering a
+// point of another ghost's circle inside a real support meets that support too, so k is in it.
+void select_ghost_sources(const ParticleState& s, const SymmetryLines& lines, double skin, MirrorGhosts& ghosts);
 
 // ext = s (its first s.size() particles, in order) followed by the ghosts: each its source
 // reflected (position and momentum; m, R and V_evolved copied); body copied.
@@ -86,7 +92,7 @@ void copy_to_ghosts(std::vector<double>& v, int n, const MirrorGhosts& ghosts,
                     MirrorComponent c = MirrorComponent::scalar);
 
 // Exact geometry of the particles of s (one-off, outside the stage loop: the initial state). With
-// symmetry lines it is computed on s plus the ghosts within 2 R_max of the lines, and entries
+// symmetry lines it is computed on s plus the ghosts of select_ghost_sources, and entries
 // i < s.size() are those of the real particles. Throws GeometryError naming symmetry.x (symmetry.y)
 // if a particle is not on the modelled side x > x (y > y).
 void compute_geometry_with_ghosts(const ParticleState& s, const Solids& solids, const SymmetryLines& lines,
