@@ -20,7 +20,7 @@ build: configure
 test: build
 	@cd $(BUILD) && ctest --output-on-failure
 
-# Full verification tier (~71 min on 2 cores; contact_angle and vella_impact ~30 min each): gates into
+# Full verification tier (~63 min on 2 cores; contact_angle ~29 min, vella_impact ~22 min): gates into
 # build/verification/results.json, then the reports.
 verify: build
 	@status=0; $(BUILD)/fvpm_verify --tier full --out $(BUILD)/verification || status=$$?; \
